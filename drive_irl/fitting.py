@@ -20,7 +20,7 @@ import pandas as pd
 from drive_irl.errors import DriveIRLError
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_specs
 from drive_irl.irl.maxent import MaxEntResult, fit_maxent
-from drive_irl.mdp.driving import Discretisation, DrivingMDP, build_driving_mdp, to_demonstrations
+from drive_irl.mdp.driving import Discretisation, DrivingMDP, build_driving_mdp, has_side_gaps, to_demonstrations
 from drive_irl.reward import Reward, cosine
 from drive_irl.schema import get_meta
 
@@ -60,7 +60,7 @@ def discretisation_for(df: pd.DataFrame) -> Discretisation:
     speeds = df["speed"].to_numpy(dtype=float)
     lo, hi = np.nanpercentile(speeds, [5, 95]) if len(speeds) else (15.0, 35.0)
     grid = tuple(float(v) for v in np.round(np.linspace(lo, max(hi, lo + 1.0), 5), 1))
-    return Discretisation(speeds=grid, lanes=max(lanes, 1))
+    return Discretisation(speeds=grid, lanes=max(lanes, 1), side_lanes=has_side_gaps(df))
 
 
 def dynamics_model(

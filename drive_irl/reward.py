@@ -182,8 +182,7 @@ class Reward:
             from drive_irl.mdp.driving import Discretisation
 
             disc = Discretisation.from_dict(self.mdp["discretisation"])
-            s = disc.encode(df["speed"].to_numpy(float), df["lane"].to_numpy(float, na_value=np.nan),
-                            df["gap"].to_numpy(float, na_value=np.nan), df["crashed"].to_numpy(bool))
+            s = disc.encode_table(df)
             table = self._state_table(disc.n_states)
             if table.ndim == 1:
                 return pd.Series(table[s], index=df.index, name="reward")

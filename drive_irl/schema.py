@@ -26,6 +26,15 @@ action        str         yes        meta-action taken at this step: one of :dat
 style         str         no         driver style (highway-env expert name or SUMO vType id)
 ============  ==========  =========  ==============================================================
 
+Optional columns (cast and checked when present; tables without them are valid):
+
+================  ========  ==================================================================================
+left_lead_gap     float64   gap to the leader in the lane to the left [m]; NaN: no such lane or none in range
+left_follow_gap   float64   gap to the follower in the lane to the left [m]
+right_lead_gap    float64   gap to the leader in the lane to the right [m]
+right_follow_gap  float64   gap to the follower in the lane to the right [m]
+================  ========  ==================================================================================
+
 Metadata (for example the true weights of the experts that made the demonstrations) travels with the table in
 ``df.attrs["drive_irl"]`` and is stored in the Parquet schema metadata, or in a ``<file>.meta.json`` sidecar
 for CSV.
@@ -87,7 +96,17 @@ COLUMNS: tuple[Column, ...] = (
     Column("action", "str", True, "", "meta-action taken"),
     Column("style", "str", False, "", "driver style / vType"),
 )
+#: Optional columns: cast and checked when present, never required. The side-lane gaps let the driving MDP see
+#: whether a lane change is possible (:class:`drive_irl.mdp.driving.Discretisation` ``side_lanes``).
+SIDE_COLUMNS: tuple[Column, ...] = (
+    Column("left_lead_gap", "float64", True, "m", "gap to the leader in the lane to the left; NaN: none or no lane"),
+    Column("left_follow_gap", "float64", True, "m", "gap to the follower in the lane to the left; NaN: none or no lane"),
+    Column("right_lead_gap", "float64", True, "m", "gap to the leader in the lane to the right; NaN: none or no lane"),
+    Column("right_follow_gap", "float64", True, "m", "gap to the follower in the lane to the right; NaN: none or no lane"),
+)
+OPTIONAL_COLUMNS: tuple[Column, ...] = SIDE_COLUMNS
 _BY_NAME = {c.name: c for c in COLUMNS}
+_OPTIONAL = {c.name: c for c in OPTIONAL_COLUMNS}
 META_KEY = "drive_irl"
 
 
@@ -140,7 +159,13 @@ def coerce(df: pd.DataFrame, *, source: str = "table") -> pd.DataFrame:
         except (ValueError, TypeError) as exc:
             raise TrajectoryError(f"{source}: column '{c.name}' cannot be read as {c.dtype}: {exc}") from None
         out[c.name] = s
-    extra = [k for k in df.columns if k not in _BY_NAME]
+    for c in OPTIONAL_COLUMNS:
+        if c.name in df.columns:
+            try:
+                out[c.name] = pd.to_numeric(df[c.name], errors="raise").astype(c.dtype)
+            except (ValueError, TypeError) as exc:
+                raise TrajectoryError(f"{source}: column '{c.name}' cannot be read as {c.dtype}: {exc}") from None
+    extra = [k for k in df.columns if k not in _BY_NAME and k not in _OPTIONAL]
     res = pd.DataFrame(out, index=df.index)
     for k in extra:
         res[k] = df[k]
@@ -216,6 +241,15 @@ def validate(df: pd.DataFrame, *, source: str = "table") -> pd.DataFrame:
             f"{source}: column 'lane' row {row}: lane index {int(lane[row])} out of range, expected 0 <= lane < "
             f"{'?' if np.isnan(lanes[row]) else int(lanes[row])}"
         )
+    for c in OPTIONAL_COLUMNS:
+        if c.name in df.columns:
+            if not _dtype_ok(df[c.name], c):
+                raise TrajectoryError(f"{source}: column '{c.name}' has dtype {df[c.name].dtype}, expected {c.dtype}")
+            g = df[c.name].to_numpy(dtype=float)
+            bad = (g < 0) | np.isinf(g)
+            if bad.any():
+                row = int(np.flatnonzero(bad)[0])
+                raise TrajectoryError(f"{source}: column '{c.name}' row {row}: gap {g[row]} m, expected >= 0 m or empty")
     act = df["action"]
     bad = act.notna().to_numpy() & ~act.isin(ACTIONS).to_numpy()
     if bad.any():

@@ -123,3 +123,53 @@ def test_recovers_style_weights_on_a_driving_mdp():
 
     res = fit_maxent(m.mdp, Demonstrations(states, actions), l2=1e-4)
     assert cosine(res.weights, true) >= 0.95, res.weights
+
+
+def with_side(df, left_lead, left_follow=np.nan, right_lead=np.nan, right_follow=np.nan):
+    df = df.copy()
+    n = len(df)
+    for name, v in (("left_lead_gap", left_lead), ("left_follow_gap", left_follow),
+                    ("right_lead_gap", right_lead), ("right_follow_gap", right_follow)):
+        df[name] = np.broadcast_to(np.asarray(v, dtype=float), (n,)).copy()
+    return df
+
+
+def test_side_flags_follow_the_clear_rule():
+    disc = Discretisation(lanes=3, side_lanes=True, side_headway=0.75, side_rear_gap=5.0)
+    # 20 m/s: the leader in the target lane must be >= 15 m ahead, the follower >= 5 m behind
+    df = with_side(rows([20.0] * 5, [1, 1, 1, 0, 2], [np.nan] * 5, ["IDLE"] * 5),
+                   left_lead=[14.0, 15.0, np.nan, np.nan, np.nan], left_follow=[np.nan, 4.0, 6.0, np.nan, np.nan],
+                   right_lead=[np.nan, 30.0, 0.0, np.nan, np.nan])
+    flags = disc.side_flags(df)
+    # row 0: left leader too close, right free; row 1: left follower too close; row 2: right overlapped;
+    # row 3: rightmost lane, no right lane; row 4: leftmost lane, no left lane
+    assert flags.tolist() == [1, 1, 2, 2, 1]
+    s = disc.encode_table(df)
+    assert [disc.unravel(int(x))[3] for x in s] == [1, 1, 2, 2, 1]
+    assert all(disc.possible(int(x)) for x in s)
+    assert disc.n_states == 5 * 3 * 5 * 4 + 1
+    assert Discretisation.from_dict(disc.to_dict()) == disc
+    with pytest.raises(Exception, match=r"lacks the column\(s\) \['left_lead_gap'"):
+        disc.encode_table(rows([20.0], [1], [np.nan], ["IDLE"]))
+
+
+def test_side_aware_transitions_separate_blocked_from_clear_lane_changes():
+    """Lane changes into a blocked lane crash, into a clear one they do not: the model must tell them apart."""
+    disc = Discretisation(speeds=(20.0, 25.0), lanes=2, headway_edges=(1.0,), side_lanes=True)
+    eps = []
+    for e in range(30):
+        blocked = e % 2 == 0
+        d = with_side(rows([20.0, 20.0, 20.0], [0, 0, 1], [np.nan] * 3, ["IDLE", "LANE_LEFT", None],
+                           crashed=[False, False, blocked], episode=e), left_lead=3.0 if blocked else np.nan)
+        eps.append(d)
+    m = build_driving_mdp(coerce(pd.concat(eps)), disc=disc, smoothing=1.0)
+    P = m.mdp.P.toarray().reshape(disc.n_states, 5, disc.n_states)
+    left = ACTIONS.index("LANE_LEFT")
+    s_blocked, s_clear = disc.index(0, 0, 1, 0), disc.index(0, 0, 1, 2)
+    assert P[s_blocked, left, disc.crashed] > 0.8
+    assert P[s_clear, left, disc.crashed] < 0.1
+    np.testing.assert_allclose(P.sum(axis=2), 1.0)
+    # a flag for a lane that does not exist never has probability mass
+    impossible = [s for s in range(disc.n_states - 1) if not disc.possible(s)]
+    assert impossible and P[:, :, impossible].max() == 0.0
+    assert not any("left=clear" in n and "lane=1" in n for n in m.unseen)

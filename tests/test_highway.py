@@ -39,6 +39,11 @@ def test_collect_records_every_ego_step(tiny):
     has_leader = df["gap"].notna()
     assert (df.loc[has_leader, "gap"] >= 0).all() and df.loc[has_leader, "leader_speed"].notna().all()
     assert get_meta(df)["scenario"]["name"] == "tiny"
+    # side-lane gaps: none to the right of the rightmost lane or to the left of the leftmost (2 lanes)
+    assert df.loc[df["lane"] == 0, ["right_lead_gap", "right_follow_gap"]].isna().all().all()
+    assert df.loc[df["lane"] == 1, ["left_lead_gap", "left_follow_gap"]].isna().all().all()
+    side = df[["left_lead_gap", "left_follow_gap", "right_lead_gap", "right_follow_gap"]]
+    assert side.notna().any().any() and (side.fillna(0) >= 0).all().all()
 
 
 def test_same_seed_same_table(tiny):
@@ -55,7 +60,9 @@ def test_expert_prefers_what_its_reward_says(tiny):
     model, _ = world_model(tiny, episodes=2)
     fast = ExpertPolicy(model, {"speed": 5.0, "collision": -5.0}, greedy=True)
     slow = ExpertPolicy(model, {"speed": -5.0, "collision": -5.0}, greedy=True)
-    row = {"speed": 25.0, "lane": 0, "gap": float("nan"), "crashed": False}
+    row = {"speed": 25.0, "lane": 0, "gap": float("nan"), "crashed": False, "lanes": 2,
+           "left_lead_gap": float("nan"), "left_follow_gap": float("nan"),
+           "right_lead_gap": float("nan"), "right_follow_gap": float("nan")}
     assert ACTIONS[int(np.argmax(fast.action_probabilities(row)))] == "FASTER"
     assert ACTIONS[int(np.argmax(slow.action_probabilities(row)))] == "SLOWER"
 

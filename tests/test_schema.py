@@ -31,6 +31,17 @@ def test_round_trip_is_lossless(tmp_path, suffix):
     assert get_meta(back)["true_weights"] == {"speedy": {"speed": 1.0}}
 
 
+def test_side_gap_columns_are_optional_and_cast(tmp_path):
+    df = table()
+    df["right_follow_gap"] = ["1.5", None, "7", None]  # read from a CSV as text
+    out = validate(coerce(df))
+    assert out["right_follow_gap"].dtype == "float64" and out["right_follow_gap"].isna().sum() == 2
+    write_table(out, tmp_path / "t.csv")
+    pd.testing.assert_frame_equal(read_table(tmp_path / "t.csv"), out)
+    with pytest.raises(TrajectoryError, match="column 'left_lead_gap' cannot be read as float64"):
+        coerce(table().assign(left_lead_gap=["near", None, None, None]))
+
+
 def test_extra_columns_are_kept(tmp_path):
     df = table()
     df["teleported"] = [False, True, False, False]
@@ -48,6 +59,7 @@ def test_extra_columns_are_kept(tmp_path):
         (lambda d: d.assign(speed=[1.0, -0.5, 1.0, 1.0]), r"column 'speed' row 1: negative speed"),
         (lambda d: d.assign(lane=pd.array([0, 3, None, 2], dtype="Int64")), r"column 'lane' row 1: lane index 3 out of range"),
         (lambda d: d.assign(action=["IDLE", "JUMP", None, None]), r"column 'action' row 1: unknown action 'JUMP'"),
+        (lambda d: d.assign(left_lead_gap=[np.nan, np.nan, -1.0, 3.0]), r"column 'left_lead_gap' row 2: gap -1.0 m"),
     ],
 )
 def test_validate_names_column_row_and_problem(mutate, pattern):

@@ -17,6 +17,9 @@ closing        ``clip((speed - leader_speed) / 10, -1, 1)``, 0 without a leader
 rightmost      1 on the rightmost lane
 leftmost       1 on the leftmost lane
 speed_x_hw     ``speed * headway`` (interaction)
+left_lead      when the table has the side-lane gaps: ``min(gap, 100) / 100`` to the leader in the lane to
+               the left (1: none in range; 0: no such lane); likewise ``left_follow``, ``right_lead``,
+               ``right_follow`` -- the same information the side-aware driving MDP gets
 =============  =================================================================
 
 Inputs are standardised with the training mean and standard deviation. The policy samples its action from the
@@ -34,17 +37,23 @@ import pandas as pd
 from scipy.optimize import minimize
 
 from drive_irl.errors import DriveIRLError
-from drive_irl.features.driving import step_features
+from drive_irl.features.driving import GAP_CLIP, step_features
+from drive_irl.mdp.driving import SIDE_GAPS, has_side_gaps
 from drive_irl.schema import ACTIONS
 
-__all__ = ["BC_INPUTS", "BCPolicy", "bc_inputs", "fit_bc"]
+__all__ = ["BC_INPUTS", "BC_SIDE_INPUTS", "BCPolicy", "bc_inputs", "fit_bc"]
 
 BC_INPUTS: tuple[str, ...] = ("speed", "speed2", "right_lane", "headway", "headway2", "gap", "closing",
                               "rightmost", "leftmost", "speed_x_hw")
+#: Extra inputs when the demonstrations record the side-lane gaps.
+BC_SIDE_INPUTS: tuple[str, ...] = ("left_lead", "left_follow", "right_lead", "right_follow")
 
 
-def bc_inputs(df: pd.DataFrame) -> np.ndarray:
-    """Classifier inputs of every row of a trajectory table, shape (rows, len(BC_INPUTS)), unstandardised."""
+def bc_inputs(df: pd.DataFrame, *, side: bool = False) -> np.ndarray:
+    """Classifier inputs of every row of a trajectory table, unstandardised.
+
+    Shape (rows, len(BC_INPUTS)), plus len(BC_SIDE_INPUTS) columns with ``side=True``.
+    """
     phi = step_features(df, ("speed", "right_lane", "headway", "gap"))
     sp = phi["speed"].to_numpy(float)
     hw = phi["headway"].to_numpy(float)
@@ -60,12 +69,21 @@ def bc_inputs(df: pd.DataFrame) -> np.ndarray:
         (np.nan_to_num(lane) >= np.nan_to_num(lanes, nan=1.0) - 1).astype(float),
         sp * hw,
     ])
+    if side:
+        lane_i = np.nan_to_num(lane)
+        n_lanes = np.nan_to_num(lanes, nan=1.0)
+        cols = []
+        for name, exists in (("left", lane_i < n_lanes - 1), ("right", lane_i > 0)):
+            for which in ("lead", "follow"):
+                g = df[f"{name}_{which}_gap"].to_numpy(dtype=float, na_value=np.nan)
+                cols.append(np.where(exists, np.where(np.isnan(g), 1.0, np.clip(g, 0.0, GAP_CLIP) / GAP_CLIP), 0.0))
+        X = np.column_stack([X] + cols)
     return X
 
 
-def _row_frame(row: Mapping[str, Any]) -> pd.DataFrame:
-    return pd.DataFrame({k: [row.get(k)] for k in ("speed", "lane", "lanes", "gap", "leader_speed")}).astype(
-        {"speed": float, "gap": float, "leader_speed": float, "lane": float, "lanes": float})
+def _row_frame(row: Mapping[str, Any], side: bool) -> pd.DataFrame:
+    keys = ("speed", "lane", "lanes", "gap", "leader_speed") + (SIDE_GAPS if side else ())
+    return pd.DataFrame({k: [row.get(k)] for k in keys}).astype(float)
 
 
 @dataclass
@@ -87,6 +105,7 @@ class BCPolicy:
     std: np.ndarray
     greedy: bool = False
     info: dict[str, Any] = field(default_factory=dict)
+    side: bool = False
 
     def probabilities(self, X: np.ndarray) -> np.ndarray:
         """Action probabilities of raw inputs ``X`` (N, F), shape (N, A)."""
@@ -96,7 +115,7 @@ class BCPolicy:
         return P / P.sum(axis=1, keepdims=True)
 
     def action_probabilities(self, row: Mapping[str, Any]) -> np.ndarray:
-        p = self.probabilities(bc_inputs(_row_frame(row)))[0]
+        p = self.probabilities(bc_inputs(_row_frame(row, self.side), side=self.side))[0]
         if self.greedy:
             p = np.eye(len(p))[int(np.argmax(p))]
         return p
@@ -134,7 +153,8 @@ def fit_bc(demos: pd.DataFrame, *, l2: float = 1e-2, greedy: bool = False, sourc
     if bad:
         raise DriveIRLError(f"{source}: column 'action' holds {bad}; expected one of {list(ACTIONS)}")
     y = rows["action"].map(idx).to_numpy(int)
-    X = bc_inputs(rows)
+    side = has_side_gaps(rows)
+    X = bc_inputs(rows, side=side)
     mean, std = X.mean(axis=0), X.std(axis=0)
     std = np.where(std > 1e-9, std, 1.0)
     Xs = np.column_stack([(X - mean) / std, np.ones(len(X))])
@@ -155,7 +175,7 @@ def fit_bc(demos: pd.DataFrame, *, l2: float = 1e-2, greedy: bool = False, sourc
 
     res = minimize(nll, np.zeros(F1 * A), jac=True, method="L-BFGS-B", options={"maxiter": 500})
     W = res.x.reshape(F1, A)
-    pol = BCPolicy(W, mean, std, greedy=greedy)
+    pol = BCPolicy(W, mean, std, greedy=greedy, side=side)
     acc = float((pol.probabilities(X).argmax(axis=1) == y).mean())
     pol.info = {"rows": int(N), "train_nll": float(res.fun), "train_accuracy": acc, "converged": bool(res.success),
                 "action_frequencies": {a: float((y == i).mean()) for i, a in enumerate(ACTIONS)}}

@@ -13,7 +13,7 @@ Features are evaluated at each state's representative values with the definition
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
-from typing import Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -30,16 +30,28 @@ from drive_irl.features.driving import (
 )
 from drive_irl.irl.maxent import Demonstrations
 from drive_irl.mdp.tabular import TabularMDP
-from drive_irl.schema import ACTIONS
+from drive_irl.schema import ACTIONS, SIDE_COLUMNS
 
-__all__ = ["Discretisation", "DrivingMDP", "build_driving_mdp", "to_demonstrations", "state_features"]
+__all__ = ["Discretisation", "DrivingMDP", "SIDE_GAPS", "build_driving_mdp", "has_side_gaps", "to_demonstrations",
+           "state_features"]
 
 A_LEFT, A_IDLE, A_RIGHT, A_FASTER, A_SLOWER = range(5)
+
+
+#: Names of the side-gap columns, in schema order.
+SIDE_GAPS: tuple[str, ...] = tuple(c.name for c in SIDE_COLUMNS)
 
 
 @dataclass(frozen=True)
 class Discretisation:
     """How continuous driving states map to MDP states.
+
+    A state is ``(speed bin, lane, headway bin[, side])`` plus the absorbing crashed state. With ``side_lanes``
+    the state also says whether the lane to the left and the lane to the right are *clear* for a lane change:
+    the lane exists, its leader is at least ``side_headway`` seconds (at the ego's speed) ahead and its follower at
+    least ``side_rear_gap`` metres behind. Without it a planner changes lanes blind: in dense traffic the crash
+    risk of a lane change depends mostly on the target lane's leader gap (measured on random exploration of the
+    default scenario: 60-100% crashes within two steps below 5 m, 8-20% above 20 m, 18% when keeping the lane).
 
     Attributes
     ----------
@@ -51,12 +63,22 @@ class Discretisation:
         Time-headway bin edges [s]; bin ``i`` is ``[edges[i-1], edges[i])``, the last bin open (and "no leader").
     decision_period : float
         Seconds between decisions [s] (the ``accel`` feature of FASTER/SLOWER is one speed step per period).
+    side_lanes : bool
+        Add the left/right clear flags to the state (needs the side-gap columns
+        :data:`drive_irl.schema.SIDE_COLUMNS` in the tables).
+    side_headway : float
+        Minimum time gap [s] to the target lane's leader for that lane to count as clear.
+    side_rear_gap : float
+        Minimum gap [m] to the target lane's follower for that lane to count as clear.
     """
 
     speeds: tuple[float, ...] = (15.0, 20.0, 25.0, 30.0, 35.0)
     lanes: int = 3
     headway_edges: tuple[float, ...] = (0.5, 1.0, 2.0, 3.0)
     decision_period: float = 1.0
+    side_lanes: bool = False
+    side_headway: float = 0.75
+    side_rear_gap: float = 5.0
 
     @property
     def n_speeds(self) -> int:
@@ -67,8 +89,13 @@ class Discretisation:
         return len(self.headway_edges) + 1
 
     @property
+    def n_side(self) -> int:
+        """Side configurations per (speed, lane, headway): 4 (left clear x right clear) or 1."""
+        return 4 if self.side_lanes else 1
+
+    @property
     def n_states(self) -> int:
-        return self.n_speeds * self.lanes * self.n_headway + 1
+        return self.n_speeds * self.lanes * self.n_headway * self.n_side + 1
 
     @property
     def crashed(self) -> int:
@@ -81,28 +108,43 @@ class Discretisation:
         mids = [(e[i] + e[i + 1]) / 2 for i in range(len(e) - 1)]
         return np.array(mids + [HEADWAY_CLIP])
 
-    def index(self, speed_bin: np.ndarray, lane: np.ndarray, hw_bin: np.ndarray) -> np.ndarray:
-        return (np.asarray(speed_bin) * self.lanes + np.asarray(lane)) * self.n_headway + np.asarray(hw_bin)
+    def index(self, speed_bin: np.ndarray, lane: np.ndarray, hw_bin: np.ndarray, side: np.ndarray | int = 0) -> np.ndarray:
+        """State index; ``side = 2 * left_clear + right_clear`` (0 without side lanes)."""
+        return ((np.asarray(speed_bin) * self.lanes + np.asarray(lane)) * self.n_headway
+                + np.asarray(hw_bin)) * self.n_side + np.asarray(side)
 
-    def unravel(self, s: int) -> tuple[int, int, int]:
-        hw = s % self.n_headway
-        rest = s // self.n_headway
-        return rest // self.lanes, rest % self.lanes, hw
+    def unravel(self, s: int) -> tuple[int, int, int, int]:
+        """``(speed bin, lane, headway bin, side)`` of a non-crashed state."""
+        o = s % self.n_side
+        rest = s // self.n_side
+        hw = rest % self.n_headway
+        rest //= self.n_headway
+        return rest // self.lanes, rest % self.lanes, hw, o
+
+    def possible(self, s: int) -> bool:
+        """Whether a non-crashed state can occur: no clear flag for a lane that does not exist."""
+        _, l, _, o = self.unravel(s)
+        return not ((o & 2 and l >= self.lanes - 1) or (o & 1 and l <= 0))
 
     def state_name(self, s: int) -> str:
         if s == self.crashed:
             return "crashed"
-        v, l, h = self.unravel(s)
+        v, l, h, o = self.unravel(s)
         hw = self.headway_reps()[h]
-        return f"v={self.speeds[v]:g} lane={l} thw~{hw:g}s"
+        name = f"v={self.speeds[v]:g} lane={l} thw~{hw:g}s"
+        if self.side_lanes:
+            name += f" left={'clear' if o & 2 else 'blocked'} right={'clear' if o & 1 else 'blocked'}"
+        return name
 
-    def encode(self, speed: np.ndarray, lane: np.ndarray, gap: np.ndarray, crashed: np.ndarray) -> np.ndarray:
+    def encode(self, speed: np.ndarray, lane: np.ndarray, gap: np.ndarray, crashed: np.ndarray,
+               side: np.ndarray | None = None) -> np.ndarray:
         """Map per-row continuous values to state indices.
 
         Parameters
         ----------
         speed : [m/s]; lane : index, 0 = rightmost (values >= ``lanes`` are clipped to the leftmost lane);
-        gap : [m], NaN for no leader; crashed : bool.
+        gap : [m], NaN for no leader; crashed : bool; side : ``2 * left_clear + right_clear`` per row
+        (:meth:`side_flags`), required with ``side_lanes``.
         """
         speed = np.asarray(speed, dtype=float)
         sp_bin = np.abs(speed[:, None] - np.asarray(self.speeds)[None, :]).argmin(axis=1)
@@ -111,8 +153,65 @@ class Discretisation:
         with np.errstate(invalid="ignore", divide="ignore"):
             thw = np.where(np.isnan(gap), np.inf, gap / np.maximum(speed, 0.1))
         hw_bin = np.searchsorted(np.asarray(self.headway_edges), thw, side="right")
-        s = self.index(sp_bin, lane, hw_bin)
+        if self.side_lanes:
+            if side is None:
+                raise DriveIRLError("Discretisation.encode: side_lanes is on, so the side flags are needed")
+            o = np.asarray(side, dtype=int)
+            # a lane that does not exist in the MDP is never clear (a wider road is clipped to `lanes`)
+            o = o & np.where(lane >= self.lanes - 1, 1, 3) & np.where(lane <= 0, 2, 3)
+        else:
+            o = 0
+        s = self.index(sp_bin, lane, hw_bin, o)
         return np.where(np.asarray(crashed, dtype=bool), self.crashed, s)
+
+    def side_flags(self, df: pd.DataFrame | Mapping[str, Any]) -> np.ndarray:
+        """``2 * left_clear + right_clear`` per row of a trajectory table (or one row as a dict).
+
+        A side is clear when the lane exists (from ``lane`` and ``lanes``), its leader gap is at least
+        ``side_headway * speed`` (or there is none) and its follower gap at least ``side_rear_gap``.
+
+        Raises
+        ------
+        DriveIRLError
+            If a side-gap column is missing.
+        """
+        missing = [c for c in SIDE_GAPS if c not in df]
+        if missing:
+            raise DriveIRLError(f"the driving MDP sees the side lanes (side_lanes = true) but the table lacks the "
+                                f"column(s) {missing} (gaps to the leader/follower in the adjacent lanes, m)")
+
+        def col(name: str) -> np.ndarray:
+            v = df[name]
+            return (np.asarray([v], dtype=float) if np.isscalar(v) or v is None
+                    else pd.Series(v).to_numpy(dtype=float, na_value=np.nan))
+
+        speed = col("speed")
+        lane = np.nan_to_num(col("lane"), nan=0.0)
+        lanes = col("lanes") if "lanes" in df else np.full_like(lane, np.nan)
+        lanes = np.where(np.isnan(lanes), self.lanes, lanes)
+
+        def clear(side: str, exists: np.ndarray) -> np.ndarray:
+            lead, follow = col(f"{side}_lead_gap"), col(f"{side}_follow_gap")
+            with np.errstate(invalid="ignore"):
+                ok_lead = np.isnan(lead) | (lead >= self.side_headway * np.maximum(speed, 1.0))
+                ok_follow = np.isnan(follow) | (follow >= self.side_rear_gap)
+            return exists & ok_lead & ok_follow
+
+        return 2 * clear("left", lane < lanes - 1).astype(int) + clear("right", lane > 0).astype(int)
+
+    def encode_table(self, df: pd.DataFrame) -> np.ndarray:
+        """State index of every row of a trajectory table (see :meth:`encode`)."""
+        side = self.side_flags(df) if self.side_lanes else None
+        return self.encode(df["speed"].to_numpy(float), df["lane"].to_numpy(float, na_value=np.nan),
+                           df["gap"].to_numpy(float, na_value=np.nan), df["crashed"].to_numpy(bool), side)
+
+    def encode_row(self, row: Mapping[str, Any]) -> int:
+        """State index of one row given as a dict (a policy's observation)."""
+        side = self.side_flags(row) if self.side_lanes else None
+        lane = row.get("lane")
+        return int(self.encode(np.array([row["speed"]], dtype=float),
+                               np.array([np.nan if lane is None or lane is pd.NA else lane], dtype=float),
+                               np.array([row["gap"]], dtype=float), np.array([bool(row["crashed"])]), side)[0])
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -123,7 +222,14 @@ class Discretisation:
     @classmethod
     def from_dict(cls, d: dict) -> "Discretisation":
         return cls(speeds=tuple(d["speeds"]), lanes=int(d["lanes"]), headway_edges=tuple(d["headway_edges"]),
-                   decision_period=float(d.get("decision_period", 1.0)))
+                   decision_period=float(d.get("decision_period", 1.0)),
+                   side_lanes=bool(d.get("side_lanes", False)), side_headway=float(d.get("side_headway", 0.75)),
+                   side_rear_gap=float(d.get("side_rear_gap", 5.0)))
+
+
+def has_side_gaps(df: pd.DataFrame) -> bool:
+    """Whether a trajectory table records the side-lane gaps (all four columns, not all empty)."""
+    return all(c in df.columns for c in SIDE_GAPS) and bool(df[list(SIDE_GAPS)].notna().any().any())
 
 
 def state_features(disc: Discretisation, names: Sequence[str] = DEFAULT_FEATURES) -> np.ndarray:
@@ -134,7 +240,7 @@ def state_features(disc: Discretisation, names: Sequence[str] = DEFAULT_FEATURES
     hw = disc.headway_reps()
     step = np.diff(disc.speeds).mean() if disc.n_speeds > 1 else 0.0
     for s in range(S - 1):
-        v, l, h = disc.unravel(s)
+        v, l, h, _ = disc.unravel(s)
         speed = disc.speeds[v]
         for a in range(A):
             vals = {
@@ -153,26 +259,40 @@ def state_features(disc: Discretisation, names: Sequence[str] = DEFAULT_FEATURES
     return f
 
 
+def _change_context(disc: Discretisation, l: np.ndarray, o: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """What a step attempts: 0 keep lane (also a lane change towards no lane, which highway-env ignores),
+    1 change into a blocked lane, 2 change into a clear lane (or into a lane whose occupancy is not observed)."""
+    left, right = a == A_LEFT, a == A_RIGHT
+    exists = (left & (l < disc.lanes - 1)) | (right & (l > 0))
+    if not disc.side_lanes:
+        return np.where(exists, 2, 0)
+    clear = np.where(left, (o >> 1) & 1, o & 1)
+    return np.where(exists, 1 + clear, 0)
+
+
 def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2: np.ndarray, alpha: float) -> np.ndarray:
     """Factored estimate of P(s' | s, a), shape (S*A, S).
 
-    ``P(s'|s,a) = p_crash(v,h,a) [s' = crashed] + (1 - p_crash) P(v'|v,a) P(l'|l,a) P(h'|v,h,a)`` where
-    ``p_crash`` backs off to the per-action crash rate, ``P(h'|v,h,a)`` to the pooled ``P(h'|h)``, and the speed
-    and lane factors to the intended outcome of the action, each with pseudo-count ``alpha``.
+    ``P(s'|s,a) = p_crash(v,h,c,a) [s' = crashed] + (1 - p_crash) P(v'|v,a) P(l'|l,a) P(h'|v,h,c,a) P(o'|v,o,a,l')``
+    with ``c`` the lane-change context (:func:`_change_context`) and ``o`` the side flags. ``p_crash`` backs off
+    to the crash rate per (c, a), ``P(h'|v,h,c,a)`` to the pooled ``P(h'|h,c)``, the speed and lane factors to
+    the intended outcome of the action, each side flag to its rate per (o, a); each with pseudo-count ``alpha``.
+    A side flag of a lane that does not exist at ``l'`` is 0.
     """
-    nv, L, nh, A = disc.n_speeds, disc.lanes, disc.n_headway, len(ACTIONS)
+    nv, L, nh, A, no = disc.n_speeds, disc.lanes, disc.n_headway, len(ACTIONS), disc.n_side
     crash = s2 == disc.crashed
-    v, l, h = np.array([disc.unravel(int(x)) for x in s]).T.reshape(3, -1)
+    v, l, h, o = np.array([disc.unravel(int(x)) for x in s]).T.reshape(4, -1)
+    c = _change_context(disc, l, o, a)
     ok = ~crash
-    v2, l2, h2 = (np.array([disc.unravel(int(x)) for x in s2[ok]]).T.reshape(3, -1) if ok.any()
-                  else (np.zeros(0, int),) * 3)
+    v2, l2, h2, o2 = (np.array([disc.unravel(int(x)) for x in s2[ok]]).T.reshape(4, -1) if ok.any()
+                      else (np.zeros(0, int),) * 4)
     # crash factor
-    n = np.zeros((nv, nh, A))
-    nc = np.zeros((nv, nh, A))
-    np.add.at(n, (v, h, a), 1.0)
-    np.add.at(nc, (v[crash], h[crash], a[crash]), 1.0)
-    pc_a = (nc.sum(axis=(0, 1)) + 0.5) / (n.sum(axis=(0, 1)) + 1.0)
-    p_crash = (nc + alpha * pc_a) / (n + alpha)
+    n = np.zeros((nv, nh, 3, A))
+    nc = np.zeros((nv, nh, 3, A))
+    np.add.at(n, (v, h, c, a), 1.0)
+    np.add.at(nc, (v[crash], h[crash], c[crash], a[crash]), 1.0)
+    pc_ca = (nc.sum(axis=(0, 1)) + 0.5) / (n.sum(axis=(0, 1)) + 1.0)
+    p_crash = (nc + alpha * pc_ca) / (n + alpha)
     # speed and lane factors, backed off to the intended outcome
     Pv = np.zeros((nv, A, nv))
     np.add.at(Pv, (v[ok], a[ok], v2), 1.0)
@@ -186,20 +306,43 @@ def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2
             Pl[li, ai, min(li + 1, L - 1) if ai == A_LEFT else max(li - 1, 0) if ai == A_RIGHT else li] += alpha
     Pv /= Pv.sum(axis=2, keepdims=True)
     Pl /= Pl.sum(axis=2, keepdims=True)
-    # headway factor, backed off to the pooled P(h'|h)
-    Nh = np.zeros((nv, nh, A, nh))
-    np.add.at(Nh, (v[ok], h[ok], a[ok], h2), 1.0)
-    pool = Nh.sum(axis=(0, 2)) + np.eye(nh)
-    pool /= pool.sum(axis=1, keepdims=True)
-    Ph = (Nh + alpha * pool[None, :, None, :]) / (Nh.sum(axis=3, keepdims=True) + alpha)
+    # headway factor, backed off to the pooled P(h'|h, c)
+    c_ok = c[ok]
+    Nh = np.zeros((nv, nh, 3, A, nh))
+    np.add.at(Nh, (v[ok], h[ok], c_ok, a[ok], h2), 1.0)
+    pool = Nh.sum(axis=(0, 3)) + np.eye(nh)[:, None, :]  # (h, c, h')
+    pool /= pool.sum(axis=2, keepdims=True)
+    Ph = (Nh + alpha * pool[None, :, :, None, :]) / (Nh.sum(axis=4, keepdims=True) + alpha)
+    # side factors: P(left clear' | v, o, a) where the left lane exists at l', likewise right
+    q = np.full((2, nv, no, A), 0.5)
+    if disc.side_lanes:
+        for k, (bit, exists) in enumerate(((2, l2 < L - 1), (1, l2 > 0))):
+            m = exists
+            cnt = np.zeros((nv, no, A))
+            pos = np.zeros((nv, no, A))
+            np.add.at(cnt, (v[ok][m], o[ok][m], a[ok][m]), 1.0)
+            np.add.at(pos, (v[ok][m], o[ok][m], a[ok][m]), ((o2[m] & bit) > 0).astype(float))
+            back = (pos.sum(axis=0) + 0.5) / (cnt.sum(axis=0) + 1.0)  # per (o, a)
+            q[k] = (pos + alpha * back) / (cnt + alpha)
     S = disc.n_states
     P = np.zeros((S, A, S))
     for si in range(S - 1):
-        vi, li, hi = disc.unravel(si)
+        vi, li, hi, oi = disc.unravel(si)
         for ai in range(A):
-            joint = np.einsum("i,j,k->ijk", Pv[vi, ai], Pl[li, ai], Ph[vi, hi, ai])  # (v', l', h')
-            P[si, ai, : S - 1] = (1 - p_crash[vi, hi, ai]) * joint.ravel()
-            P[si, ai, S - 1] = p_crash[vi, hi, ai]
+            ci = int(_change_context(disc, np.array([li]), np.array([oi]), np.array([ai]))[0])
+            if disc.side_lanes:
+                # (l', o') joint: the flags of l' (a flag is 0 where its lane does not exist)
+                po = np.zeros((L, 4))
+                for lj in range(L):
+                    pl = q[0, vi, oi, ai] if lj < L - 1 else 0.0
+                    pr = q[1, vi, oi, ai] if lj > 0 else 0.0
+                    po[lj] = [(1 - pl) * (1 - pr), (1 - pl) * pr, pl * (1 - pr), pl * pr]
+                lo = Pl[li, ai][:, None] * po  # (l', o')
+            else:
+                lo = Pl[li, ai][:, None]
+            joint = np.einsum("i,jl,k->ijkl", Pv[vi, ai], lo, Ph[vi, hi, ci, ai])  # (v', l', h', o')
+            P[si, ai, : S - 1] = (1 - p_crash[vi, hi, ci, ai]) * joint.ravel()
+            P[si, ai, S - 1] = p_crash[vi, hi, ci, ai]
     return P.reshape(S * A, S)
 
 
@@ -208,11 +351,11 @@ def _intended(disc: Discretisation) -> np.ndarray:
     S, A = disc.n_states, len(ACTIONS)
     nxt = np.empty((S, A), dtype=int)
     for s in range(S - 1):
-        v, l, h = disc.unravel(s)
+        v, l, h, o = disc.unravel(s)
         for a in range(A):
             v2 = min(v + 1, disc.n_speeds - 1) if a == A_FASTER else max(v - 1, 0) if a == A_SLOWER else v
             l2 = min(l + 1, disc.lanes - 1) if a == A_LEFT else max(l - 1, 0) if a == A_RIGHT else l
-            nxt[s, a] = disc.index(v2, l2, h)
+            nxt[s, a] = disc.index(v2, l2, h, o if disc.possible(disc.index(v2, l2, h, o)) else 0)
     nxt[S - 1] = S - 1
     return nxt
 
@@ -246,8 +389,7 @@ class DrivingMDP:
 def _transitions(df: pd.DataFrame, disc: Discretisation) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(s, a, s') index arrays of consecutive rows with a recorded action, per vehicle."""
     d = df.sort_values(["episode", "vehicle", "t"], kind="stable")
-    s = disc.encode(d["speed"].to_numpy(float), d["lane"].to_numpy(float, na_value=np.nan),
-                    d["gap"].to_numpy(float, na_value=np.nan), d["crashed"].to_numpy(bool))
+    s = disc.encode_table(d)
     act = d["action"].map({a: i for i, a in enumerate(ACTIONS)}).to_numpy(dtype=float, na_value=np.nan)
     key = (d["episode"].astype(str) + "\x00" + d["vehicle"].astype(str)).to_numpy()
     same = key[1:] == key[:-1]
@@ -298,7 +440,7 @@ def build_driving_mdp(
     df = pd.concat(dfs, ignore_index=True)
     if disc is None:
         lanes = int(np.nanmax(df["lanes"].to_numpy(dtype=float, na_value=np.nan))) if df["lanes"].notna().any() else 1
-        disc = Discretisation(lanes=max(lanes, 1))
+        disc = Discretisation(lanes=max(lanes, 1), side_lanes=has_side_gaps(df))
     S, A = disc.n_states, len(ACTIONS)
     s, a, s2 = _transitions(df, disc)
     if len(s) == 0:
@@ -319,8 +461,7 @@ def build_driving_mdp(
     n_sa = np.bincount(s * A + a, minlength=S * A).reshape(S, A).astype(float)
     first = df.sort_values(["episode", "vehicle", "t"]).groupby(["episode", "vehicle"], sort=False).head(1)
     if p0 is None:
-        s0 = disc.encode(first["speed"].to_numpy(float), first["lane"].to_numpy(float, na_value=np.nan),
-                         first["gap"].to_numpy(float, na_value=np.nan), first["crashed"].to_numpy(bool))
+        s0 = disc.encode_table(first)
         p0 = np.bincount(s0, minlength=S).astype(float)
         p0 /= p0.sum()
     mask = np.ones((S, A), dtype=bool)
@@ -330,7 +471,7 @@ def build_driving_mdp(
     mdp = TabularMDP(sp.csr_matrix(P), A, feats, p0, list(features), discount=discount, action_mask=mask,
                      state_names=[disc.state_name(i) for i in range(S)])
     seen = n_sa.sum(axis=1) > 0
-    unseen = [disc.state_name(i) for i in range(S - 1) if not seen[i]]
+    unseen = [disc.state_name(i) for i in range(S - 1) if not seen[i] and disc.possible(i)]
     return DrivingMDP(mdp, disc, n_sa, unseen, tuple(features))
 
 
@@ -341,8 +482,7 @@ def to_demonstrations(df: pd.DataFrame, disc: Discretisation) -> Demonstrations:
     trajectory: later rows of the same vehicle are not decisions of a driving state.
     """
     d = df.sort_values(["episode", "vehicle", "t"], kind="stable")
-    s = disc.encode(d["speed"].to_numpy(float), d["lane"].to_numpy(float, na_value=np.nan),
-                    d["gap"].to_numpy(float, na_value=np.nan), d["crashed"].to_numpy(bool))
+    s = disc.encode_table(d)
     a = d["action"].map({x: i for i, x in enumerate(ACTIONS)}).to_numpy(dtype=float, na_value=np.nan)
     a = np.where(np.isnan(a) | (s == disc.crashed), -1, a).astype(int)
     states, actions = [], []

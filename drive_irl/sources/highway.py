@@ -163,7 +163,7 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
     if "env_id" not in d:
         raise ScenarioError(f"{p}: missing key 'env_id' (a highway-env id such as 'highway-fast-v0')")
     disc_d = d.get("discretisation", {})
-    known_disc = {"speeds", "headway_edges", "lanes", "decision_period"}
+    known_disc = {"speeds", "headway_edges", "lanes", "decision_period", "side_lanes", "side_headway", "side_rear_gap"}
     bad = set(disc_d) - known_disc
     if bad:
         raise ScenarioError(f"{p}: unknown key(s) {sorted(bad)} in [discretisation]; known: {sorted(known_disc)}")
@@ -175,6 +175,10 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
         lanes=lanes,
         headway_edges=tuple(float(v) for v in disc_d.get("headway_edges", (0.5, 1.0, 2.0, 3.0))),
         decision_period=float(disc_d.get("decision_period", 1.0 / policy_freq)),
+        # highway-env rollouts record the side-lane gaps, so its experts and learners see the adjacent lanes
+        side_lanes=bool(disc_d.get("side_lanes", True)),
+        side_headway=float(disc_d.get("side_headway", 0.75)),
+        side_rear_gap=float(disc_d.get("side_rear_gap", 5.0)),
     )
     sc = Scenario(name=d.get("name", p.stem), env_id=d["env_id"], config=config, disc=disc,
                   explore_episodes=int(d.get("explore_episodes", 30)), description=d.get("description", ""),
@@ -255,8 +259,32 @@ def make_env(scenario: Scenario):
 # ------------------------------------------------------------------------------------------------ recording
 
 
+def _side_gaps(u, v, lane_index) -> tuple[float, float]:
+    """Bumper-to-bumper gaps [m] to the leader and the follower of ``v`` projected on ``lane_index``.
+
+    NaN where there is none within :data:`SENSE_RANGE`; 0 where a vehicle overlaps ``v`` longitudinally.
+    """
+    front, rear = u.road.neighbour_vehicles(v, lane_index)
+    lane = u.road.network.get_lane(lane_index)
+    s = lane.local_coordinates(v.position)[0]
+    lead = follow = np.nan
+    if front is not None:
+        g = lane.local_coordinates(front.position)[0] - s - (front.LENGTH + v.LENGTH) / 2
+        if g <= SENSE_RANGE:
+            lead = max(float(g), 0.0)
+    if rear is not None:
+        g = s - lane.local_coordinates(rear.position)[0] - (rear.LENGTH + v.LENGTH) / 2
+        if g <= SENSE_RANGE:
+            follow = max(float(g), 0.0)
+    return lead, follow
+
+
 def observe(env) -> dict[str, Any]:
-    """The ego's row of the trajectory table at the current step (without t, episode, action, style)."""
+    """The ego's row of the trajectory table at the current step (without t, episode, action, style).
+
+    Besides the schema's columns it records the side-lane gaps (:data:`drive_irl.schema.SIDE_COLUMNS`):
+    leader and follower gaps [m] in the lanes to the left and right (NaN: no such lane, or no vehicle in range).
+    """
     u = env.unwrapped
     v = u.vehicle
     net = u.road.network
@@ -271,6 +299,13 @@ def observe(env) -> dict[str, Any]:
         g = ds - (front.LENGTH + v.LENGTH) / 2
         if ds >= 0 and g <= SENSE_RANGE:
             gap, leader_speed = max(float(g), 0.0), float(front.speed)
+    # highway-env numbers lanes from the left: the lane to our left is id - 1
+    sides = {}
+    for name, j in (("left", hw_lane - 1), ("right", hw_lane + 1)):
+        if 0 <= j < lanes:
+            sides[f"{name}_lead_gap"], sides[f"{name}_follow_gap"] = _side_gaps(u, v, (*v.lane_index[:2], j))
+        else:
+            sides[f"{name}_lead_gap"] = sides[f"{name}_follow_gap"] = np.nan
     return {
         "x": float(v.position[0]),
         "y": float(v.position[1]),
@@ -281,6 +316,7 @@ def observe(env) -> dict[str, Any]:
         "gap": gap,
         "leader_speed": leader_speed,
         "crashed": bool(v.crashed),
+        **sides,
     }
 
 
@@ -354,8 +390,7 @@ class ExpertPolicy:
         self.Q = plan.Q
 
     def action_probabilities(self, row: dict[str, Any]) -> np.ndarray:
-        s = int(self.model.disc.encode(np.array([row["speed"]]), np.array([row["lane"]], dtype=float),
-                                       np.array([row["gap"]], dtype=float), np.array([row["crashed"]]))[0])
+        s = self.model.disc.encode_row(row)
         p = self.pi[s]
         if self.greedy:
             p = np.eye(len(p))[int(np.argmax(self.Q[s]))]
@@ -428,7 +463,7 @@ def world_model(
     """
     from drive_irl.schema import read_table, write_table
 
-    base = {"v": 2, "sc": scenario.fingerprint(), "seed": seed, "ep": episodes or scenario.explore_episodes}
+    base = {"v": 3, "sc": scenario.fingerprint(), "seed": seed, "ep": episodes or scenario.explore_episodes}
     key = json.dumps({**base, "styles": [s.weights for s in refine_styles], "ref": refine_episodes,
                       "f": list(features), "g": discount}, sort_keys=True)
 

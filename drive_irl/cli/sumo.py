@@ -1,4 +1,4 @@
-"""``drive-irl collect sumo``, ``drive-irl traces sample`` and ``drive-irl traces match``.
+"""``drive-irl collect sumo``, ``drive-irl collect sumo-ego``, ``drive-irl traces sample`` and ``drive-irl traces match``.
 
 Thin wrappers over :mod:`drive_irl.sources.sumo` and :mod:`drive_irl.sources.traces`.
 """
@@ -51,6 +51,42 @@ def _run(args: argparse.Namespace, *, heading: bool = True, actions: bool = True
 
 
 # --------------------------------------------------------------------------------------------------- collect
+
+
+def _collect_ego(a: argparse.Namespace) -> int:
+    """``drive-irl collect sumo-ego``: the SUMO twin of ``drive-irl collect highway``."""
+    import pandas as pd
+    from tqdm.auto import tqdm
+
+    from drive_irl.errors import DriveIRLError
+    from drive_irl.schema import coerce, set_meta, write_table
+    from drive_irl.sources.highway import ExpertPolicy, load_style
+    from drive_irl.sources.sumo_ego import collect_sumo, load_sumo_scenario, world_model_sumo
+
+    out = Path(a.out)
+    if out.suffix not in (".parquet", ".csv"):
+        raise DriveIRLError(f"{out}: output must end in .parquet or .csv")
+    if a.episodes < 1:
+        raise DriveIRLError(f"--episodes must be >= 1, got {a.episodes}")
+    sc = load_sumo_scenario(a.scenario)
+    styles = [load_style(s) for s in a.style.split(",") if s]
+    with tqdm(desc="world model", total=(a.explore_episodes or sc.explore_episodes) + 8 * len(styles)) as bar:
+        model, explore_df = world_model_sumo(sc, episodes=a.explore_episodes, refine_styles=styles,
+                                             progress=bar.update)
+    parts = [] if a.no_dynamics else [explore_df]
+    for j, st in enumerate(styles):
+        with tqdm(desc=st.name, total=a.episodes) as bar:
+            parts.append(collect_sumo(sc, ExpertPolicy(model, st.weights), episodes=a.episodes,
+                                      seed=a.seed + 1000 * j, style=st.name, first_episode=1000 * j,
+                                      progress=bar.update))
+    df = coerce(pd.concat(parts, ignore_index=True))
+    df.attrs = {}
+    set_meta(df, scenario=sc.to_dict(), true_weights={st.name: st.weights for st in styles}, seed=a.seed)
+    write_table(df, out)
+    crashed = {st.name: int(df[df["style"] == st.name].groupby("episode")["crashed"].any().sum()) for st in styles}
+    print(f"wrote {len(df)} rows ({len(styles)} style(s), {a.episodes} episodes each; episodes with a collision: "
+          f"{crashed}) to {out}")
+    return 0
 
 
 def _collect(args: argparse.Namespace) -> int:
@@ -155,6 +191,20 @@ def register(reg) -> None:
                                                         "(default <out>.errors.csv)")
     p.add_argument("--out", required=True, metavar="T.parquet", help="output table (.parquet or .csv)")
     p.set_defaults(func=_collect)
+
+    p = reg.collect.add_parser(
+        "sumo-ego", help="drive expert styles as a closed-loop ego in a SUMO scenario (scenarios/sumo_transfer/)")
+    p.add_argument("--scenario", required=True, help="ego scenario: sumo:NAME (scenarios/sumo_transfer/NAME.toml) "
+                   "or a TOML file")
+    p.add_argument("--style", required=True, help="style name(s), comma-separated, or a weights .json/.toml file")
+    p.add_argument("--episodes", type=int, required=True, help="episodes per style")
+    p.add_argument("--seed", type=int, default=0, help="first SUMO seed (style j uses seed + 1000 j)")
+    p.add_argument("--explore-episodes", type=int, default=None,
+                   help="exploratory episodes for the world model (default: the scenario's)")
+    p.add_argument("--no-dynamics", action="store_true",
+                   help="do not add the exploratory rows (style 'explore') that `fit` uses for the dynamics")
+    p.add_argument("--out", required=True, help="output table (.parquet or .csv)")
+    p.set_defaults(func=_collect_ego)
 
     p = reg.traces.add_parser(
         "sample", help="sample GPS-like traces (noisy, every K s) from a SUMO run or a trajectory table",

@@ -9,9 +9,10 @@ from drive_irl.errors import DriveIRLError
 
 def register(reg) -> None:
     p = reg.evaluate.add_parser(
-        "transfer", help="closed-loop evaluation of learned rewards in a new scenario (vs expert, BC, IDM/MOBIL)")
+        "transfer", help="closed-loop evaluation of learned rewards in a new scenario (vs expert, BC, the simulator's driver)")
     p.add_argument("--reward", required=True, help="reward JSON file(s), comma-separated (one per style)")
-    p.add_argument("--scenario", required=True, help="new scenario: name (scenarios/highway/NAME.toml) or TOML file")
+    p.add_argument("--scenario", required=True, help="new scenario: name (scenarios/highway/NAME.toml), sumo:NAME "
+                   "(SUMO ego scenario, scenarios/sumo_transfer/NAME.toml) or TOML file")
     p.add_argument("--episodes", type=int, default=10, help="seeded episodes per driver and style (default 10)")
     p.add_argument("--out", required=True, help="report folder (report.md, PNG plots, transfer.json)")
     p.add_argument("--demos", default=None,

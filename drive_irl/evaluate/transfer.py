@@ -37,6 +37,11 @@ Metrics, per style and driver, each with a 95% interval over episodes:
   between the shares of steps spent in each lane (paired bootstrap over seeds; resampled distances are biased
   upwards, so read the interval as a spread).
 
+**SUMO.** The same evaluation runs in SUMO ego scenarios (``scenarios/sumo_transfer/NAME.toml``, given as
+``sumo:NAME``; :mod:`drive_irl.sources.sumo_ego`): a libsumo ego driven by the same meta-actions, its world model
+estimated the same way (:func:`~drive_irl.sources.sumo_ego.world_model_sumo`), and as ``default`` driver the ego
+left to SUMO's own car-following and lane-change models.
+
 An episode that raises inside the simulator or a policy is recorded as ``failed`` with its seed and the error;
 it is kept in every statistic: its recorded rows are scored and the failure counts as a collision at the step
 it happened (the conservative reading).
@@ -424,8 +429,9 @@ def evaluate_transfer(
     ----------
     rewards : mapping style name -> Reward
         Learned linear driving rewards, one per style.
-    scenario_name : str, path or Scenario
-        The new scenario (``scenarios/highway/NAME.toml``).
+    scenario_name : str, path, Scenario or SumoScenario
+        The new scenario: a highway-env one (``scenarios/highway/NAME.toml``), or a SUMO ego scenario
+        (``"sumo:NAME"`` for ``scenarios/sumo_transfer/NAME.toml``, or such a TOML file).
     episodes : int
         Seeded episodes per driver and style (seeds ``seed .. seed + episodes - 1``, the same for every driver).
     true_styles : mapping style name -> Style, optional
@@ -458,7 +464,16 @@ def evaluate_transfer(
     """
     t0 = time.time()
     say = log or (lambda s: None)
-    sc = scenario_name if isinstance(scenario_name, Scenario) else load_scenario(scenario_name)
+    from drive_irl.sources import sumo_ego
+
+    is_sumo = sumo_ego.is_sumo_scenario(scenario_name)
+    if is_sumo:
+        sc = (scenario_name if isinstance(scenario_name, sumo_ego.SumoScenario)
+              else sumo_ego.load_sumo_scenario(scenario_name))
+        world_model_fn, drive_fn = sumo_ego.world_model_sumo, sumo_ego.drive_sumo
+    else:
+        sc = scenario_name if isinstance(scenario_name, Scenario) else load_scenario(scenario_name)
+        world_model_fn, drive_fn = world_model, drive
     features = tuple(features)
     bad = [d for d in drivers if d not in DRIVERS]
     if bad:
@@ -496,10 +511,10 @@ def evaluate_transfer(
         f" / {'the learned rewards' if learned_model == 'refined' else 'nothing'} (learned)")
     styles = list(rewards)
     bar = _bar(2 * E + refine_episodes * len(styles) * (2 if learned_model == "refined" else 1), "world models", progress)
-    m_expert, _ = world_model(sc, episodes=E, refine_styles=[truth[s] for s in styles], refine_episodes=refine_episodes,
+    m_expert, _ = world_model_fn(sc, episodes=E, refine_styles=[truth[s] for s in styles], refine_episodes=refine_episodes,
                               features=features, discount=discount, progress=bar.update)
     learned_styles = [Style(f"{s} (learned)", rewards[s].weight_dict()) for s in styles] if learned_model == "refined" else []
-    m_learned, _ = world_model(sc, episodes=E, refine_styles=learned_styles, refine_episodes=refine_episodes,
+    m_learned, _ = world_model_fn(sc, episodes=E, refine_styles=learned_styles, refine_episodes=refine_episodes,
                                features=features, discount=discount, progress=bar.update)
     bar.close()
 
@@ -523,19 +538,19 @@ def evaluate_transfer(
                 demos = train_demos[train_demos["style"].astype(str) == s]
                 pol = fit_bc(demos, source=f"training demonstrations of style '{s}'")
                 bc_info[s] = pol.info
-            tab, rec = drive(sc, pol, seeds=seeds, style=s, driver=d, first_episode=k * episodes,
+            tab, rec = drive_fn(sc, pol, seeds=seeds, style=s, driver=d, first_episode=k * episodes,
                              progress=bar.update)
             runs[(s, d)] = (tab, rec)
             k += 1
     if "default" in drivers:
-        tab, rec = drive(sc, None, seeds=seeds, style="default", driver="default", idm=True,
+        tab, rec = drive_fn(sc, None, seeds=seeds, style="default", driver="default", idm=True,
                          first_episode=k * episodes, progress=bar.update)
         for s in styles:
             runs[(s, "default")] = (tab, rec)
     bar.close()
 
     # metrics
-    dt = 1.0 / float(sc.config.get("policy_frequency", 1))
+    dt = sc.disc.decision_period if is_sumo else 1.0 / float(sc.config.get("policy_frequency", 1))
     lanes = sc.disc.lanes
     rng = np.random.default_rng(seed)
     summary: dict[str, Any] = {}
@@ -598,6 +613,14 @@ def evaluate_transfer(
         "failed": failed,
         "episodes": ep_rows,
     }
+    if is_sumo:
+        res["settings"]["default_driver"] = (
+            "the ego vType left to SUMO's own models (Krauss car following, LC2013 lane changing; default "
+            "speed / lane-change modes)")
+        res["settings"]["default_label"] = "default driver (SUMO)"
+        res["settings"]["ego"] = {"speed_mode": int(sc.ego["speed_mode"]),
+                                  "lane_change_mode": int(sc.ego["lane_change_mode"]),
+                                  "collision": "--collision.action warn --collision.mingap-factor 0"}
     res["elapsed_s"] = round(time.time() - t0, 1)
     if out is not None:
         all_tab = coerce(pd.concat(tables, ignore_index=True)) if tables else None
@@ -634,6 +657,13 @@ def transfer_targets(summary: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
 LABELS = {"expert": "expert (true reward)", "learned": "learned reward", "bc": "behavioural cloning",
           "default": "default driver (IDM/MOBIL)"}
 COLORS = {"expert": "#4c72b0", "learned": "#55a868", "bc": "#c44e52", "default": "#8c8c8c"}
+
+
+def _label(res: Mapping[str, Any], driver: str) -> str:
+    """Legend label of a driver (the SUMO default driver is not IDM/MOBIL)."""
+    if driver == "default" and res.get("settings", {}).get("default_label"):
+        return str(res["settings"]["default_label"])
+    return LABELS[driver]
 
 
 def _fmt(e: Mapping[str, Any] | None, digits: int = 2) -> str:
@@ -722,7 +752,7 @@ def _plots(tmp: Path, res: dict, per: dict, styles: list[str], drivers: list[str
                 lo.append(max(m - e.get("lo", m), 0.0))
                 hi.append(max(e.get("hi", m) - m, 0.0))
             ax.bar(x + (j - (len(drivers) - 1) / 2) * wbar, vals, wbar, yerr=[lo, hi], capsize=2,
-                   color=COLORS[d], label=LABELS[d])
+                   color=COLORS[d], label=_label(res, d))
         ax.set_xticks(x, styles, rotation=30, ha="right")
         ax.set_title(title, fontsize=10)
         ax.axhline(0, color="k", lw=0.5)
@@ -741,7 +771,7 @@ def _plots(tmp: Path, res: dict, per: dict, styles: list[str], drivers: list[str
                 p = per[(s, d)]
                 v = np.concatenate(p["thw"]) if key == "thw" else p["speed"]
                 if len(v):
-                    ax.hist(v, bins=bins, histtype="step", density=True, lw=1.5, color=COLORS[d], label=LABELS[d])
+                    ax.hist(v, bins=bins, histtype="step", density=True, lw=1.5, color=COLORS[d], label=_label(res, d))
             ax.set_title(s)
             ax.set_xlabel(xlabel)
         axes[0].set_ylabel("density")

@@ -12,6 +12,11 @@ Scenarios (each a folder with ``<name>.net.xml``, ``<name>.rou.xml``, ``<name>.s
   at 50 km/h, 100 m access roads at the fringe; 10 minutes of random trips (randomTrips + duarouter, seed 42).
   Georeferenced (UTM zone 32N), so traces can be given in lon/lat.
 - ``tiny_motorway`` / ``tiny_town``: the same networks (tiny_town: a 3 x 3 grid) with 60-90 s of demand, for tests.
+- ``motorway_dense`` (transfer to new traffic, issue 7): the ``motorway`` network at 1.6x its demand (3840 veh/h
+  on the main line, 640 veh/h on the ramp).
+- ``motorway2`` (transfer to another network): a straight two-lane motorway (120 km/h, 2.5 km), 2400 veh/h.
+
+Build only some of them with ``--only NAME[,NAME]`` (the others are left as they are).
 
 Driver styles are SUMO vTypes in ``vtypes.add.xml`` (the same three in every scenario), in the spirit of the
 highway-env experts: ``speedy`` (fast, short headway, eager to overtake), ``cautious`` (slow, long headway, gentle
@@ -141,6 +146,57 @@ def build_motorway(out: Path) -> None:
     sumocfg(out / "motorway.sumocfg", "motorway.net.xml", "motorway.rou.xml", 1100)
 
 
+def motorway_routes(path: Path, end: int, main_vph: float, ramp_vph: float) -> None:
+    """Flows of the three styles on the motorway network (the same shares as ``motorway``)."""
+    share = {"speedy": 0.34, "cautious": 0.33, "keep-right": 0.33}
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>",
+             '    <route id="through" edges="main_in merge main_out"/>',
+             '    <route id="onramp" edges="ramp merge main_out"/>']
+    for style in STYLES:
+        lines.append(f'    <flow id="{style}.main" type="{style}" route="through" begin="0" end="{end}" '
+                     f'vehsPerHour="{main_vph * share[style]:.0f}" departLane="random" departSpeed="desired"/>')
+        lines.append(f'    <flow id="{style}.ramp" type="{style}" route="onramp" begin="0" end="{end}" '
+                     f'vehsPerHour="{ramp_vph * share[style]:.0f}" departLane="0" departSpeed="desired"/>')
+    lines.append("</routes>")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def build_motorway_dense(src: Path, out: Path, factor: float = 1.6) -> None:
+    """The motorway network at ``factor`` times its demand (new traffic for the transfer evaluation)."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "vtypes.add.xml").write_text(VTYPES)
+    (out / "motorway_dense.net.xml").write_bytes((src / "motorway.net.xml").read_bytes())
+    motorway_routes(out / "motorway_dense.rou.xml", 900, 2400 * factor, 400 * factor)
+    sumocfg(out / "motorway_dense.sumocfg", "motorway_dense.net.xml", "motorway_dense.rou.xml", 1100)
+
+
+def build_motorway2(out: Path, vph: float = 2400) -> None:
+    """A straight two-lane motorway, 2.5 km at 120 km/h (another network for the transfer evaluation)."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "vtypes.add.xml").write_text(VTYPES)
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        (tmp / "m.nod.xml").write_text("""<nodes>
+    <node id="west" x="0" y="0" type="priority"/>
+    <node id="east" x="2500" y="0" type="priority"/>
+</nodes>
+""")
+        (tmp / "m.edg.xml").write_text("""<edges>
+    <edge id="main" from="west" to="east" numLanes="2" speed="33.33" priority="3" type="highway.motorway"/>
+</edges>
+""")
+        run([BIN / "netconvert", "-n", tmp / "m.nod.xml", "-e", tmp / "m.edg.xml", "--no-turnarounds",
+             "--output.original-names", "false", "-o", out / "motorway2.net.xml"])
+    share = {"speedy": 0.34, "cautious": 0.33, "keep-right": 0.33}
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>", '    <route id="through" edges="main"/>']
+    for style in STYLES:
+        lines.append(f'    <flow id="{style}.main" type="{style}" route="through" begin="0" end="900" '
+                     f'vehsPerHour="{vph * share[style]:.0f}" departLane="random" departSpeed="desired"/>')
+    lines.append("</routes>")
+    (out / "motorway2.rou.xml").write_text("\n".join(lines) + "\n")
+    sumocfg(out / "motorway2.sumocfg", "motorway2.net.xml", "motorway2.rou.xml", 1100)
+
+
 def build_tiny_motorway(src: Path, out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     (out / "vtypes.add.xml").write_text(VTYPES)
@@ -226,8 +282,24 @@ def build_town(out: Path, name: str, n: int, end: int, period: float) -> None:
     sumocfg(out / f"{name}.sumocfg", f"{name}.net.xml", f"{name}.rou.xml", end + 400)
 
 
+BUILDERS = {
+    "motorway": lambda: build_motorway(HERE / "motorway"),
+    "tiny_motorway": lambda: build_tiny_motorway(HERE / "motorway", HERE / "tiny_motorway"),
+    "town": lambda: build_town(HERE / "town", "town", 5, 600, 2.0),
+    "tiny_town": lambda: build_town(HERE / "tiny_town", "tiny_town", 3, 60, 4.0),
+    "motorway_dense": lambda: build_motorway_dense(HERE / "motorway", HERE / "motorway_dense"),
+    "motorway2": lambda: build_motorway2(HERE / "motorway2"),
+}
+
+
 if __name__ == "__main__":
-    build_motorway(HERE / "motorway")
-    build_tiny_motorway(HERE / "motorway", HERE / "tiny_motorway")
-    build_town(HERE / "town", "town", 5, 600, 2.0)
-    build_town(HERE / "tiny_town", "tiny_town", 3, 60, 4.0)
+    import argparse
+
+    ap = argparse.ArgumentParser(description="rebuild drive_irl's SUMO scenarios")
+    ap.add_argument("--only", default=None, help=f"comma-separated subset of {list(BUILDERS)}")
+    names = [n for n in (ap.parse_args().only or ",".join(BUILDERS)).split(",") if n]
+    bad = [n for n in names if n not in BUILDERS]
+    if bad:
+        sys.exit(f"build.py: unknown scenario(s) {bad}; known: {list(BUILDERS)}")
+    for n in names:
+        BUILDERS[n]()

@@ -25,9 +25,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
-from drive_irl.cli import main as cli  # noqa: E402
-from drive_irl.evaluate.transfer import target_rows  # noqa: E402
-from drive_irl.reward import _jsonable  # noqa: E402
+from drive_irl.cli import main as cli
+from drive_irl.evaluate.transfer import target_rows
+from drive_irl.reward import _jsonable
 
 STYLES = ("speedy", "cautious", "keep-right")
 
@@ -40,9 +40,9 @@ def _f(e, d=1):
 
 def compact_table(results: dict) -> list[str]:
     """Per scenario and style: EVD / collision rate / headway W1 of learned, BC and SUMO's default driver."""
-    lines = ["| scenario (episodes) | style | expert collisions | learned: EVD | collisions | headway W1 [s] | "
-             "BC: EVD | collisions | headway W1 [s] | SUMO default: EVD | collisions | headway W1 [s] |",
-             "|---" * 12 + "|"]
+    head = ("| scenario (episodes) | style | expert collisions | learned: EVD | collisions | headway W1 [s] | "
+            "BC: EVD | collisions | headway W1 [s] | SUMO default: EVD | collisions | headway W1 [s] |")
+    lines = [head, "|---" * 12 + "|"]
     for name, res in results.items():
         for s, by in res["summary"].items():
             row = [f"sumo:{name} ({res['settings']['episodes']})", s, _f(by["expert"]["collision_rate"], 2)]
@@ -85,8 +85,9 @@ def main() -> int:
             res = json.loads(p.read_text())
             results[res["scenario"]["name"]] = res
         lines = compact_table(results)
-        lines += ["", "| scenario | style | learned beats BC on EVD | collision rate expert / learned | "
-                  "within 10 points | not worse by > 10 points |", "|---|---|---|---|---|---|"]
+        head = ("| scenario | style | learned beats BC on EVD | collision rate expert / learned | "
+                "within 10 points | not worse by > 10 points |")
+        lines += ["", head, "|---|---|---|---|---|---|"]
         for name, res in results.items():
             lines += target_rows(res["targets"], prefix=f"sumo:{name} | ")
         out = ROOT / "bench" / "results"

@@ -4,6 +4,7 @@ drives into traffic, refuses bad scenario files, and keeps failed episodes."""
 from __future__ import annotations
 
 import dataclasses
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -91,7 +92,7 @@ def test_default_driver_records_inferred_actions():
     rows = _run(load_sumo_scenario("sumo:motorway"), [], seed=1, default=True)
     acts = {r["action"] for r in rows[:-1]}
     assert acts <= {"IDLE", "LANE_LEFT", "LANE_RIGHT"}
-    for a, b in zip(rows[:-1], rows[1:]):
+    for a, b in itertools.pairwise(rows):
         if a["action"] == "LANE_LEFT":
             assert b["lane"] == a["lane"] + 1
 

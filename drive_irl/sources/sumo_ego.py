@@ -48,9 +48,10 @@ import json
 import os
 import tempfile
 import tomllib
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -68,7 +69,15 @@ from drive_irl.sources.highway import (
     explore_policy,
     scenario_dir,
 )
-from drive_irl.sources.sumo import SumoError, _backend, _config_files, _lane_counts, _start, check_xml, sumo_binary
+from drive_irl.sources.sumo import (
+    SumoError,
+    _backend,
+    _config_files,
+    _lane_counts,
+    _start,
+    check_xml,
+    sumo_binary,
+)
 
 __all__ = [
     "EGO_ID",
@@ -200,7 +209,7 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
         ``.sumocfg`` or network that is missing or not valid XML, a route edge that is not in the network.
     """
     s = str(name_or_path)
-    s = s[len(PREFIX):] if s.startswith(PREFIX) else s
+    s = s.removeprefix(PREFIX)
     p = Path(s)
     if p.suffix != ".toml":
         p = _sumo_dir() / f"{s}.toml"
@@ -315,7 +324,7 @@ class SumoEgo:
                 os.unlink(log)
         self.running = True
         dt = ts.simulation.getDeltaT()
-        self.steps_per_decision = max(int(round(self.sc.disc.decision_period / dt)), 1)
+        self.steps_per_decision = max(round(self.sc.disc.decision_period / dt), 1)
         while ts.simulation.getTime() < sc.depart - 1e-9:
             ts.simulationStep()
         e = sc.ego
@@ -342,7 +351,7 @@ class SumoEgo:
             ts.vehicle.setSpeedMode(EGO_ID, int(e["speed_mode"]))
             ts.vehicle.setLaneChangeMode(EGO_ID, int(e["lane_change_mode"]))
         speeds = np.asarray(self.sc.disc.speeds)
-        self.target = int(np.abs(speeds - ts.vehicle.getSpeed(EGO_ID)).argmin())
+        self.target = np.abs(speeds - ts.vehicle.getSpeed(EGO_ID)).argmin().item()
         self.t = 0.0
         self.crashed = EGO_ID in set(ts.simulation.getCollidingVehiclesIDList())
         self.gone = False
@@ -597,7 +606,7 @@ def drive_sumo(
             status, error = "ok", None
             try:
                 rollout_sumo(ego, None if idm else policy, seed=int(seed), episode=ep, style=style, rows=ep_rows)
-            except Exception as exc:  # a simulator or policy failure is a result, not a reason to stop
+            except Exception as exc:  # noqa: BLE001 - a simulator or policy failure is a result, not a reason to stop
                 status, error = "failed", f"{type(exc).__name__}: {' '.join(str(exc).split())}"
                 ego.close()
             rows += ep_rows

@@ -113,6 +113,9 @@ def test_bad_scenario_files_are_refused_naming_the_file_and_key(tmp_path):
     p = _toml(tmp_path, '[ego]\nroute = ["main_out", "nowhere"]\n')
     with pytest.raises(ScenarioError, match=r"edge\(s\) \['nowhere'\] not in the network"):
         load_sumo_scenario(p)
+    p = _toml(tmp_path, '[ego]\nroute = ["main_out"]\ndecel = "hard"\n')
+    with pytest.raises(ScenarioError, match=r"bad\.toml: a value .* wrong type"):
+        load_sumo_scenario(p)
     p = tmp_path / "nocfg.toml"
     p.write_text('sumocfg = "missing.sumocfg"\n[ego]\nroute = ["main_out"]\n')
     with pytest.raises(ScenarioError, match=r"nocfg\.toml: key 'sumocfg': .*missing\.sumocfg: no such SUMO config"):

@@ -259,8 +259,8 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
     )
     ego = {"accel": 5.0, "decel": 7.5, "length": 5.0, "min_gap": 2.5, "max_speed": max(disc.speeds) + 5.0,
            "speed_mode": EGO_SPEED_MODE, "lane_change_mode": EGO_LANE_CHANGE_MODE}
-    ego.update({k: float(v) for k, v in e.items() if k in ego})
     try:
+        ego.update({k: float(v) for k, v in e.items() if k in ego})
         sc = SumoScenario(
             name=str(d.get("name", p.stem)), sumocfg=str(cfg), route=list(route), disc=disc,
             depart=float(e.get("depart", 60.0)), depart_lane=str(e.get("depart_lane", "random")),
@@ -269,7 +269,7 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
             explore_episodes=int(d.get("explore_episodes", 30)), description=str(d.get("description", "")),
             path=str(p))
     except (TypeError, ValueError) as exc:
-        raise ScenarioError(f"{p}: {exc}") from None
+        raise ScenarioError(f"{p}: a value in [ego] or at the top level has the wrong type: {exc}") from None
     if sc.duration <= 0 or sc.depart < 0 or disc.decision_period <= 0:
         raise ScenarioError(f"{p}: [ego] duration and [discretisation] decision_period must be > 0, depart >= 0")
     return sc

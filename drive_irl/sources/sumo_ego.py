@@ -248,15 +248,18 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
     if bad_edges:
         raise ScenarioError(f"{p}: [ego] route: edge(s) {bad_edges} not in the network {nets[0].name}")
     dd = d.get("discretisation", {})
-    disc = Discretisation(
-        speeds=tuple(float(v) for v in dd.get("speeds", (15.0, 20.0, 25.0, 30.0, 35.0))),
-        lanes=int(dd.get("lanes", max(lanes_of[x] for x in route))),
-        headway_edges=tuple(float(v) for v in dd.get("headway_edges", (0.5, 1.0, 2.0, 3.0))),
-        decision_period=float(dd.get("decision_period", 1.0)),
-        side_lanes=bool(dd.get("side_lanes", True)),
-        side_headway=float(dd.get("side_headway", 0.75)),
-        side_rear_gap=float(dd.get("side_rear_gap", 5.0)),
-    )
+    try:
+        disc = Discretisation(
+            speeds=tuple(float(v) for v in dd.get("speeds", (15.0, 20.0, 25.0, 30.0, 35.0))),
+            lanes=int(dd.get("lanes", max(lanes_of[x] for x in route))),
+            headway_edges=tuple(float(v) for v in dd.get("headway_edges", (0.5, 1.0, 2.0, 3.0))),
+            decision_period=float(dd.get("decision_period", 1.0)),
+            side_lanes=bool(dd.get("side_lanes", True)),
+            side_headway=float(dd.get("side_headway", 0.75)),
+            side_rear_gap=float(dd.get("side_rear_gap", 5.0)),
+        )
+    except (TypeError, ValueError) as exc:
+        raise ScenarioError(f"{p}: a value in [discretisation] has the wrong type: {exc}") from None
     ego = {"accel": 5.0, "decel": 7.5, "length": 5.0, "min_gap": 2.5, "max_speed": max(disc.speeds) + 5.0,
            "speed_mode": EGO_SPEED_MODE, "lane_change_mode": EGO_LANE_CHANGE_MODE}
     try:

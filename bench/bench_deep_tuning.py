@@ -1,11 +1,25 @@
-"""Deep MaxEnt settings chosen on a tuning map that the EVD experiments do not use.
+"""Deep MaxEnt settings chosen on a tuning map that the EVD experiments do not use, and the diagnostics of why
+deep MaxEnt's EVD stays above the paper's.
 
-Binaryworld and Objectworld 32x32, map seed 7 (the experiments use seeds 0-2), 128 demonstrations of 16 steps
-(seed 107), transfer to 2 new maps (seeds 20000, 20001); deep MaxEnt MLP 64-64, 200 iterations, AdamW
-(weight decay 1e-4, lr 0.01) against L-BFGS with several L2 weights. Writes
-``bench/results/deep_tuning.json`` and prints a table.
+Binaryworld and Objectworld 32x32 (Objectworld with the Euclidean reward, the default), map seed 7 (the
+experiments use seeds 0-2), 128 demonstrations of 16 steps (seed 107), transfer to 2 new maps (seeds 20000,
+20001); deep MaxEnt MLP 64-64, at most 200 iterations.
 
-    python bench/bench_deep_tuning.py            # about 5 minutes of CPU
+* ``tuning``: AdamW (weight decay 1e-4, lr 0.01) against L-BFGS with L2 0.01, 0.03, 0.1, 0.3; the chosen L2 is
+  the one with the lowest mean of training and transfer EVD.
+* ``convergence``: the chosen setting with 1000 L-BFGS iterations instead of 200.
+* ``diagnostics``: what bounds the EVD (each at the chosen L2 unless it says otherwise):
+  ``exact`` -- the expert's exact expected visit weights instead of sampled demonstrations (infinite data);
+  ``soft5`` -- demonstrations from the soft-optimal (Boltzmann) policy of 5 x the true reward (Levine's toolkit
+  samples its examples from such a policy, with R_SCALE = 5), sampled and exact;
+  ``n1024`` -- 1024 sampled demonstrations; ``uniform`` -- every step weighted 1 (``step_weights="uniform"``);
+  ``128-128``, ``32-32``, ``64-64-64`` -- other widths; ``true-features`` -- linear MaxEnt on the two indicator
+  features that define the reward (Binaryworld: exactly 4 / exactly 5 blue; Objectworld: the three reward
+  regions), i.e. a perfect representation.
+
+Writes ``bench/results/deep_tuning.json`` and prints a table.
+
+    OMP_NUM_THREADS=1 python bench/bench_deep_tuning.py        # about 8 minutes of CPU
 """
 
 from __future__ import annotations
@@ -13,42 +27,100 @@ from __future__ import annotations
 import json
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import torch
 
 from drive_irl.irl.deep import fit_deep_maxent
+from drive_irl.irl.maxent import Demonstrations, fit_maxent
 from drive_irl.schema import atomic_write
-from drive_irl.testbeds import binaryworld, objectworld
+from drive_irl.testbeds import Testbed, binaryworld, objectworld
 
-CONFIGS = [("adam", 1e-4), ("lbfgs", 1e-2), ("lbfgs", 3e-2), ("lbfgs", 1e-1), ("lbfgs", 3e-1)]
+L2_GRID = (1e-2, 3e-2, 1e-1, 3e-1)
+
+
+class ExactVisits(Demonstrations):
+    """The expected visit weights of ``n``-step demonstrations from ``policy`` (the infinite-data limit)."""
+
+    def __init__(self, world: Testbed, policy: np.ndarray, length: int) -> None:
+        super().__init__([np.zeros(1, int)], [np.zeros(1, int)])
+        self.world, self.policy, self.length = world, policy, length
+
+    def weights(self, mdp, horizon):
+        d = mdp.p0.copy()
+        W = np.zeros_like(self.policy)
+        for t in range(self.length):
+            sa = d[:, None] * self.policy
+            W += mdp.discount ** t * sa
+            d = mdp.PT @ sa.ravel()
+        return W, W.sum(axis=1)
+
+
+def eps_greedy(world: Testbed, eps: float = 0.3) -> np.ndarray:
+    S, A = world.n_states, world.mdp.n_actions
+    pi = np.full((S, A), eps / A)
+    pi[np.arange(S), world.optimal_policy()] += 1.0 - eps
+    return pi
+
+
+def true_indicators(world: Testbed) -> np.ndarray:
+    r = world.true_reward
+    return np.stack([r == v for v in np.unique(r) if v != 0], axis=1).astype(float)
 
 
 def main() -> int:
     torch.set_num_threads(1)
     rows = []
+
+    def fit(world, key, others, demos, tag, wd, opt="lbfgs", hidden=(64, 64), n_iter=200, **kw):
+        t0 = time.process_time()
+        res = fit_deep_maxent(world.mdp_with(key), demos, hidden=hidden, n_iter=n_iter, lr=1e-2, weight_decay=wd,
+                              optimizer=opt, seed=0, **kw)
+        row = {"world": world.name, "run": tag, "optimizer": opt, "weight_decay": wd, "hidden": list(hidden),
+               "evaluations": len(res.curve), "cpu_seconds": time.process_time() - t0,
+               "evd_train": world.evd(res.r[:, 0]),
+               "evd_transfer": float(np.mean([o.evd(res.net.reward(o.features[key])) for o in others])),
+               "loglik": res.curve[-1]["loglik"]}
+        rows.append(row)
+        print(f"{world.name:12s} {tag:16s} {opt:6s} L2 {wd:<7g} EVD train {row['evd_train']:.3f} transfer "
+              f"{row['evd_transfer']:.3f} ({row['cpu_seconds']:.0f} s CPU)", flush=True)
+        return row
+
+    chosen = {}
     for name in ("binaryworld", "objectworld"):
         world = binaryworld(32, seed=7) if name == "binaryworld" else objectworld(32, seed=7, n_objects=64)
         key = "bits" if name == "binaryworld" else "continuous"
         others = [world.new_map(20_000 + j) for j in range(2)]
         demos = world.demonstrations(128, 16, seed=107)
-        for opt, wd in CONFIGS:
-            t0 = time.process_time()
-            res = fit_deep_maxent(world.mdp_with(key), demos, hidden=(64, 64), n_iter=200, lr=1e-2,
-                                  weight_decay=wd, optimizer=opt, seed=0)
-            row = {"world": name, "optimizer": opt, "weight_decay": wd, "evaluations": len(res.curve),
-                   "cpu_seconds": time.process_time() - t0, "evd_train": world.evd(res.r[:, 0]),
-                   "evd_transfer": float(np.mean([o.evd(res.net.reward(o.features[key])) for o in others])),
-                   "loglik": res.curve[-1]["loglik"]}
-            rows.append(row)
-            print(f"{name:12s} {opt:6s} wd {wd:<7g} EVD train {row['evd_train']:.3f} transfer "
-                  f"{row['evd_transfer']:.3f} ({row['cpu_seconds']:.0f} s CPU)", flush=True)
+        fit(world, key, others, demos, "tuning", 1e-4, opt="adam")
+        tuned = [fit(world, key, others, demos, "tuning", wd) for wd in L2_GRID]
+        best = min(tuned, key=lambda r: r["evd_train"] + r["evd_transfer"])["weight_decay"]
+        chosen[name] = best
+        fit(world, key, others, demos, "convergence", best, n_iter=1000)
+        fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", best)
+        fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", 1e-2)
+        soft = world.soft_optimal_policy(5.0)
+        fit(world, key, others, world.demonstrations(128, 16, seed=107, policy=soft), "soft5", best)
+        fit(world, key, others, ExactVisits(world, soft, 16), "soft5-exact", best)
+        fit(world, key, others, world.demonstrations(1024, 16, seed=107), "n1024", best)
+        fit(world, key, others, demos, "uniform", best, step_weights="uniform")
+        for h in ((128, 128), (32, 32), (64, 64, 64)):
+            fit(world, key, others, demos, "-".join(map(str, h)), best, hidden=h)
+        F = true_indicators(world)
+        mdp = replace(world.mdp, features=np.repeat(F[:, None, :], world.mdp.n_actions, axis=1),
+                      feature_names=[f"region_{k}" for k in range(F.shape[1])], _PT=world.mdp._PT)
+        th = fit_maxent(mdp, demos, l2=1e-3, max_iter=200, kind="tabular").weights
+        rows.append({"world": name, "run": "true-features", "optimizer": "linear", "evd_train": world.evd(F @ th)})
+        print(f"{name:12s} true-features    linear MaxEnt EVD train {rows[-1]['evd_train']:.3f}", flush=True)
     out = Path(__file__).parent / "results" / "deep_tuning.json"
     text = json.dumps({"settings": {"size": 32, "map_seed": 7, "demos": 128, "length": 16, "hidden": [64, 64],
-                                    "n_iter": 200}, "rows": rows}, indent=2)
+                                    "n_iter": 200, "transfer_seeds": [20000, 20001], "l2_grid": list(L2_GRID),
+                                    "criterion": "lowest evd_train + evd_transfer"},
+                       "chosen_l2": chosen, "rows": rows}, indent=2)
     atomic_write(out, lambda tmp: Path(tmp).write_text(text))
-    print(f"wrote {out}")
+    print(f"chosen L2: {chosen}\nwrote {out}")
     return 0
 
 

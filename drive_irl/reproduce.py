@@ -26,6 +26,7 @@ from drive_irl.reward import _jsonable
 from drive_irl.schema import atomic_write
 
 __all__ = [
+    "DEEP_L2",
     "EXPERIMENTS",
     "default_settings",
     "format_table",
@@ -121,12 +122,16 @@ def run_gridworld_lp(out: Path | None, *, discount: float = 0.2, lambdas: tuple[
 
 
 # ----------------------------------------------------------------------------------- objectworld / binaryworld
-def _world(name: str, size: int, seed: int, n_objects: int):
+def _world(name: str, size: int, seed: int, n_objects: int, reward_distance: str = "euclidean"):
     from drive_irl.testbeds import binaryworld, objectworld
 
     if name == "objectworld":
-        return objectworld(size, seed=seed, n_objects=n_objects)
+        return objectworld(size, seed=seed, n_objects=n_objects, reward_distance=reward_distance)
     return binaryworld(size, seed=seed)
+
+
+#: Deep MaxEnt L2 weight per world for L-BFGS, chosen on the tuning map (seed 7) by ``bench/bench_deep_tuning.py``.
+DEEP_L2 = {"binaryworld": 0.1, "objectworld": 0.1}
 
 
 def run_evd_curve(
@@ -142,8 +147,12 @@ def run_evd_curve(
     deep_iter: int = 200,
     deep_hidden: tuple[int, ...] = (64, 64),
     deep_lr: float = 1e-2,
-    deep_weight_decay: float = 1e-4,
-    deep_optimizer: str = "adam",
+    deep_weight_decay: float | None = None,
+    deep_optimizer: str = "lbfgs",
+    deep_step_weights: str = "discounted",
+    expert: str = "eps-greedy",
+    expert_scale: float = 5.0,
+    reward_distance: str = "euclidean",
     linear_l2: float = 1e-2,
     linear_iter: int = 200,
     linear_features: str | None = None,
@@ -155,8 +164,15 @@ def run_evd_curve(
 
     For each seed: a random map, ``max(ns)`` demonstrations of ``length`` steps (the first N are used for each
     N, so the sets are nested), ``n_transfer`` new random maps. Linear MaxEnt (L-BFGS, L2 ``linear_l2``) and
-    deep MaxEnt (MLP ``deep_hidden``, ``deep_iter`` AdamW steps) are fitted on the training map; the linear
-    weights and the network are applied to each new map's features for the transfer EVD.
+    deep MaxEnt (MLP ``deep_hidden``, at most ``deep_iter`` L-BFGS iterations with L2 ``deep_weight_decay``, by
+    default :data:`DEEP_L2` of the world; or ``deep_optimizer="adam"``: AdamW steps) are fitted on the training
+    map; the linear weights and the network are applied to each new map's features for the transfer EVD.
+
+    ``expert="eps-greedy"`` (the issue's setting): the optimal action, a uniformly random one with probability
+    0.3. ``expert="soft"``: actions from the soft-optimal (Boltzmann) policy of ``expert_scale`` x the true reward,
+    the expert MaxEnt models (Levine's toolkit samples so, with R_SCALE = 5) -- a diagnostic. EVD is always in
+    units of the unscaled true reward. ``reward_distance``: Objectworld's reward distance (see
+    :func:`~drive_irl.testbeds.objectworld`).
 
     Returns ``results["evd"][method][split][N]`` (mean over seeds; transfer also over maps) and the per-seed
     values in ``results["evd_seeds"]``.
@@ -168,6 +184,10 @@ def run_evd_curve(
 
     if name not in ("objectworld", "binaryworld"):
         raise DriveIRLError(f"run_evd_curve: unknown world {name!r}")
+    if expert not in ("eps-greedy", "soft"):
+        raise DriveIRLError(f"run_evd_curve: expert must be 'eps-greedy' or 'soft', got {expert!r}")
+    if deep_weight_decay is None:
+        deep_weight_decay = DEEP_L2[name] if deep_optimizer == "lbfgs" else 1e-4
     lin_f = linear_features or ("discrete" if name == "objectworld" else "bits")
     deep_f = deep_features or ("continuous" if name == "objectworld" else "bits")
     ns = tuple(sorted(int(n) for n in ns))
@@ -177,11 +197,12 @@ def run_evd_curve(
     timing = {"linear": 0.0, "deep": 0.0}
     example: dict[str, Any] = {}
     for seed in range(seeds):
-        world = _world(name, size, seed, n_objects)
+        world = _world(name, size, seed, n_objects, reward_distance)
         others = [world.new_map(10_000 + 10 * seed + j) for j in range(n_transfer)]
         zero_evd["train"].append(world.evd(np.zeros(world.n_states)))
         zero_evd["transfer"] += [o.evd(np.zeros(o.n_states)) for o in others]
-        all_demos = world.demonstrations(max(ns), length, seed=100 + seed)
+        policy = world.soft_optimal_policy(expert_scale) if expert == "soft" else None
+        all_demos = world.demonstrations(max(ns), length, seed=100 + seed, policy=policy)
         lin_mdp, deep_mdp = world.mdp_with(lin_f), world.mdp_with(deep_f)
         for n in ns:
             demos = Demonstrations(all_demos.states[:n], all_demos.actions[:n])
@@ -193,7 +214,8 @@ def run_evd_curve(
             per["linear"]["transfer"][n].append(float(np.mean([o.evd(o.features[lin_f] @ theta) for o in others])))
             t0 = time.perf_counter()
             deep = fit_deep_maxent(deep_mdp, demos, hidden=deep_hidden, lr=deep_lr, weight_decay=deep_weight_decay,
-                                   n_iter=deep_iter, seed=seed, optimizer=deep_optimizer)
+                                   n_iter=deep_iter, seed=seed, optimizer=deep_optimizer,
+                                   step_weights=deep_step_weights)
             timing["deep"] += time.perf_counter() - t0
             per["deep"]["train"][n].append(world.evd(deep.r[:, 0]))
             per["deep"]["transfer"][n].append(float(np.mean([o.evd(deep.net.reward(o.features[deep_f])) for o in others])))
@@ -209,9 +231,12 @@ def run_evd_curve(
         "experiment": name,
         "settings": {"size": size, "ns": list(ns), "seeds": seeds, "length": length, "n_transfer": n_transfer,
                      "n_objects": n_objects if name == "objectworld" else None, "discount": 0.9, "determinism": 0.7,
-                     "random_action": 0.3, "linear": {"features": lin_f, "l2": linear_l2, "max_iter": linear_iter},
+                     "random_action": 0.3 if expert == "eps-greedy" else None, "expert": expert,
+                     "expert_scale": expert_scale if expert == "soft" else None,
+                     "reward_distance": reward_distance if name == "objectworld" else None, "linear": {"features": lin_f, "l2": linear_l2, "max_iter": linear_iter},
                      "deep": {"features": deep_f, "hidden": list(deep_hidden), "lr": deep_lr,
-                              "weight_decay": deep_weight_decay, "n_iter": deep_iter, "optimizer": deep_optimizer},
+                              "weight_decay": deep_weight_decay, "n_iter": deep_iter, "optimizer": deep_optimizer,
+                              "step_weights": deep_step_weights},
                      "torch_threads": torch.get_num_threads()},
         "evd": evd,
         "evd_sd": evd_sd,

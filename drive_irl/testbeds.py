@@ -170,21 +170,35 @@ class Testbed:
         """Deterministic optimal policy of the true reward, shape (S,) (lowest action index among ties)."""
         return greedy_policy(self.optimal()[1])
 
-    def demonstrations(self, n: int, length: int, *, seed: int = 0, random_action: float = 0.3) -> Demonstrations:
+    def demonstrations(self, n: int, length: int, *, seed: int = 0, random_action: float = 0.3,
+                       policy: np.ndarray | None = None) -> Demonstrations:
         """``n`` trajectories of ``length`` steps from ``mdp.p0``: the optimal action, or with probability
         ``random_action`` a uniformly random one (the action actually taken is recorded).
+
+        ``policy`` (S, A), optional: sample the actions from this stochastic policy instead (e.g.
+        :meth:`soft_optimal_policy`, the expert model MaxEnt assumes); ``random_action`` is then unused.
+        The default draws are unchanged by the option.
         """
         rng = np.random.default_rng(seed)
         pol = self.optimal_policy()
         P = self.mdp.P
         A = self.mdp.n_actions
+        cum_pi = None
+        if policy is not None:
+            policy = np.asarray(policy, dtype=float)
+            if policy.shape != (self.n_states, A):
+                raise TestbedError(f"{self.name}: policy has shape {policy.shape}, expected ({self.n_states}, {A})")
+            cum_pi = np.cumsum(policy, axis=1)
         cum_p0 = np.cumsum(self.mdp.p0)
         states, actions = [], []
         for _ in range(int(n)):
             s = int(min(np.searchsorted(cum_p0, rng.random(), side="right"), self.n_states - 1))
             ss, aa = np.empty(length, int), np.empty(length, int)
             for t in range(int(length)):
-                a = int(rng.integers(A)) if rng.random() < random_action else int(pol[s])
+                if cum_pi is not None:
+                    a = int(min(np.searchsorted(cum_pi[s], rng.random() * cum_pi[s, -1], side="right"), A - 1))
+                else:
+                    a = int(rng.integers(A)) if rng.random() < random_action else int(pol[s])
                 ss[t], aa[t] = s, a
                 row = s * A + a
                 lo, hi = P.indptr[row], P.indptr[row + 1]
@@ -192,6 +206,13 @@ class Testbed:
             states.append(ss)
             actions.append(aa)
         return Demonstrations(states, actions)
+
+    def soft_optimal_policy(self, scale: float = 1.0) -> np.ndarray:
+        """The soft-optimal (maximum-entropy) policy ``exp(Q_soft - V_soft)`` of ``scale * true_reward``, (S, A):
+        the Boltzmann expert that MaxEnt IRL models (Levine's toolkit samples its examples from such a policy)."""
+        from drive_irl.mdp.tabular import soft_value_iteration
+
+        return soft_value_iteration(self.mdp, self.reward_table(scale * self.true_reward)).pi
 
     def check_demonstrations(self, demos: Demonstrations) -> None:
         """Raise :class:`TestbedError` naming the first demonstration step outside this world."""
@@ -280,6 +301,7 @@ def objectworld(
     discount: float = 0.9,
     seed: int = 0,
     features: str = "continuous",
+    reward_distance: str = "euclidean",
 ) -> Testbed:
     """Levine et al. (2011)'s Objectworld (see the module docstring).
 
@@ -295,7 +317,15 @@ def objectworld(
         The feature set put on ``mdp`` (both are in ``Testbed.features``).
     seed : int
         Map seed.
+    reward_distance : {"euclidean", "manhattan"}
+        How "within distance 3 (2)" in the reward is measured. ``"euclidean"``: Euclidean distance < 3 (< 2) to
+        the nearest object of that outer colour, as in Levine's IRL toolkit, whose reward is a decision tree
+        over the discrete features "distance < d" -- so the reward is a function of the features.
+        ``"manhattan"``: grid distance <= 3 (<= 2), the earlier definition here, which the Euclidean features
+        cannot represent exactly (about one cell in ten of the reward's support differs).
     """
+    if reward_distance not in ("euclidean", "manhattan"):
+        raise TestbedError(f"objectworld: reward_distance must be 'euclidean' or 'manhattan', got {reward_distance!r}")
     if n_colours < 2:
         raise TestbedError(f"objectworld needs n_colours >= 2 (two colours define the reward), got {n_colours}")
     S = size * size
@@ -307,18 +337,24 @@ def objectworld(
     inner = rng.integers(n_colours, size=n_objects)
     outer = rng.integers(n_colours, size=n_objects)
     cx, cy = np.arange(S) % size, np.arange(S) // size
-    manh = np.abs(cx[:, None] - xy[None, :, 0]) + np.abs(cy[:, None] - xy[None, :, 1])
-    near0 = (manh[:, outer == 0] <= 3).any(axis=1)
-    near1 = (manh[:, outer == 1] <= 2).any(axis=1)
-    r = np.where(near0 & near1, 1.0, np.where(near0, -1.0, 0.0))
     cont, cnames, disc, dnames = _dist_features(size, xy, inner, outer, n_colours)
+    if reward_distance == "manhattan":
+        manh = np.abs(cx[:, None] - xy[None, :, 0]) + np.abs(cy[:, None] - xy[None, :, 1])
+        near0 = (manh[:, outer == 0] <= 3).any(axis=1)
+        near1 = (manh[:, outer == 1] <= 2).any(axis=1)
+    else:  # the continuous features dist_outer_0 and dist_outer_1 (columns 1 and 3)
+        near0 = cont[:, cnames.index("dist_outer_0")] < 3
+        near1 = cont[:, cnames.index("dist_outer_1")] < 2
+    r = np.where(near0 & near1, 1.0, np.where(near0, -1.0, 0.0))
     feats = {"continuous": cont, "discrete": disc}
     names = {"continuous": cnames, "discrete": dnames}
     if features not in feats:
         raise TestbedError(f"objectworld: features must be 'continuous' or 'discrete', got {features!r}")
     mdp = _grid_mdp(size, MOVES5, determinism, "others", feats[features], names[features], discount)
-    layout = {"objects": xy.tolist(), "inner": inner.tolist(), "outer": outer.tolist(), "seed": seed}
-    kw = dict(n_objects=n_objects, n_colours=n_colours, determinism=determinism, discount=discount, features=features)
+    layout = {"objects": xy.tolist(), "inner": inner.tolist(), "outer": outer.tolist(), "seed": seed,
+              "reward_distance": reward_distance}
+    kw = dict(n_objects=n_objects, n_colours=n_colours, determinism=determinism, discount=discount, features=features,
+              reward_distance=reward_distance)
     return Testbed("objectworld", mdp, r, size, feats, names, layout,
                    regenerate=lambda s: objectworld(size, seed=s, **kw))
 

@@ -45,11 +45,12 @@ def test_gridworld_layout_and_optimal_policy():
 
 
 def test_objectworld_reward_and_features():
-    w = objectworld(12, n_objects=10, seed=3)
+    w = objectworld(12, n_objects=10, seed=3, reward_distance="manhattan")
     objs = np.array(w.layout["objects"])
     outer = np.array(w.layout["outer"])
     S = 144
-    # recompute the reward by brute force: Manhattan distance <= 3 of outer colour 0 and <= 2 of colour 1
+    # recompute the reward by brute force: Manhattan distance <= 3 of outer colour 0 and <= 2 of colour 1 (the
+    # earlier definition, kept as an option; the default Euclidean one is tested in test_classic_deep_diagnostics)
     for s in range(0, S, 7):
         x, y = s % 12, s // 12
         d = np.abs(objs[:, 0] - x) + np.abs(objs[:, 1] - y)

@@ -31,8 +31,15 @@ def register(reg) -> None:
     p.add_argument("--deep-iter", type=int, help="deep MaxEnt gradient steps")
     p.add_argument("--deep-hidden", type=_ints, help="deep MaxEnt hidden widths, e.g. 64,64")
     p.add_argument("--deep-lr", type=float, help="deep MaxEnt step size")
-    p.add_argument("--deep-weight-decay", type=float, help="deep MaxEnt weight decay")
+    p.add_argument("--deep-weight-decay", type=float, help="deep MaxEnt L2 / weight decay (default: tuned per world)")
     p.add_argument("--deep-optimizer", choices=["adam", "lbfgs"], help="deep MaxEnt optimizer")
+    p.add_argument("--deep-step-weights", choices=["discounted", "uniform"],
+                   help="deep MaxEnt weight of each demonstrated step: gamma^t (default) or 1")
+    p.add_argument("--expert", choices=["eps-greedy", "soft"],
+                   help="demonstrator: optimal with 30%% random actions (default) or soft-optimal (diagnostic)")
+    p.add_argument("--expert-scale", type=float, help="reward scale of the soft-optimal expert (default 5)")
+    p.add_argument("--reward-distance", choices=["euclidean", "manhattan"],
+                   help="objectworld: distance in the reward's 'within 3 / 2' (default euclidean, as the toolkit)")
     p.add_argument("--linear-l2", type=float, help="linear MaxEnt L2 penalty")
     p.add_argument("--n-transfer", type=int, help="new random maps per seed for the transfer EVD")
     p.add_argument("--discount", type=float, help="gridworld-lp discount")
@@ -48,6 +55,8 @@ def _run(args: argparse.Namespace) -> int:
     overrides = {"size": args.size, "seeds": args.seeds, "seed": args.seed, "ns": args.ns, "length": args.length,
                  "deep_iter": args.deep_iter, "deep_hidden": args.deep_hidden, "deep_lr": args.deep_lr,
                  "deep_weight_decay": args.deep_weight_decay, "deep_optimizer": args.deep_optimizer, "linear_l2": args.linear_l2,
+                 "deep_step_weights": args.deep_step_weights, "expert": args.expert, "expert_scale": args.expert_scale,
+                 "reward_distance": args.reward_distance,
                  "n_transfer": args.n_transfer, "discount": args.discount, "epsilon": args.epsilon}
 
     def progress(msg: str) -> None:

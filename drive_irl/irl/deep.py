@@ -29,7 +29,36 @@ from drive_irl.irl.maxent import Demonstrations, reward_gradient
 from drive_irl.mdp.tabular import SoftPlan, TabularMDP
 from drive_irl.reward import FeatureSpec, Reward
 
-__all__ = ["DeepMaxEntResult", "RewardNet", "fit_deep_maxent", "state_only_features"]
+__all__ = ["DeepMaxEntResult", "RewardNet", "StepWeightedDemonstrations", "fit_deep_maxent", "state_only_features"]
+
+
+class StepWeightedDemonstrations(Demonstrations):
+    """Demonstrations whose every recorded decision counts once (weight 1, not ``gamma^t``).
+
+    :meth:`Demonstrations.weights` discounts step ``t`` by ``gamma^t``, so with discount 0.9 the 40th step of a
+    demonstration weighs 0.015 and long demonstrations add almost nothing. For a *stationary* expert (the
+    testbeds' optimal policy with random actions) every step is an equally good sample of ``pi(a|s)``, and the
+    undiscounted sum ``sum_t log pi(a_t|s_t)`` is the log-likelihood of the trajectory's decisions under the
+    soft-optimal stationary policy. The exact gradient in :func:`~drive_irl.irl.maxent.reward_gradient` holds
+    for any decision weights, so only the weights change.
+    """
+
+    def weights(self, mdp: TabularMDP, horizon: int | None) -> tuple[np.ndarray, np.ndarray]:
+        """Visit counts of the demonstrated decisions, averaged over demonstrations: ``W_sa`` (S, A) (or
+        (H, S, A) with a horizon) and ``W_s``."""
+        S, A = mdp.n_states, mdp.n_actions
+        H = horizon
+        W_sa = np.zeros((S, A) if H is None else (H, S, A))
+        for s, a in zip(self.states, self.actions):
+            t = np.arange(len(s))
+            keep = a >= 0
+            if H is not None:
+                keep &= t < H
+                np.add.at(W_sa, (t[keep], s[keep], a[keep]), 1.0)
+            else:
+                np.add.at(W_sa, (s[keep], a[keep]), 1.0)
+        W_sa /= len(self)
+        return W_sa, W_sa.sum(axis=-1)
 
 
 class RewardNet(nn.Module):
@@ -116,6 +145,7 @@ def fit_deep_maxent(
     seed: int = 0,
     state_only: bool | None = None,
     optimizer: str = "adam",
+    step_weights: str = "discounted",
     feature_specs: Sequence[FeatureSpec] | None = None,
     progress: Any = None,
 ) -> DeepMaxEntResult:
@@ -146,6 +176,11 @@ def fit_deep_maxent(
         ``"adam"``: ``n_iter`` AdamW steps (the paper's first-order ascent). ``"lbfgs"``: torch's L-BFGS with a
         strong-Wolfe line search on the exact objective, at most ``n_iter`` iterations, ``weight_decay`` as an
         explicit ``weight_decay / 2 * |w|^2`` penalty (``lr`` unused).
+    step_weights : {"discounted", "uniform"}
+        How the demonstrated decisions are weighted in the log-likelihood: ``gamma^t`` (linear MaxEnt's
+        objective) or 1 each (:class:`StepWeightedDemonstrations`: the stationary policy's likelihood, which
+        uses every step of long demonstrations). With ``"uniform"`` the likelihood is larger by about
+        ``length * (1 - gamma)`` per demonstration, so the same ``weight_decay`` regularises less.
 
     Returns
     -------
@@ -172,6 +207,10 @@ def fit_deep_maxent(
         raise DriveIRLError(f"fit_deep_maxent: need n_iter >= 1, lr > 0, weight_decay >= 0; got {n_iter}, {lr}, {weight_decay}")
     if optimizer not in ("adam", "lbfgs"):
         raise DriveIRLError(f"fit_deep_maxent: optimizer must be 'adam' or 'lbfgs', got {optimizer!r}")
+    if step_weights not in ("discounted", "uniform"):
+        raise DriveIRLError(f"fit_deep_maxent: step_weights must be 'discounted' or 'uniform', got {step_weights!r}")
+    if step_weights == "uniform" and not isinstance(demos, StepWeightedDemonstrations):
+        demos = StepWeightedDemonstrations(demos.states, demos.actions)
     S, A, K = mdp.features.shape
     if state_only is None:
         state_only = state_only_features(mdp)
@@ -241,7 +280,7 @@ def fit_deep_maxent(
         kind="tabular", features=[FeatureSpec(n) for n in names], weights=w,
         provenance={"method": "deep_maxent", "settings": {"hidden": list(hidden), "lr": lr, "weight_decay": weight_decay,
                                                            "n_iter": n_iter, "seed": seed, "horizon": horizon,
-                                                           "optimizer": optimizer,
+                                                           "optimizer": optimizer, "step_weights": step_weights,
                                                            "discount": mdp.discount, "state_only": state_only},
                     "n_demonstrations": len(demos)},
         network={"format": "torch.state_dict", "architecture": "mlp-relu", "hidden": list(hidden),

@@ -25,6 +25,7 @@ from drive_irl.features.driving import DEFAULT_FEATURES, feature_counts
 from drive_irl.fitting import EXPLORE_STYLE, fit_table
 from drive_irl.reward import _jsonable, cosine
 from drive_irl.schema import coerce, set_meta, write_table
+from drive_irl.parallel import close_client, collect_chunked, local_client, run_calls
 from drive_irl.sources.highway import ExpertPolicy, collect, load_scenario, load_style, world_model
 
 __all__ = ["run_demo", "heldout_feature_error", "DEFAULT_STYLES"]
@@ -72,14 +73,15 @@ def run_demo(
     *,
     scenario: str = "default",
     styles: Sequence[str] = DEFAULT_STYLES,
-    episodes: int = 40,
+    episodes: int = 60,
     heldout: int = 10,
     explore_episodes: int = 60,
     seed: int = 0,
-    l2: float = 1e-3,
+    l2: float = 1e-4,
     transfer: str | None = None,
     transfer_episodes: int = 10,
     bayesian: bool = False,
+    workers: int = 2,
     log=print,
 ) -> dict[str, Any]:
     """Run the demo and write its folder atomically; return ``summary.json``'s content.
@@ -94,13 +96,20 @@ def run_demo(
         Exploratory episodes for the world model.
     transfer : str, optional
         A new-traffic scenario to evaluate the learned rewards on (needs :mod:`drive_irl.evaluate.transfer`).
+    workers : int
+        Worker processes of a dask.distributed LocalCluster for the rollouts, the Bayesian fits and the transfer
+        evaluation (1, or dask not installed: everything in this process). The results do not depend on it:
+        every episode is seeded on its own.
     """
     t0 = time.time()
     out = Path(out)
     sc = load_scenario(scenario)
     sts = [load_style(s) for s in styles]
     tmp = _atomic_dir(out)
+    client = local_client(workers)
     try:
+        if client is not None:
+            log(f"      dask LocalCluster with {workers} worker processes")
         log(f"[1/5] world model of scenario '{sc.name}' ({explore_episodes} exploratory episodes + refinement)")
         bar = _bar(explore_episodes + 8 * len(sts), "explore")
         model, explore_df = world_model(sc, episodes=explore_episodes, refine_styles=sts, progress=bar.update)
@@ -112,8 +121,9 @@ def run_demo(
         base = seed * 100_000
         for j, st in enumerate(sts):
             bar = _bar(episodes + heldout, st.name)
-            df = collect(sc, ExpertPolicy(model, st.weights), episodes=episodes + heldout, seed=base + 1000 * j,
-                         style=st.name, first_episode=1000 * j, progress=bar.update)
+            df = collect_chunked(sc, ExpertPolicy(model, st.weights), episodes=episodes + heldout,
+                                 seed=base + 1000 * j, style=st.name, first_episode=1000 * j, progress=bar.update,
+                                 client=client)
             bar.close()
             cut = df["episode"] < 1000 * j + episodes
             parts.append(df[cut])
@@ -140,16 +150,20 @@ def run_demo(
             "episodes": episodes, "heldout": heldout, "explore_episodes": explore_episodes, "seed": seed, "l2": l2,
             "discount": model.mdp.discount, "features": list(model.feature_names)}}
         rollouts = {}
+        calls = []
+        for j, st in enumerate(sts):
+            hseed = base + 1000 * j + episodes
+            calls.append(dict(scenario=sc, policy=ExpertPolicy(model, fits[st.name].reward.weights), episodes=heldout,
+                              seed=hseed, style=f"{st.name} (learned)"))
+            # the same expert, the same traffic seeds, other action draws: how close two expert runs are
+            calls.append(dict(scenario=sc, policy=ExpertPolicy(model, st.weights), episodes=heldout, seed=hseed,
+                              style=f"{st.name} (expert rerun)", action_seed=1))
+        bar = _bar(len(calls) * heldout, "held-out")
+        driven = run_calls(collect, calls, client, done=lambda i: bar.update(heldout))
+        bar.close()
         for j, st in enumerate(sts):
             f = fits[st.name]
-            hseed = base + 1000 * j + episodes
-            bar = _bar(2 * heldout, f"held-out {st.name}")
-            learner = collect(sc, ExpertPolicy(model, f.reward.weights), episodes=heldout, seed=hseed,
-                              style=f"{st.name} (learned)", progress=bar.update)
-            # the same expert, the same traffic seeds, other action draws: how close two expert runs are
-            floor = collect(sc, ExpertPolicy(model, st.weights), episodes=heldout, seed=hseed,
-                            style=f"{st.name} (expert rerun)", progress=bar.update, action_seed=1)
-            bar.close()
+            learner, floor = driven[2 * j], driven[2 * j + 1]
             err = heldout_feature_error(heldout_parts[st.name], learner, model.feature_names)
             err_floor = heldout_feature_error(heldout_parts[st.name], floor, model.feature_names)
             rollouts[st.name] = learner
@@ -169,7 +183,7 @@ def run_demo(
 
         if bayesian:
             log("      Bayesian IRL posteriors per style")
-            summary["bayesian"] = _bayesian_section(train, model, tmp)
+            summary["bayesian"] = _bayesian_section(train, model, tmp, client)
 
         if transfer:
             log(f"[5/5] transfer to new traffic: scenario '{transfer}'")
@@ -177,7 +191,7 @@ def run_demo(
 
             res = tr.evaluate_transfer({n: fits[n].reward for n in fits}, transfer, episodes=transfer_episodes,
                                        out=tmp / "transfer", true_styles={st.name: st for st in sts},
-                                       train_demos=train)
+                                       train_demos=train, client=client)
             summary["transfer"] = {"scenario": transfer, "summary": res.get("summary", res)}
         else:
             log("[5/5] (no transfer scenario)")
@@ -189,13 +203,20 @@ def run_demo(
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+    finally:
+        close_client(client)
     log(f"done in {summary['elapsed_s']:.0f} s: {out}/report.md")
     return summary
 
 
-def _bayesian_section(train: pd.DataFrame, model, tmp: Path) -> dict[str, Any]:
-    fits, _ = fit_table(train, method="bayesian", group_by="style", source="demos.parquet", model=model,
-                        chains=2, samples=300)
+def _bayesian_section(train: pd.DataFrame, model, tmp: Path, client: Any = None) -> dict[str, Any]:
+    # one fit per style, as fit_table(group_by="style") would do them, but side by side on the workers
+    styles = sorted(str(s) for s in train["style"].unique() if s != EXPLORE_STYLE)
+    calls = [dict(df=train[train["style"].astype(str) == s], method="bayesian", group_by="style",
+                  source="demos.parquet", model=model, chains=2, samples=300) for s in styles]
+    fits = {}
+    for part, _ in run_calls(fit_table, calls, client):
+        fits.update(part)
     (tmp / "rewards_bayesian").mkdir()
     out = {}
     for name, f in fits.items():

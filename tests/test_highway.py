@@ -112,3 +112,23 @@ def test_cli_bad_input_is_one_clear_line(tmp_path, capsys):
                  "--out", str(tmp_path / "x.parquet")]) == 2
     assert "unknown scenario 'nope'" in capsys.readouterr().err
     assert not (tmp_path / "x.parquet").exists()
+
+
+def test_chunked_collection_on_dask_equals_one_loop(tiny):
+    """Episodes are seeded on their own: chunks on dask workers give exactly the table of one collect loop."""
+    pytest.importorskip("dask.distributed")
+    from drive_irl.parallel import close_client, collect_chunked, dask_client, run_calls
+
+    model, _ = world_model(tiny, episodes=2)
+    pol = ExpertPolicy(model, load_style("cautious").weights)
+    one = collect(tiny, pol, episodes=5, seed=11, style="cautious", first_episode=100)
+    client = dask_client(workers=2, processes=False)
+    try:
+        many = collect_chunked(tiny, pol, episodes=5, seed=11, style="cautious", first_episode=100, client=client,
+                               chunk=2)
+        squares = run_calls(lambda x: x * x, [{"x": i} for i in range(5)], client)
+    finally:
+        close_client(client)
+    pd.testing.assert_frame_equal(many, one)
+    assert get_meta(many) == get_meta(one)
+    assert squares == [0, 1, 4, 9, 16]

@@ -16,7 +16,7 @@ def register(reg) -> None:
     p.add_argument("--out", default="runs/demo", help="run folder (default runs/demo)")
     p.add_argument("--scenario", default="default")
     p.add_argument("--styles", default="speedy,cautious,keep-right", help="comma-separated style names")
-    p.add_argument("--episodes", type=int, default=40, help="training episodes per style")
+    p.add_argument("--episodes", type=int, default=60, help="training episodes per style")
     p.add_argument("--heldout", type=int, default=10, help="held-out episodes per style")
     p.add_argument("--explore-episodes", type=int, default=60, help="exploratory episodes for the world model")
     p.add_argument("--seed", type=int, default=0)
@@ -24,6 +24,9 @@ def register(reg) -> None:
     p.add_argument("--transfer-episodes", type=int, default=10)
     p.add_argument("--bayesian", action=argparse.BooleanOptionalAction, default=True,
                    help="also sample Bayesian IRL posteriors per style (when available)")
+    p.add_argument("--workers", type=int, default=2,
+                   help="dask LocalCluster worker processes for rollouts and fits (default 2; 1: no cluster); "
+                        "the results do not depend on it")
     p.set_defaults(func=_demo)
 
     p = reg.collect.add_parser("highway", help="roll out expert styles in highway-env")
@@ -74,7 +77,7 @@ def _demo(a) -> int:
             bayes = False
     run_demo(a.out, scenario=a.scenario, styles=styles, episodes=a.episodes, heldout=a.heldout,
              explore_episodes=a.explore_episodes, seed=a.seed, transfer=transfer,
-             transfer_episodes=a.transfer_episodes, bayesian=bayes)
+             transfer_episodes=a.transfer_episodes, bayesian=bayes, workers=a.workers)
     return 0
 
 

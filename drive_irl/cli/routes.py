@@ -18,6 +18,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from drive_irl.parallel import close_client, dask_client
+
 __all__ = ["dask_client", "register"]
 
 
@@ -39,35 +41,6 @@ def _add_backend(p: argparse.ArgumentParser) -> None:
                    help="where to compute (default local; dask needs the drive_irl[dask] extra)")
     p.add_argument("--scheduler", metavar="ADDR", help="dask scheduler address (default: start a LocalCluster)")
     p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
-
-
-def dask_client(scheduler: str | None = None, *, workers: int = 2, processes: bool = True) -> Any:
-    """A dask.distributed Client on ``scheduler`` or on a new LocalCluster (imported lazily).
-
-    Raises
-    ------
-    DriveIRLError
-        If dask.distributed is not installed.
-    """
-    from drive_irl.errors import DriveIRLError
-
-    try:
-        from dask.distributed import Client, LocalCluster
-    except ImportError:
-        raise DriveIRLError("--backend dask needs dask.distributed: pip install 'drive_irl[dask]'") from None
-    if scheduler:
-        return Client(scheduler)
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes, dashboard_address=None)
-    return Client(cluster)
-
-
-def _close(client: Any) -> None:
-    if client is None:
-        return
-    cluster = getattr(client, "cluster", None)
-    client.close()
-    if cluster is not None:
-        cluster.close()
 
 
 def _load_net(path: str, *, vclass: str | None, edge_csv: str | None, model: Any = None):
@@ -118,7 +91,7 @@ def _fit(args: argparse.Namespace) -> int:
             reward.provenance.update({"routes": str(args.routes), "net": str(args.net)})
             reward.save(args.out)
     finally:
-        _close(client)
+        close_client(client)
     if args.curve:
         from drive_irl.schema import atomic_write
 
@@ -209,7 +182,7 @@ def _predict(args: argparse.Namespace) -> int:
             for fut in as_completed(futs):
                 save(futs[fut], *fut.result())
         finally:
-            _close(client)
+            close_client(client)
     else:
         for k, c in todo:
             save(k, *_predict_chunk(net, costs, c, args.samples, args.seed + k, horizon))

@@ -26,6 +26,8 @@ def register(reg) -> None:
                    help="world model of the learned rewards: refined with them (default) or exploration only")
     p.add_argument("--drivers", default="expert,learned,bc,default", help="subset of expert,learned,bc,default")
     p.add_argument("--seed", type=int, default=900_000, help="first traffic seed")
+    p.add_argument("--workers", type=int, default=1,
+                   help="dask LocalCluster worker processes for the episodes (default 1: in this process)")
     p.set_defaults(func=_transfer)
 
 
@@ -83,9 +85,16 @@ def _transfer(a) -> int:
     drivers = [d for d in a.drivers.split(",") if d]
     print(f"evaluate transfer: {len(rewards)} reward(s) {sorted(rewards)} in scenario '{a.scenario}', "
           f"{a.episodes} episodes per driver; BC demonstrations: {demos_path or 'none (BC skipped)'}")
-    res = evaluate_transfer(rewards, a.scenario, episodes=a.episodes, out=a.out, true_styles=truth or None,
-                            train_demos=demos, explore_episodes=a.explore_episodes, learned_model=a.learned_model,
-                            drivers=drivers, seed=a.seed, log=print)
+    from drive_irl.parallel import close_client, local_client
+
+    client = local_client(a.workers)
+    try:
+        res = evaluate_transfer(rewards, a.scenario, episodes=a.episodes, out=a.out, true_styles=truth or None,
+                                train_demos=demos, explore_episodes=a.explore_episodes,
+                                learned_model=a.learned_model, drivers=drivers, seed=a.seed, log=print,
+                                client=client)
+    finally:
+        close_client(client)
     print("\n".join(markdown_table(res)))
     print(f"wrote {a.out}/report.md, transfer.json and plots ({res['elapsed_s']:.0f} s)")
     return 0

@@ -65,6 +65,7 @@ import pandas as pd
 from drive_irl.errors import DriveIRLError
 from drive_irl.evaluate.bc import fit_bc
 from drive_irl.features.driving import DEFAULT_FEATURES, HEADWAY_CLIP, step_features
+from drive_irl.parallel import run_calls
 from drive_irl.reward import Reward, _jsonable
 from drive_irl.schema import ACTIONS, coerce, set_meta, write_table
 from drive_irl.sources.highway import (
@@ -422,6 +423,7 @@ def evaluate_transfer(
     bootstrap: int = 400,
     progress: bool = True,
     log: Callable[[str], None] | None = None,
+    client: Any = None,
 ) -> dict[str, Any]:
     """Closed-loop evaluation of learned rewards in a new scenario; write the report folder when ``out`` is given.
 
@@ -447,6 +449,9 @@ def evaluate_transfer(
         Subset of :data:`DRIVERS` (``expert`` is always driven: EVD and the distances need it).
     bootstrap : int
         Bootstrap resamples for the intervals.
+    client : dask.distributed.Client, optional
+        Run the world models' refinements and the drivers' episodes on this cluster (the numbers do not change:
+        every episode is seeded on its own); default: in this process.
 
     Returns
     -------
@@ -510,13 +515,18 @@ def evaluate_transfer(
     say(f"      world models of '{sc.name}': {E} exploratory episodes, refined with the true styles (experts)"
         f" / {'the learned rewards' if learned_model == 'refined' else 'nothing'} (learned)")
     styles = list(rewards)
-    bar = _bar(2 * E + refine_episodes * len(styles) * (2 if learned_model == "refined" else 1), "world models", progress)
-    m_expert, _ = world_model_fn(sc, episodes=E, refine_styles=[truth[s] for s in styles], refine_episodes=refine_episodes,
-                              features=features, discount=discount, progress=bar.update)
     learned_styles = [Style(f"{s} (learned)", rewards[s].weight_dict()) for s in styles] if learned_model == "refined" else []
-    m_learned, _ = world_model_fn(sc, episodes=E, refine_styles=learned_styles, refine_episodes=refine_episodes,
-                               features=features, discount=discount, progress=bar.update)
-    bar.close()
+    wm = dict(scenario=sc, episodes=E, refine_episodes=refine_episodes, features=features, discount=discount)
+    if client is None:
+        bar = _bar(2 * E + refine_episodes * len(styles) * (2 if learned_model == "refined" else 1), "world models",
+                   progress)
+        m_expert, _ = world_model_fn(refine_styles=[truth[s] for s in styles], progress=bar.update, **wm)
+        m_learned, _ = world_model_fn(refine_styles=learned_styles, progress=bar.update, **wm)
+        bar.close()
+    else:
+        world_model_fn(**wm)  # the shared exploration first (cached), then both refinements side by side
+        (m_expert, _), (m_learned, _) = run_calls(world_model_fn, [
+            dict(refine_styles=[truth[s] for s in styles], **wm), dict(refine_styles=learned_styles, **wm)], client)
 
     seeds = [seed + i for i in range(episodes)]
     n_runs = len(styles) * sum(d != "default" for d in drivers) + ("default" in drivers)
@@ -525,6 +535,7 @@ def evaluate_transfer(
     records: list[dict] = []
     runs: dict[tuple[str, str], tuple[pd.DataFrame, list]] = {}
     bc_info: dict[str, Any] = {}
+    jobs: list[tuple[tuple[str, ...], dict[str, Any]]] = []
     k = 0
     for s in styles:
         for d in drivers:
@@ -538,15 +549,23 @@ def evaluate_transfer(
                 demos = train_demos[train_demos["style"].astype(str) == s]
                 pol = fit_bc(demos, source=f"training demonstrations of style '{s}'")
                 bc_info[s] = pol.info
-            tab, rec = drive_fn(sc, pol, seeds=seeds, style=s, driver=d, first_episode=k * episodes,
-                             progress=bar.update)
-            runs[(s, d)] = (tab, rec)
+            jobs.append(((s, d), dict(scenario=sc, policy=pol, seeds=seeds, style=s, driver=d,
+                                      first_episode=k * episodes)))
             k += 1
     if "default" in drivers:
-        tab, rec = drive_fn(sc, None, seeds=seeds, style="default", driver="default", idm=True,
-                         first_episode=k * episodes, progress=bar.update)
-        for s in styles:
-            runs[(s, "default")] = (tab, rec)
+        jobs.append((tuple(styles), dict(scenario=sc, policy=None, seeds=seeds, style="default", driver="default",
+                                         idm=True, first_episode=k * episodes)))
+    if client is None:
+        for j in jobs:
+            j[1]["progress"] = bar.update
+    driven = run_calls(drive_fn, [j[1] for j in jobs], client,
+                       done=(lambda i: bar.update(episodes)) if client is not None else None)
+    for (key, kw), result in zip(jobs, driven):
+        if kw["driver"] == "default":
+            for s in key:
+                runs[(s, "default")] = result
+        else:
+            runs[key] = result
     bar.close()
 
     # metrics

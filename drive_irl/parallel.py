@@ -1,0 +1,102 @@
+"""Running independent simulator jobs on a dask.distributed cluster, or in this process.
+
+Rollouts dominate the run time of the demo and of the transfer evaluation, and their episodes are independent:
+each episode's traffic and the policy's random draws are seeded by the episode's own seed
+(:func:`drive_irl.sources.highway.rollout`), so splitting a batch of episodes into chunks and running them on
+several workers gives the same table as running them in one loop. Without a client everything runs here, in
+order, exactly as before.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Sequence
+
+import pandas as pd
+
+from drive_irl.errors import DriveIRLError
+
+__all__ = ["dask_client", "close_client", "local_client", "run_calls", "collect_chunked"]
+
+
+def dask_client(scheduler: str | None = None, *, workers: int = 2, processes: bool = True) -> Any:
+    """A dask.distributed Client on ``scheduler`` or on a new LocalCluster (imported lazily).
+
+    Raises
+    ------
+    DriveIRLError
+        If dask.distributed is not installed.
+    """
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError:
+        raise DriveIRLError("--backend dask needs dask.distributed: pip install 'drive_irl[dask]'") from None
+    if scheduler:
+        return Client(scheduler)
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes, dashboard_address=None)
+    return Client(cluster)
+
+
+def local_client(workers: int) -> Any | None:
+    """A LocalCluster client with ``workers`` processes, or None for ``workers <= 1`` or without dask."""
+    if workers <= 1:
+        return None
+    try:
+        return dask_client(workers=workers)
+    except DriveIRLError:
+        return None
+
+
+def close_client(client: Any) -> None:
+    """Close a client and the LocalCluster it started (no-op for None)."""
+    if client is None:
+        return
+    cluster = getattr(client, "cluster", None)
+    client.close()
+    if cluster is not None:
+        cluster.close()
+
+
+def run_calls(fn: Callable[..., Any], calls: Sequence[dict[str, Any]], client: Any = None,
+              done: Callable[[int], None] | None = None) -> list[Any]:
+    """``[fn(**kw) for kw in calls]``, on the cluster when ``client`` is given; results in the order of ``calls``.
+
+    ``done(i)`` is called as call ``i`` finishes (for progress bars).
+    """
+    if client is None:
+        out = []
+        for i, kw in enumerate(calls):
+            out.append(fn(**kw))
+            if done:
+                done(i)
+        return out
+    from dask.distributed import as_completed
+
+    futures = [client.submit(fn, pure=False, **kw) for kw in calls]
+    index = {f.key: i for i, f in enumerate(futures)}
+    for f in as_completed(futures):
+        if done:
+            done(index[f.key])
+    return client.gather(futures)
+
+
+def collect_chunked(scenario: Any, policy: Any, *, episodes: int, seed: int = 0, style: str = "expert",
+                    first_episode: int = 0, client: Any = None, chunk: int = 10,
+                    progress: Callable[[int], None] | None = None) -> pd.DataFrame:
+    """:func:`drive_irl.sources.highway.collect` split into chunks of ``chunk`` episodes run on ``client``.
+
+    Episode ``first_episode + i`` uses traffic seed ``seed + i`` in every chunk, so the table equals that of
+    one ``collect`` call (same rows, order and metadata).
+    """
+    from drive_irl.schema import coerce, set_meta
+    from drive_irl.sources.highway import collect
+
+    if client is None:
+        return collect(scenario, policy, episodes=episodes, seed=seed, style=style, first_episode=first_episode,
+                       progress=progress)
+    starts = list(range(0, episodes, chunk))
+    calls = [dict(scenario=scenario, policy=policy, episodes=min(chunk, episodes - k), seed=seed + k, style=style,
+                  first_episode=first_episode + k) for k in starts]
+    parts = run_calls(collect, calls, client, done=(lambda i: progress(calls[i]["episodes"])) if progress else None)
+    df = coerce(pd.concat(parts, ignore_index=True))
+    df.attrs = {}
+    return set_meta(df, scenario=scenario.to_dict(), seed=seed, episodes=episodes)

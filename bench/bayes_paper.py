@@ -42,6 +42,13 @@ def main() -> None:
     ap.add_argument("--samples", type=int, default=200)
     ap.add_argument("--leapfrog", type=int, default=10)
     ap.add_argument("--samples-large", type=int, default=100, help="BIRL draws (= warm-up) per chain when N > 100")
+    ap.add_argument("--warmup-large", type=int, default=None,
+                    help="BIRL warm-up draws per chain when N > 100 (default: --samples-large)")
+    ap.add_argument("--experts", nargs="+", default=["q-learner", "k-step"], choices=["q-learner", "k-step"])
+    ap.add_argument("--first-repeat", type=int, default=0, help="index of the first repeat (to add repeats)")
+    ap.add_argument("--reuse-lp", action="store_true",
+                    help="take LP IRL's losses from an earlier row of the same (N, repeat, expert) in the rows file "
+                         "(LP is deterministic given the MDP and the expert, and costs 5-10 min at N = 1000)")
     ap.add_argument("--append", action="store_true",
                     help="keep the rows already in bench/results/bayes_paper.rows.jsonl (other sizes, earlier runs)")
     args = ap.parse_args()
@@ -51,8 +58,9 @@ def main() -> None:
         rows_file.unlink(missing_ok=True)
     rows = []
     t0 = time.time()
+    lp_cache = {(r["N"], r["repeat"], r["expert"]): r for r in old}
     for N, reps in zip(args.sizes, args.repeats):
-        for rep in range(reps):
+        for rep in range(args.first_repeat, args.first_repeat + reps):
             rng = np.random.default_rng([N, rep])
             mdp = random_mdp(N, seed=int(rng.integers(1 << 30)))
             r = rng.normal(size=N)
@@ -61,24 +69,37 @@ def main() -> None:
             experts = {"q-learner": q_learner(mdp, rsa, sweeps=args.sweeps, seed=rep),
                        "k-step": k_step_planner(mdp, rsa, args.k)}
             for ename, epol in experts.items():
+                if ename not in args.experts:
+                    continue
                 demos = policy_demos(epol)
                 t = time.time()
                 samples = args.samples if N <= 100 else args.samples_large
+                warmup = samples if N <= 100 or args.warmup_large is None else args.warmup_large
                 res = fit_bayesian(mdp, demos, prior="gaussian:0,1", parameterization="state", chains=2,
-                                   samples=samples, warmup=samples, sampler="hmc", n_leapfrog=args.leapfrog,
+                                   samples=samples, warmup=warmup, sampler="hmc", n_leapfrog=args.leapfrog,
                                    seed=rep)
                 t_birl = time.time() - t
-                t = time.time()
-                lp = fit_lp(mdp, epol, lam=0.0, r_max=1.0)
-                t_lp = time.time() - t
                 row = {"N": N, "repeat": rep, "expert": ename, "expert_agreement": float((epol == pol).mean()),
                        "expert_policy_loss": float(np.abs(V - policy_evaluation(mdp, rsa, epol)).sum())}
-                for mname, rhat in (("birl_mean", res.reward.weights), ("birl_map", res.map_weights), ("lp", lp.r)):
+                for mname, rhat in (("birl_mean", res.reward.weights), ("birl_map", res.map_weights)):
                     row[f"{mname}_reward_loss"] = standardised_l2(r, rhat)
                     row[f"{mname}_policy_loss"] = policy_loss(mdp, rsa, V, state_reward(mdp, rhat))
-                row.update({"birl_seconds": t_birl, "lp_seconds": t_lp, "birl_max_rhat": res.summary["max_rhat"],
+                prev = lp_cache.get((N, rep, ename))
+                if args.reuse_lp and prev is not None and "lp_reward_loss" in prev:
+                    row.update({k: prev[k] for k in ("lp_reward_loss", "lp_policy_loss", "lp_seconds")})
+                    row["lp_source"] = "reused from the earlier row of this (N, repeat, expert)"
+                    assert abs(prev["expert_policy_loss"] - row["expert_policy_loss"]) < 1e-6 * (1 + row["expert_policy_loss"]), \
+                        "the earlier row is not the same MDP / expert"
+                else:
+                    t = time.time()
+                    lp = fit_lp(mdp, epol, lam=0.0, r_max=1.0)
+                    row["lp_seconds"] = time.time() - t
+                    row["lp_reward_loss"] = standardised_l2(r, lp.r)
+                    row["lp_policy_loss"] = policy_loss(mdp, rsa, V, state_reward(mdp, lp.r))
+                row.update({"birl_seconds": t_birl, "birl_max_rhat": res.summary["max_rhat"],
                             "birl_min_ess": res.summary["min_ess"], "birl_alpha": res.summary["alpha"]["mean"],
-                            "birl_samples": samples, "birl_excluded": res.summary["excluded"]})
+                            "birl_samples": samples, "birl_warmup": warmup,
+                            "birl_excluded": res.summary["excluded"]})
                 rows.append(row)
                 with rows_file.open("a") as fh:  # one line per fit, so an interrupted run keeps what it did
                     fh.write(json.dumps(row) + "\n")
@@ -112,7 +133,12 @@ def main() -> None:
     md = (f"# Bayesian IRL vs LP IRL on random MDPs (Ramachandran & Amir 2007, Sec. 6)\n\n"
           f"`bench/bayes_paper.py --sizes {' '.join(map(str, args.sizes))} --repeats {' '.join(map(str, args.repeats))} "
           f"--sweeps {args.sweeps} --k {args.k} --samples {args.samples} --samples-large {args.samples_large} "
-          f"--leapfrog {args.leapfrog}{' --append' if args.append else ''}` (rows of earlier runs kept with --append "
+          f"--leapfrog {args.leapfrog}"
+          + (f" --warmup-large {args.warmup_large}" if args.warmup_large is not None else "")
+          + (f" --experts {' '.join(args.experts)}" if len(args.experts) < 2 else "")
+          + (f" --first-repeat {args.first_repeat}" if args.first_repeat else "")
+          + (" --reuse-lp" if args.reuse_lp else "")
+          + f"{' --append' if args.append else ''}` (rows of earlier runs kept with --append "
           "are in bench/results/bayes_paper.rows.jsonl, each with its source)\n\n"
           "Reward loss: L2 distance of standardised rewards (an uncorrelated guess scores sqrt(2N): 4.5, 14.1, 44.7 "
           "for N = 10, 100, 1000). Policy loss: sum over states of V* - V^pi under the true reward.\n\n"

@@ -30,6 +30,7 @@ from drive_irl.irl.bayesian import (
     ess,
     fit_bayesian,
     map_estimate,
+    soft_policy_iteration,
     parse_prior,
     policy_walk,
     rhat,
@@ -38,6 +39,8 @@ from drive_irl.irl.bayesian import (
 from drive_irl.irl.maxent import Demonstrations
 from drive_irl.mdp.tabular import TabularMDP, soft_value_iteration, value_iteration
 from drive_irl.reward import load_reward
+
+from random_mdps import random_mdp
 
 G = 0.5  # discount of the hand-built MDP
 N0, N1 = 7, 3  # decisions "go to s0" and "go to s1"
@@ -322,6 +325,9 @@ def test_bad_settings_refused_before_sampling():
         (dict(chains=1), "R-hat needs at least 2 chains"),
         (dict(prior="uniform:-1,1", theta0=np.array([1.5])), r"theta0\[0\] \(in_s0\) = 1.5 lies outside the support"),
         (dict(theta0=np.array([0.0, 1.0])), "theta0 has shape"),
+        (dict(theta0=np.zeros((3, 1)), chains=2), "theta0 has shape"),
+        (dict(alpha0=0.0), "alpha0 must be one number > 0"),
+        (dict(alpha0=[1.0, 2.0, 3.0], chains=2), "alpha0 must be one number > 0 or 2 of them"),
         (dict(prior="wishart"), "unknown kind"),
         (dict(sampler="gibbs"), "sampler 'gibbs'"),
         (dict(samples=0), "samples must be an integer >= 1"),
@@ -342,6 +348,32 @@ def test_bad_settings_refused_before_sampling():
     with pytest.raises(DriveIRLError, match="state index outside"):
         fit_bayesian(mdp, Demonstrations([np.array([0, 5])], [np.array([0, 0])]))
     assert issubclass(BayesianError, DriveIRLError)
+
+
+def test_per_chain_starts_are_used():
+    starts = np.array([[-2.0], [2.0]])
+    res = fit_bayesian(two_state(), two_state_demos(), chains=2, samples=1, warmup=0, alpha0=[0.5, 3.0],
+                       theta0=starts, sampler="policywalk", delta=0.5, compute_map=False, seed=0)
+    # one PolicyWalk step from each start can move at most one grid step (delta) in theta
+    first = res.samples.groupby("chain")["in_s0"].first().to_numpy()
+    assert np.all(np.abs(first - starts[:, 0]) <= 0.5 + 1e-12)
+    assert first[0] < 0 < first[1]
+
+
+def test_soft_policy_iteration_matches_soft_value_iteration():
+    base = random_mdp(S=9, A=3, K=2, seed=3, terminal=True)
+    mask = np.ones((9, 3), bool)
+    mask[2, 1] = mask[5, 0] = False
+    mdp = TabularMDP(base.P, 3, base.features, base.p0, base.feature_names, discount=0.9, terminal=base.terminal,
+                     action_mask=mask)
+    r = mdp.reward(np.array([1.5, -0.7]))
+    ref = soft_value_iteration(mdp, r, tol=1e-13)
+    for V0 in (None, ref.V + 0.3):
+        pi, V, Q = soft_policy_iteration(mdp, r, V0=V0, tol=1e-11)
+        np.testing.assert_allclose(V, ref.V, atol=1e-9)
+        np.testing.assert_allclose(pi, ref.pi, atol=1e-9)
+        assert np.all(np.isneginf(Q[~mask])) and np.allclose(Q[mask], ref.Q[mask], atol=1e-9)
+        assert V[-1] == 0.0  # terminal
 
 
 def test_one_chain_allowed_without_rhat():

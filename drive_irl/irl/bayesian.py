@@ -80,6 +80,7 @@ __all__ = [
     "parse_prior",
     "AlphaPrior",
     "BoltzmannModel",
+    "soft_policy_iteration",
     "Solution",
     "ChainResult",
     "policy_walk",
@@ -310,6 +311,54 @@ class Solution:
         self.theta, self.policy, self.V, self.Q, self.r = theta, policy, V, Q, r
 
 
+def soft_policy_iteration(mdp: TabularMDP, r: np.ndarray, *, V0: np.ndarray | None = None, tol: float = 1e-10,
+                          max_iter: int = 100) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Discounted soft (temperature 1) Bellman fixed point by Newton's method, for small (dense) MDPs.
+
+    The Newton step on ``V = logsumexp_a(r + gamma P V)`` is exactly soft policy iteration: evaluate the soft
+    policy ``pi = exp(Q - V)`` of the current ``V`` (one dense solve of ``(I - gamma P_pi) V' = r_pi + H(pi)``).
+    It converges monotonically and quadratically near the fixed point, so a warm-started solve takes 1-3
+    dense solves where soft value iteration (a gamma-contraction) took ~200 sweeps at gamma = 0.9.
+
+    Same conventions as :func:`drive_irl.mdp.tabular.soft_value_iteration`: terminal states have ``V = 0``,
+    masked actions ``Q = -inf``.
+
+    Returns
+    -------
+    (pi, V, Q) with shapes (S, A), (S,), (S, A), or ``None`` when the MDP is too large for dense solves or the
+    iteration did not reach ``tol`` (sup-norm Bellman residual, reward units) in ``max_iter`` steps -- the
+    caller then falls back to soft value iteration.
+    """
+    S, A = mdp.n_states, mdp.n_actions
+    if S > _DENSE_MAX_STATES:
+        return None
+    g = mdp.discount
+    P3 = mdp.dense_P().reshape(S, A, S)
+    keep = None if mdp.terminal is None else (~mdp.terminal).astype(float)
+    V = np.zeros(S) if V0 is None else np.asarray(V0, dtype=float).copy()
+    eye = np.eye(S)
+    for _ in range(max_iter):
+        Vn = V if keep is None else V * keep
+        Q = r + g * (P3 @ Vn)
+        if mdp.action_mask is not None:
+            Q = np.where(mdp.action_mask, Q, -np.inf)
+        m = Q.max(axis=1)
+        TV = m + np.log(np.exp(Q - m[:, None]).sum(axis=1))
+        if keep is not None:
+            TV = TV * keep
+        res = TV - V
+        if not np.all(np.isfinite(res)):
+            return None
+        if np.max(np.abs(res)) < tol:
+            return np.exp(Q - TV[:, None]), TV, Q
+        pi = np.exp(Q - TV[:, None])
+        J = g * np.einsum("sa,sat->st", pi, P3)
+        if keep is not None:
+            J = keep[:, None] * J * keep[None, :]  # terminal rows: V = 0 exactly; terminal columns: no value
+        V = V + np.linalg.solve(eye - J, res)
+    return None
+
+
 class BoltzmannModel:
     """Boltzmann-rational demonstrator on a discounted TabularMDP: likelihood, prior, MDP solves, gradients.
 
@@ -408,9 +457,13 @@ class BoltzmannModel:
         """
         r = self.reward(theta)
         if self.q == "soft":
-            plan = soft_value_iteration(self.mdp, r, V0=None if warm is None else warm.V, tol=1e-10)
             self.n_solves += 1
             self.n_evaluations += 1
+            V0 = None if warm is None else warm.V
+            fast = soft_policy_iteration(self.mdp, r, V0=V0, tol=1e-10)
+            if fast is not None:
+                return Solution(np.asarray(theta, dtype=float).copy(), *fast, r)
+            plan = soft_value_iteration(self.mdp, r, V0=V0, tol=1e-10)
             return Solution(np.asarray(theta, dtype=float).copy(), plan.pi, plan.V, plan.Q, r)
         pol, V, it = policy_iteration(self.mdp, r, policy0=None if warm is None else warm.policy,
                                       V0=None if warm is None else warm.V)
@@ -1111,6 +1164,7 @@ def fit_bayesian(
     interval: float = 0.9,
     require_rhat: bool = True,
     theta0: np.ndarray | None = None,
+    alpha0: float | Sequence[float] | None = None,
     compute_map: bool = True,
     seed: int = 0,
     progress: Progress | None = None,
@@ -1149,7 +1203,12 @@ def fit_bayesian(
     interval : float
         Credible-interval mass in (0, 1) (default 0.9: the 5 % and 95 % quantiles).
     theta0 : numpy.ndarray, optional
-        Start of every chain (must lie in the prior's support); default: independent prior draws.
+        Start of every chain, shape (K,), or one start per chain, shape (chains, K) (must lie in the prior's
+        support); default: independent prior draws. Per-chain starts let a caller start from a jittered MAP,
+        which in hundreds of dimensions saves the warm-up the long walk in from the prior's bulk.
+    alpha0 : float or sequence of float, optional
+        Start of alpha (> 0) when it is inferred, one for all chains or one per chain; default: draws around
+        the alpha prior's median.
     seed : int
     progress : callable, optional
         Called with ``{"chain", "draw", "of", "warmup", "accept_rate"}`` about 50 times per chain (and with
@@ -1205,14 +1264,15 @@ def fit_bayesian(
     rng = np.random.default_rng(seed)
     if theta0 is not None:
         theta0 = np.asarray(theta0, dtype=float)
-        if theta0.shape != (K,):
-            raise BayesianError(f"theta0 has shape {theta0.shape}, expected ({K},) for weights {names[:5]}...")
-        bad = ~pr.in_support(theta0)
+        if theta0.shape not in ((K,), (chains, K)):
+            raise BayesianError(f"theta0 has shape {theta0.shape}, expected ({K},) or (chains, {K}) = "
+                                f"({chains}, {K}) for weights {names[:5]}...")
+        bad = ~pr.in_support(theta0.reshape(-1))
         if bad.any():
-            j = int(np.flatnonzero(bad)[0])
-            raise BayesianError(f"theta0[{j}] ({names[j]}) = {theta0[j]} lies outside the support "
-                                f"{pr.bounds} of the {pr.kind} prior")
-        starts = [theta0.copy() for _ in range(chains)]
+            j = int(np.flatnonzero(bad)[0]) % K
+            raise BayesianError(f"theta0[{j}] ({names[j]}) = {theta0.reshape(-1)[np.flatnonzero(bad)[0]]} lies "
+                                f"outside the support {pr.bounds} of the {pr.kind} prior")
+        starts = [theta0.copy() for _ in range(chains)] if theta0.ndim == 1 else [t.copy() for t in theta0]
     else:
         starts = []
         for _ in range(chains):
@@ -1222,6 +1282,12 @@ def fit_bayesian(
             starts.append(st)
     alpha_starts = [float(np.exp(rng.normal(model.alpha_prior.mu, 0.5))) if model.infer_alpha else None
                     for _ in range(chains)]
+    if alpha0 is not None and model.infer_alpha:
+        a0 = np.broadcast_to(np.asarray(alpha0, dtype=float), (chains,)) if np.ndim(alpha0) == 0 else \
+            np.asarray(alpha0, dtype=float)
+        if a0.shape != (chains,) or not np.all(np.isfinite(a0) & (a0 > 0)):
+            raise BayesianError(f"alpha0 must be one number > 0 or {chains} of them (one per chain), got {alpha0}")
+        alpha_starts = [float(a) for a in a0]
 
     # ---- sampling
     with _one_blas_thread():

@@ -15,12 +15,13 @@ Several *fit configurations* run on the same demonstrations, so that they differ
 * ``q``: ``hard`` (the paper's Boltzmann over Q*) or ``soft`` (Boltzmann over the soft Q; with alpha = 1 this
   is the experts' own model);
 * ``prior``: on the weights, e.g. ``gaussian:0,1`` or ``gaussian:0,10``. The styles' weights reach |w| = 8
-  (collision), far in the tail of N(0, 1).
+  (collision), far in the tail of N(0, 1);
+* optional ``alpha=A``: alpha fixed at A (the experts' own value is exactly 1 on the soft Q), else inferred.
 
-``world/soft/<a prior that contains the truth>`` is the correctly specified model: only then is 90 % coverage
-what a calibrated posterior must give (approximately, as the truth is fixed, not drawn from the prior).
+``world/soft/<a prior that contains the truth>/alpha=1`` is the correctly specified model: only then is 90 %
+coverage what a calibrated posterior must give (approximately, as the truth is fixed, not drawn from the prior).
 
-    nice .venv/bin/python bench/bayes_highway.py --repeats 3 --fits world/soft/gaussian:0,10 explore/soft/gaussian:0,10
+    nice .venv/bin/python bench/bayes_highway.py --repeats 3 --fits world/soft/gaussian:0,10 explore/soft/gaussian:0,10/alpha=1
 
 Writes bench/results/<out>.{json,md}.
 """
@@ -52,22 +53,25 @@ def main() -> None:
     ap.add_argument("--samples", type=int, default=300)
     ap.add_argument("--warmup", type=int, default=None, help="warm-up draws per chain (default samples / 2)")
     ap.add_argument("--fits", nargs="+", default=["world/soft/gaussian:0,10"],
-                    help="fit configurations MDP/Q/PRIOR with MDP in {world, explore}, Q in {hard, soft}")
+                    help="fit configurations MDP/Q/PRIOR[/alpha=A] with MDP in {world, explore}, Q in {hard, soft}; "
+                         "alpha=A fixes alpha (the experts' true value is 1 on the soft Q), default: inferred")
     ap.add_argument("--out", default="bayes_highway")
     args = ap.parse_args()
     fits = []
     for f in args.fits:
-        mdp_kind, q, prior = f.split("/", 2)
-        if mdp_kind not in ("world", "explore") or q not in ("hard", "soft"):
-            raise SystemExit(f"bad fit configuration {f!r}: expected world|explore / hard|soft / PRIOR")
-        fits.append((f, mdp_kind, q, prior))
+        parts = f.split("/")
+        mdp_kind, q, prior = parts[:3]
+        alpha = None if len(parts) < 4 or parts[3] == "infer" else float(parts[3].removeprefix("alpha="))
+        if len(parts) not in (3, 4) or mdp_kind not in ("world", "explore") or q not in ("hard", "soft"):
+            raise SystemExit(f"bad fit configuration {f!r}: expected world|explore / hard|soft / PRIOR [/ alpha=A]")
+        fits.append((f, mdp_kind, q, prior, alpha))
     warmup = args.warmup if args.warmup is not None else args.samples // 2
     t0 = time.time()
     sc = load_scenario(args.scenario)
     styles = [load_style(n) for n in list_styles()]
     world, _ = world_model(sc, refine_styles=styles)  # what ExpertPolicy plans on
     models = {"world": world}
-    if any(k == "explore" for _, k, _, _ in fits):
+    if any(f[1] == "explore" for f in fits):
         models["explore"], _ = world_model(sc)  # exploration table only (shared cache with the world model)
     names = list(world.feature_names)
     rows = []
@@ -77,17 +81,17 @@ def main() -> None:
         for rep in range(args.repeats):
             df = collect(sc, ExpertPolicy(world, st.weights), episodes=args.episodes, seed=50_000 + 100 * rep,
                          style=st.name)
-            for fname, mdp_kind, q, prior in fits:
+            for fname, mdp_kind, q, prior, alpha in fits:
                 model = models[mdp_kind]
                 demos = to_demonstrations(df, model.disc)
                 res = fit_bayesian(model.mdp, demos, prior=prior, chains=2, samples=args.samples, warmup=warmup,
-                                   sampler="hmc", seed=rep, compute_map=False, q=q)
+                                   sampler="hmc", seed=rep, compute_map=False, q=q, alpha=alpha)
                 W = res.samples[names].to_numpy()
                 U = W / np.linalg.norm(W, axis=1, keepdims=True)  # per draw: the interval is of the unit vector
                 lo, hi = np.quantile(U, [0.05, 0.95], axis=0)
                 raw_lo = np.array([res.summary["weights"][n]["lo"] for n in names])
                 raw_hi = np.array([res.summary["weights"][n]["hi"] for n in names])
-                a = res.summary["alpha"]
+                a = res.summary["alpha"] if alpha is None else {"mean": alpha, "lo": alpha, "hi": alpha}
                 row = {"fit": fname, "style": st.name, "repeat": rep,
                        "n_decisions": int(sum((x >= 0).sum() for x in demos.actions)),
                        "true_unit": u_true.tolist(), "mean_unit": U.mean(axis=0).tolist(), "lo": lo.tolist(),
@@ -102,12 +106,12 @@ def main() -> None:
                       round(a["mean"], 2), "|w|", round(row["norm_mean"], 2), "rhat", round(row["max_rhat"], 3),
                       f"{row['seconds']:.0f}s", flush=True)
     summary = {}
-    for fname, mdp_kind, q, prior in fits:
+    for fname, mdp_kind, q, prior, alpha in fits:
         rs = [r for r in rows if r["fit"] == fname]
         cov = np.array([r["cover"] for r in rs])
         cov_raw = np.array([r["cover_raw"] for r in rs])
         summary[fname] = {
-            "mdp": mdp_kind, "q": q, "prior": prior, "n_intervals": int(cov.size),
+            "mdp": mdp_kind, "q": q, "prior": prior, "alpha_fixed": alpha, "n_intervals": int(cov.size),
             "coverage_unit": float(cov.mean()), "se_unit": _se(float(cov.mean()), cov.size),
             "coverage_raw": float(cov_raw.mean()), "se_raw": _se(float(cov_raw.mean()), cov_raw.size),
             "coverage_by_feature": dict(zip(names, cov.mean(axis=0).tolist())),
@@ -130,7 +134,9 @@ def main() -> None:
     for fname, s in summary.items():
         cs = " / ".join(f"{v:.2f}" for v in s["cosine_by_style"].values())
         lines.append(f"| {fname} | **{s['coverage_unit']:.3f}** | {s['se_unit']:.3f} | {s['n_intervals']} | "
-                     f"{s['coverage_raw']:.3f} | {s['alpha_mean']:.2f} | {s['alpha_covers_1']:.2f} | {cs} | "
+                     f"{s['coverage_raw']:.3f} | "
+                     + (f"fixed {s['alpha_fixed']:g} | - | " if s["alpha_fixed"] is not None else
+                        f"{s['alpha_mean']:.2f} | {s['alpha_covers_1']:.2f} | ") + f"{cs} | "
                      f"{s['max_rhat']:.3f} |")
     feat = ["| fit | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
     for fname, s in summary.items():
@@ -147,7 +153,7 @@ def main() -> None:
           f"Scenario `{args.scenario}`; driving MDPs: " + ", ".join(f"{k} {v}" for k, v in desc.items()) +
           f". {args.episodes} expert episodes per style and repeat ({len(styles)} styles x {args.repeats} repeats, "
           f"the same demonstrations for every fit); HMC 2 chains x {args.samples} draws after {warmup} warm-up, "
-          "alpha inferred (log-normal prior). MDP `world`: the model the experts planned on; `explore`: estimated "
+          "alpha inferred (log-normal prior) unless the fit fixes it (`alpha=1`). MDP `world`: the model the experts planned on; `explore`: estimated "
           "from the exploration table only.\n\n" + "\n".join(lines) +
           "\n\nCoverage per feature (unit-normalised weights):\n\n" + "\n".join(feat) +
           f"\n\nRepeat 0 of `{first}`, weights normalised to unit length:\n\n" + "\n".join(ex) +

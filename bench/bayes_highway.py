@@ -74,11 +74,12 @@ def main() -> None:
     if any(f[1] == "explore" for f in fits):
         models["explore"], _ = world_model(sc)  # exploration table only (shared cache with the world model)
     names = list(world.feature_names)
-    rows = []
-    for st in styles:
-        w = np.array([st.weights.get(n, 0.0) for n in names])
-        u_true = w / np.linalg.norm(w)
-        for rep in range(args.repeats):
+    rows: list[dict] = []
+    # repeat-major, and the report rewritten after every repeat: an interrupted run leaves complete repeats
+    for rep in range(args.repeats):
+        for st in styles:
+            w = np.array([st.weights.get(n, 0.0) for n in names])
+            u_true = w / np.linalg.norm(w)
             df = collect(sc, ExpertPolicy(world, st.weights), episodes=args.episodes, seed=50_000 + 100 * rep,
                          style=st.name)
             for fname, mdp_kind, q, prior, alpha in fits:
@@ -105,6 +106,12 @@ def main() -> None:
                 print(fname, st.name, rep, "cover", row["cover"], "cos", round(row["cosine"], 3), "alpha",
                       round(a["mean"], 2), "|w|", round(row["norm_mean"], 2), "rhat", round(row["max_rhat"], 3),
                       f"{row['seconds']:.0f}s", flush=True)
+        report(args, fits, styles, names, models, rows, rep + 1, warmup, t0)
+
+
+def report(args: argparse.Namespace, fits: list, styles: list, names: list[str], models: dict, rows: list[dict],
+           repeats_done: int, warmup: int, t0: float) -> None:
+    """Coverage tables over the repeats done so far; writes bench/results/<out>.{json,md}."""
     summary = {}
     for fname, mdp_kind, q, prior, alpha in fits:
         rs = [r for r in rows if r["fit"] == fname]
@@ -122,7 +129,7 @@ def main() -> None:
             "max_rhat": float(max(r["max_rhat"] for r in rs)), "median_min_ess": float(np.median([r["min_ess"] for r in rs])),
             "fits_with_excluded_chains": int(sum(bool(r["excluded"]) for r in rs)),
         }
-    out = {"settings": vars(args), "features": names, "rows": rows, "summary": summary,
+    out = {"settings": vars(args), "repeats_done": repeats_done, "features": names, "rows": rows, "summary": summary,
            "wall_seconds": time.time() - t0, "machine": machine(),
            "mdp": {k: m.describe() for k, m in models.items()}}
     cmd = (f"bench/bayes_highway.py --scenario {args.scenario} --repeats {args.repeats} --episodes {args.episodes} "
@@ -151,7 +158,8 @@ def main() -> None:
     desc = {k: f"{m.mdp.n_states} states" for k, m in models.items()}
     md = (f"# Bayesian IRL on highway-env experts: per-style posteriors and calibration\n\n`{cmd}`\n\n"
           f"Scenario `{args.scenario}`; driving MDPs: " + ", ".join(f"{k} {v}" for k, v in desc.items()) +
-          f". {args.episodes} expert episodes per style and repeat ({len(styles)} styles x {args.repeats} repeats, "
+          f". {args.episodes} expert episodes per style and repeat ({len(styles)} styles x {repeats_done} repeats"
+          + (f" of the {args.repeats} asked for" if repeats_done < args.repeats else "") + ", "
           f"the same demonstrations for every fit); HMC 2 chains x {args.samples} draws after {warmup} warm-up, "
           "alpha inferred (log-normal prior) unless the fit fixes it (`alpha=1`). MDP `world`: the model the experts planned on; `explore`: estimated "
           "from the exploration table only.\n\n" + "\n".join(lines) +
@@ -159,7 +167,7 @@ def main() -> None:
           f"\n\nRepeat 0 of `{first}`, weights normalised to unit length:\n\n" + "\n".join(ex) +
           f"\n\nWall time {out['wall_seconds']:.0f} s.\n")
     write_result(args.out, out, md)
-    print(md)
+    print(md, flush=True)
 
 
 if __name__ == "__main__":

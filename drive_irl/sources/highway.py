@@ -20,7 +20,7 @@ import json
 import os
 import tomllib
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
@@ -31,7 +31,7 @@ from drive_irl.errors import DriveIRLError
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_specs
 from drive_irl.mdp.driving import Discretisation, DrivingMDP, build_driving_mdp
 from drive_irl.mdp.tabular import soft_value_iteration
-from drive_irl.reward import Reward, RewardFormatError, load_reward
+from drive_irl.reward import Reward, load_reward
 from drive_irl.schema import ACTIONS, coerce, set_meta, validate
 
 __all__ = [
@@ -461,14 +461,42 @@ def world_model(
     by those styles on the first model, so that the states good drivers reach are covered too. The tables
     are cached under ``$DRIVE_IRL_CACHE`` (default ``~/.cache/drive_irl``) by scenario fingerprint and seed.
     """
+    base = {"v": 3, "sc": scenario.fingerprint(), "seed": seed, "ep": episodes or scenario.explore_episodes}
+    return estimate_world_model(
+        scenario, base=base, cache_prefix=f"world-{scenario.name}",
+        explore_fn=lambda: explore(scenario, episodes=episodes, seed=seed, progress=progress),
+        collect_fn=collect, seed=seed, refine_styles=refine_styles, refine_episodes=refine_episodes,
+        features=features, discount=discount, cache=cache, progress=progress)
+
+
+def estimate_world_model(
+    scenario: Any,
+    *,
+    base: dict[str, Any],
+    cache_prefix: str,
+    explore_fn: Callable[[], pd.DataFrame],
+    collect_fn: Callable[..., pd.DataFrame],
+    seed: int,
+    refine_styles: Sequence[Style],
+    refine_episodes: int,
+    features: Sequence[str],
+    discount: float,
+    cache: bool,
+    progress=None,
+) -> tuple[DrivingMDP, pd.DataFrame]:
+    """The world-model recipe shared by the simulators: exploration, then style refinement, both cached.
+
+    ``explore_fn()`` returns the exploratory table; ``collect_fn(scenario, policy, episodes=, seed=, style=,
+    first_episode=, progress=)`` drives the refinement episodes in the simulator. ``base`` identifies the scenario
+    and exploration in the cache keys; files are ``<cache_prefix>-<hash>.parquet`` under :func:`_cache_dir`.
+    """
     from drive_irl.schema import read_table, write_table
 
-    base = {"v": 3, "sc": scenario.fingerprint(), "seed": seed, "ep": episodes or scenario.explore_episodes}
     key = json.dumps({**base, "styles": [s.weights for s in refine_styles], "ref": refine_episodes,
                       "f": list(features), "g": discount}, sort_keys=True)
 
     def cached(k: str, make: Callable[[], pd.DataFrame]) -> pd.DataFrame:
-        p = _cache_dir() / f"world-{scenario.name}-{hashlib.sha1(k.encode()).hexdigest()[:12]}.parquet"
+        p = _cache_dir() / f"{cache_prefix}-{hashlib.sha1(k.encode()).hexdigest()[:12]}.parquet"
         if cache and p.exists():
             return read_table(p)
         t = make()
@@ -482,15 +510,14 @@ def world_model(
     def build() -> pd.DataFrame:
         # the random exploration does not depend on the styles: cached on its own, models refined with
         # different styles (the experts', the learned rewards') share it
-        table = cached(json.dumps({**base, "part": "explore"}, sort_keys=True),
-                       lambda: explore(scenario, episodes=episodes, seed=seed, progress=progress))
+        table = cached(json.dumps({**base, "part": "explore"}, sort_keys=True), explore_fn)
         if refine_styles:
             model0 = build_driving_mdp(table, disc=scenario.disc, features=features, discount=discount)
             parts = [table]
             for j, st in enumerate(refine_styles):
-                parts.append(collect(scenario, ExpertPolicy(model0, st.weights), episodes=refine_episodes,
-                                     seed=seed + 1000 * (j + 1), style="explore",
-                                     first_episode=EXPLORE_EPISODE_BASE + 10_000 * (j + 1), progress=progress))
+                parts.append(collect_fn(scenario, ExpertPolicy(model0, st.weights), episodes=refine_episodes,
+                                        seed=seed + 1000 * (j + 1), style="explore",
+                                        first_episode=EXPLORE_EPISODE_BASE + 10_000 * (j + 1), progress=progress))
             table = coerce(pd.concat(parts, ignore_index=True))
             table.attrs = {}
             set_meta(table, scenario=scenario.to_dict(), seed=seed)

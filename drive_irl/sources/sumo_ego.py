@@ -57,15 +57,14 @@ import numpy as np
 import pandas as pd
 
 from drive_irl.features.driving import DEFAULT_FEATURES
-from drive_irl.mdp.driving import Discretisation, DrivingMDP, build_driving_mdp
+from drive_irl.mdp.driving import Discretisation, DrivingMDP
 from drive_irl.schema import ACTIONS, coerce, empty_table, set_meta, validate
 from drive_irl.sources.highway import (
     EXPLORE_EPISODE_BASE,
     SENSE_RANGE,
-    ExpertPolicy,
     ScenarioError,
     Style,
-    _cache_dir,
+    estimate_world_model,
     explore_policy,
     scenario_dir,
 )
@@ -545,41 +544,13 @@ def world_model_sumo(
     """The driving MDP of an ego scenario, as :func:`drive_irl.sources.highway.world_model` builds it for
     highway-env: exploration with random meta-actions, then ``refine_episodes`` episodes per style in
     ``refine_styles`` planned on the first model; cached under ``$DRIVE_IRL_CACHE`` by fingerprint and seed."""
-    from drive_irl.schema import read_table, write_table
-
     base = {"v": 1, "sim": "sumo", "sc": scenario.fingerprint(), "seed": seed,
             "ep": episodes or scenario.explore_episodes}
-    key = json.dumps({**base, "styles": [s.weights for s in refine_styles], "ref": refine_episodes,
-                      "f": list(features), "g": discount}, sort_keys=True)
-
-    def cached(k: str, make: Callable[[], pd.DataFrame]) -> pd.DataFrame:
-        p = _cache_dir() / f"world-sumo-{scenario.name}-{hashlib.sha1(k.encode()).hexdigest()[:12]}.parquet"
-        if cache and p.exists():
-            return read_table(p)
-        t = make()
-        if cache:
-            with contextlib.suppress(OSError):
-                write_table(t, p)
-        return t
-
-    def build() -> pd.DataFrame:
-        table = cached(json.dumps({**base, "part": "explore"}, sort_keys=True),
-                       lambda: explore_sumo(scenario, episodes=episodes, seed=seed, progress=progress))
-        if refine_styles:
-            model0 = build_driving_mdp(table, disc=scenario.disc, features=features, discount=discount)
-            parts = [table]
-            for j, st in enumerate(refine_styles):
-                parts.append(collect_sumo(scenario, ExpertPolicy(model0, st.weights), episodes=refine_episodes,
-                                          seed=seed + 1000 * (j + 1), style="explore",
-                                          first_episode=EXPLORE_EPISODE_BASE + 10_000 * (j + 1), progress=progress))
-            table = coerce(pd.concat(parts, ignore_index=True))
-            table.attrs = {}
-            set_meta(table, scenario=scenario.to_dict(), seed=seed)
-        return table
-
-    table = cached(key, build) if refine_styles else build()
-    model = build_driving_mdp(table, disc=scenario.disc, features=features, discount=discount)
-    return model, table
+    return estimate_world_model(
+        scenario, base=base, cache_prefix=f"world-sumo-{scenario.name}",
+        explore_fn=lambda: explore_sumo(scenario, episodes=episodes, seed=seed, progress=progress),
+        collect_fn=collect_sumo, seed=seed, refine_styles=refine_styles, refine_episodes=refine_episodes,
+        features=features, discount=discount, cache=cache, progress=progress)
 
 
 def drive_sumo(

@@ -28,6 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from drive_irl.demo import run_demo
+from drive_irl.parallel import close_client, local_client
 from drive_irl.evaluate.transfer import evaluate_transfer, markdown_table, target_rows, transfer_targets
 from drive_irl.reward import _jsonable, load_reward
 from drive_irl.schema import read_table
@@ -66,6 +67,8 @@ def main() -> int:
     ap.add_argument("--episodes", type=int, default=20)
     ap.add_argument("--table", action="store_true")
     ap.add_argument("--runs", default=str(ROOT / "runs"))
+    ap.add_argument("--workers", type=int, default=1,
+                    help="dask LocalCluster worker processes for the episodes (same numbers; default 1)")
     ap.add_argument("--train-dir", default=None,
                     help="a demo run folder to take the rewards and demonstrations from (default RUNS/transfer-train)")
     a = ap.parse_args()
@@ -76,14 +79,18 @@ def main() -> int:
         run_demo(train, scenario="default", styles=STYLES, episodes=a.train_episodes, heldout=2,
                  explore_episodes=a.train_explore, transfer=None, bayesian=False)
         print(f"train: {time.process_time() - t:.0f} s CPU")
-    for name in a.scenario:
-        rewards = {s: load_reward(train / "rewards" / f"{s}.json") for s in STYLES}
-        demos = read_table(train / "demos.parquet")
-        t = time.process_time()
-        res = evaluate_transfer(rewards, name, episodes=a.episodes, out=runs / f"transfer-{name}",
-                                true_styles={s: load_style(s) for s in STYLES}, train_demos=demos, log=print,
-                                progress=False)
-        print(f"{name}: {time.process_time() - t:.0f} s CPU (main process), {res['elapsed_s']:.0f} s wall")
+    client = local_client(a.workers) if a.scenario else None
+    try:
+        for name in a.scenario:
+            rewards = {s: load_reward(train / "rewards" / f"{s}.json") for s in STYLES}
+            demos = read_table(train / "demos.parquet")
+            t = time.process_time()
+            res = evaluate_transfer(rewards, name, episodes=a.episodes, out=runs / f"transfer-{name}",
+                                    true_styles={s: load_style(s) for s in STYLES}, train_demos=demos, log=print,
+                                    progress=False, client=client)
+            print(f"{name}: {time.process_time() - t:.0f} s CPU (main process), {res['elapsed_s']:.0f} s wall")
+    finally:
+        close_client(client)
     if a.table:
         results = {}
         for p in sorted(runs.glob("transfer-*/transfer.json")):

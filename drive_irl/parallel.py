@@ -32,7 +32,9 @@ def dask_client(scheduler: str | None = None, *, workers: int = 2, processes: bo
         raise DriveIRLError("--backend dask needs dask.distributed: pip install 'drive_irl[dask]'") from None
     if scheduler:
         return Client(scheduler)
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes, dashboard_address=None)
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=processes,
+                           dashboard_address=":0",  # an unused port: two clusters on one machine do not collide
+                           worker_dashboard_address=None)
     return Client(cluster)
 
 

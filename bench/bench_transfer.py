@@ -43,14 +43,14 @@ def _f(e, d=1):
     return f"{e['mean']:.{d}f} [{e['lo']:.{d}f}, {e['hi']:.{d}f}]"
 
 
-def compact_table(results: dict) -> list[str]:
+def compact_table(results: dict, *, prefix: str = "", default_label: str = "default") -> list[str]:
     """README table: per scenario and style, EVD / collision rate / headway W1 of learned, BC and default."""
     lines = ["| scenario (episodes) | style | expert collisions | learned: EVD | collisions | headway W1 [s] | "
-             "BC: EVD | collisions | headway W1 [s] | default: EVD | collisions | headway W1 [s] |",
+             f"BC: EVD | collisions | headway W1 [s] | {default_label}: EVD | collisions | headway W1 [s] |",
              "|---" * 12 + "|"]
     for name, res in results.items():
         for s, by in res["summary"].items():
-            row = [f"{name} ({res['settings']['episodes']})", s, _f(by["expert"]["collision_rate"], 2)]
+            row = [f"{prefix}{name} ({res['settings']['episodes']})", s, _f(by["expert"]["collision_rate"], 2)]
             for d in ("learned", "bc", "default"):
                 e = by.get(d) or {}
                 row += [_f(e.get("evd")), _f(e.get("collision_rate"), 2), _f(e.get("headway_w1"), 2)]

@@ -25,6 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
+from bench_transfer import compact_table as highway_table  # noqa: E402  (bench/ is on sys.path)
 from drive_irl.cli import main as cli
 from drive_irl.evaluate.transfer import target_rows
 from drive_irl.reward import _jsonable
@@ -32,25 +33,9 @@ from drive_irl.reward import _jsonable
 STYLES = ("speedy", "cautious", "keep-right")
 
 
-def _f(e, d=1):
-    if not e or e.get("mean") is None:
-        return "–"
-    return f"{e['mean']:.{d}f} [{e['lo']:.{d}f}, {e['hi']:.{d}f}]"
-
-
 def compact_table(results: dict) -> list[str]:
     """Per scenario and style: EVD / collision rate / headway W1 of learned, BC and SUMO's default driver."""
-    head = ("| scenario (episodes) | style | expert collisions | learned: EVD | collisions | headway W1 [s] | "
-            "BC: EVD | collisions | headway W1 [s] | SUMO default: EVD | collisions | headway W1 [s] |")
-    lines = [head, "|---" * 12 + "|"]
-    for name, res in results.items():
-        for s, by in res["summary"].items():
-            row = [f"sumo:{name} ({res['settings']['episodes']})", s, _f(by["expert"]["collision_rate"], 2)]
-            for d in ("learned", "bc", "default"):
-                e = by.get(d) or {}
-                row += [_f(e.get("evd")), _f(e.get("collision_rate"), 2), _f(e.get("headway_w1"), 2)]
-            lines.append("| " + " | ".join(row) + " |")
-    return lines
+    return highway_table(results, prefix="sumo:", default_label="SUMO default")
 
 
 def main() -> int:

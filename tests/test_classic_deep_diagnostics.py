@@ -3,12 +3,12 @@ stochastic demonstrator, the Euclidean Objectworld reward and the reproduce sett
 
 import numpy as np
 import pytest
-from random_mdps import random_mdp
+from random_mdps import assert_reward_gradient_matches_finite_differences, random_mdp
 from test_deep import sample
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.irl.deep import StepWeightedDemonstrations, fit_deep_maxent
-from drive_irl.irl.maxent import Demonstrations, reward_gradient
+from drive_irl.irl.maxent import Demonstrations
 from drive_irl.reproduce import DEEP_L2, run_evd_curve
 from drive_irl.testbeds import TestbedError, binaryworld, objectworld
 
@@ -35,16 +35,7 @@ def test_reward_gradient_is_exact_with_step_weights(horizon):
     d = sample(mdp, np.full((6, 3), 1 / 3), 10, 6, rng)
     demos = StepWeightedDemonstrations(d.states, d.actions)
     r = rng.normal(size=(6, 3))
-    _, g, _ = reward_gradient(mdp, demos, r, horizon=horizon)
-    eps = 1e-6
-    fd = np.zeros_like(r)
-    for s in range(6):
-        for a in range(3):
-            e = np.zeros_like(r)
-            e[s, a] = eps
-            fd[s, a] = (reward_gradient(mdp, demos, r + e, horizon=horizon)[0]
-                        - reward_gradient(mdp, demos, r - e, horizon=horizon)[0]) / (2 * eps)
-    np.testing.assert_allclose(g, fd, rtol=1e-5, atol=1e-8)
+    assert_reward_gradient_matches_finite_differences(mdp, demos, r, horizon)
 
 
 def test_fit_deep_maxent_step_weights_option():

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 import torch
-from random_mdps import random_mdp
+from random_mdps import assert_reward_gradient_matches_finite_differences, random_mdp
 
 from drive_irl.irl.deep import RewardNet, fit_deep_maxent, state_only_features
 from drive_irl.irl.maxent import Demonstrations, fit_maxent, maxent_objective, reward_gradient
@@ -40,16 +40,7 @@ def test_reward_gradient_matches_finite_differences(horizon, terminal):
     rng = np.random.default_rng(2)
     demos = sample(mdp, np.full((6, 3), 1 / 3), 12, 6, rng)
     r = rng.normal(size=(6, 3))
-    _, g, _ = reward_gradient(mdp, demos, r, horizon=horizon)
-    eps = 1e-6
-    fd = np.zeros_like(r)
-    for s in range(6):
-        for a in range(3):
-            e = np.zeros_like(r)
-            e[s, a] = eps
-            fd[s, a] = (reward_gradient(mdp, demos, r + e, horizon=horizon)[0]
-                        - reward_gradient(mdp, demos, r - e, horizon=horizon)[0]) / (2 * eps)
-    np.testing.assert_allclose(g, fd, rtol=1e-5, atol=1e-8)
+    assert_reward_gradient_matches_finite_differences(mdp, demos, r, horizon)
 
 
 def test_maxent_objective_is_reward_gradient_through_features():

@@ -43,22 +43,9 @@ class StepWeightedDemonstrations(Demonstrations):
     for any decision weights, so only the weights change.
     """
 
-    def weights(self, mdp: TabularMDP, horizon: int | None) -> tuple[np.ndarray, np.ndarray]:
-        """Visit counts of the demonstrated decisions, averaged over demonstrations: ``W_sa`` (S, A) (or
-        (H, S, A) with a horizon) and ``W_s``."""
-        S, A = mdp.n_states, mdp.n_actions
-        H = horizon
-        W_sa = np.zeros((S, A) if H is None else (H, S, A))
-        for s, a in zip(self.states, self.actions):
-            t = np.arange(len(s))
-            keep = a >= 0
-            if H is not None:
-                keep &= t < H
-                np.add.at(W_sa, (t[keep], s[keep], a[keep]), 1.0)
-            else:
-                np.add.at(W_sa, (s[keep], a[keep]), 1.0)
-        W_sa /= len(self)
-        return W_sa, W_sa.sum(axis=-1)
+    def step_weights(self, t: np.ndarray, discount: float) -> np.ndarray:
+        """Every decision weighs 1, whatever its step."""
+        return np.ones(len(t))
 
 
 class RewardNet(nn.Module):

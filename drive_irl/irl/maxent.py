@@ -88,23 +88,27 @@ class Demonstrations:
         p = np.bincount([s[0] for s in self.states if len(s)], minlength=n_states).astype(float)
         return p / p.sum()
 
+    def step_weights(self, t: np.ndarray, discount: float) -> np.ndarray:
+        """Weight of the decision at step ``t`` of a demonstration: ``discount ** t``."""
+        return discount ** t
+
     def weights(self, mdp: TabularMDP, horizon: int | None) -> tuple[np.ndarray, np.ndarray]:
-        """Discounted visit weights of the demonstrated decisions, averaged over demonstrations.
+        """Visit weights of the demonstrated decisions (:meth:`step_weights`), averaged over demonstrations.
 
         Returns ``W_sa`` of shape (S, A) (or (H, S, A) with a horizon) and the matching state weights ``W_s``.
         """
         S, A = mdp.n_states, mdp.n_actions
-        g = mdp.discount
         H = horizon
         W_sa = np.zeros((S, A) if H is None else (H, S, A))
         for s, a in zip(self.states, self.actions):
             t = np.arange(len(s))
+            w = self.step_weights(t, mdp.discount)
             keep = a >= 0
             if H is not None:
                 keep &= t < H
-                np.add.at(W_sa, (t[keep], s[keep], a[keep]), g ** t[keep])
+                np.add.at(W_sa, (t[keep], s[keep], a[keep]), w[keep])
             else:
-                np.add.at(W_sa, (s[keep], a[keep]), g ** t[keep])
+                np.add.at(W_sa, (s[keep], a[keep]), w[keep])
         W_sa /= len(self)
         return W_sa, W_sa.sum(axis=-1)
 

@@ -173,3 +173,43 @@ def test_side_aware_transitions_separate_blocked_from_clear_lane_changes():
     impossible = [s for s in range(disc.n_states - 1) if not disc.possible(s)]
     assert impossible and P[:, :, impossible].max() == 0.0
     assert not any("left=clear" in n and "lane=1" in n for n in m.unseen)
+
+
+def test_closing_flag_marks_a_faster_ego_behind_a_slower_leader():
+    disc = Discretisation(lanes=3, closing=True, closing_speed=2.5)
+    df = rows([20.0] * 4, [1] * 4, [30.0, 30.0, np.nan, 30.0], ["IDLE"] * 4)
+    # 5 m/s faster than the leader: closing; 2 m/s: not; no leader: not, whatever the speed column says
+    df["leader_speed"] = [15.0, 18.0, 5.0, np.nan]
+    s = disc.encode_table(df)
+    assert [disc.unravel(int(x))[4] for x in s] == [1, 0, 0, 0]
+    assert disc.n_states == 5 * 3 * 5 * 2 + 1
+    assert Discretisation.from_dict(disc.to_dict()) == disc
+    assert "closing" in disc.state_name(int(s[0])) and "not-closing" in disc.state_name(int(s[1]))
+    row = df.iloc[0].to_dict()
+    assert disc.encode_row(row) == s[0]
+    del row["leader_speed"]
+    with pytest.raises(Exception, match="lacks the column 'leader_speed'"):
+        disc.encode_row(row)
+
+
+def test_closing_aware_transitions_separate_closing_from_following():
+    """At the same time headway, closing on a slower leader crashes and following one does not: the model must
+    tell them apart, and a planner must brake only when closing."""
+    disc = Discretisation(speeds=(20.0, 25.0), lanes=1, headway_edges=(1.0,), closing=True)
+    eps = []
+    for e in range(30):
+        closing = e % 2 == 0
+        n = 2 if closing else 3  # 20 m at 25 m/s: 0.8 s of headway either way
+        d = rows([25.0] * n, [0] * n, [20.0] * n, ["IDLE"] * (n - 1) + [None],
+                 crashed=[False, True] if closing else None, episode=e)
+        d["leader_speed"] = 15.0 if closing else 25.0
+        eps.append(d)
+    m = build_driving_mdp(coerce(pd.concat(eps)), disc=disc, smoothing=1.0)
+    P = m.mdp.P.toarray().reshape(disc.n_states, 5, disc.n_states)
+    idle = ACTIONS.index("IDLE")
+    s_close, s_follow = disc.index(1, 0, 0, 0, 1), disc.index(1, 0, 0, 0, 0)
+    assert P[s_close, idle, disc.crashed] > 0.8
+    assert P[s_follow, idle, disc.crashed] < 0.1
+    np.testing.assert_allclose(P.sum(axis=2), 1.0)
+    # the crash risk of the closing state carries over to the unseen speed bin through the (h, k, c, a) back-off
+    assert P[disc.index(0, 0, 0, 0, 1), idle, disc.crashed] > 0.5 > P[disc.index(0, 0, 0, 0, 0), idle, disc.crashed]

@@ -60,7 +60,7 @@ def test_expert_prefers_what_its_reward_says(tiny):
     model, _ = world_model(tiny, episodes=2)
     fast = ExpertPolicy(model, {"speed": 5.0, "collision": -5.0}, greedy=True)
     slow = ExpertPolicy(model, {"speed": -5.0, "collision": -5.0}, greedy=True)
-    row = {"speed": 25.0, "lane": 0, "gap": float("nan"), "crashed": False, "lanes": 2,
+    row = {"speed": 25.0, "lane": 0, "gap": float("nan"), "leader_speed": float("nan"), "crashed": False, "lanes": 2,
            "left_lead_gap": float("nan"), "left_follow_gap": float("nan"),
            "right_lead_gap": float("nan"), "right_follow_gap": float("nan")}
     assert ACTIONS[int(np.argmax(fast.action_probabilities(row)))] == "FASTER"

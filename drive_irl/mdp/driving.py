@@ -1,6 +1,7 @@
 """The driving MDP: discretised driving states, the five meta-actions, transitions estimated from trajectories.
 
-A state is ``(speed bin, lane, headway bin)`` plus one absorbing *crashed* state; the actions are highway-env's
+A state is ``(speed bin, lane, headway bin)`` (optionally with side-lane and closing flags) plus one absorbing
+*crashed* state; the actions are highway-env's
 meta-actions (:data:`drive_irl.schema.ACTIONS`). Transitions are counted from consecutive rows of trajectory
 tables (any source: highway-env, SUMO) and smoothed towards a structural prior -- the state the action
 intends (one speed bin up for FASTER, one lane over for a lane change, same headway) -- so that pairs never
@@ -46,12 +47,16 @@ SIDE_GAPS: tuple[str, ...] = tuple(c.name for c in SIDE_COLUMNS)
 class Discretisation:
     """How continuous driving states map to MDP states.
 
-    A state is ``(speed bin, lane, headway bin[, side])`` plus the absorbing crashed state. With ``side_lanes``
+    A state is ``(speed bin, lane, headway bin[, closing][, side])`` plus the absorbing crashed state. With ``side_lanes``
     the state also says whether the lane to the left and the lane to the right are *clear* for a lane change:
     the lane exists, its leader is at least ``side_headway`` seconds (at the ego's speed) ahead and its follower at
     least ``side_rear_gap`` metres behind. Without it a planner changes lanes blind: in dense traffic the crash
     risk of a lane change depends mostly on the target lane's leader gap (measured on random exploration of the
     default scenario: 60-100% crashes within two steps below 5 m, 8-20% above 20 m, 18% when keeping the lane).
+    With ``closing`` the state also says whether the ego is closing on its leader, faster than it by more than
+    ``closing_speed``: a time headway alone does not tell a planner that the gap is about to vanish (on random
+    exploration of the default scenario, below 0.5 s of headway 48% of the steps closing by more than 2.5 m/s ended
+    in a crash at the next step, none of the others).
 
     Attributes
     ----------
@@ -70,6 +75,10 @@ class Discretisation:
         Minimum time gap [s] to the target lane's leader for that lane to count as clear.
     side_rear_gap : float
         Minimum gap [m] to the target lane's follower for that lane to count as clear.
+    closing : bool
+        Add the closing flag to the state (needs ``leader_speed`` in the tables).
+    closing_speed : float
+        Speed excess over the leader [m/s] above which the ego is closing on it.
     """
 
     speeds: tuple[float, ...] = (15.0, 20.0, 25.0, 30.0, 35.0)
@@ -79,6 +88,8 @@ class Discretisation:
     side_lanes: bool = False
     side_headway: float = 0.75
     side_rear_gap: float = 5.0
+    closing: bool = False
+    closing_speed: float = 2.5
 
     @property
     def n_speeds(self) -> int:
@@ -94,8 +105,13 @@ class Discretisation:
         return 4 if self.side_lanes else 1
 
     @property
+    def n_closing(self) -> int:
+        """Closing configurations per (speed, lane, headway): 2 (closing on the leader or not) or 1."""
+        return 2 if self.closing else 1
+
+    @property
     def n_states(self) -> int:
-        return self.n_speeds * self.lanes * self.n_headway * self.n_side + 1
+        return self.n_speeds * self.lanes * self.n_headway * self.n_closing * self.n_side + 1
 
     @property
     def crashed(self) -> int:
@@ -108,43 +124,50 @@ class Discretisation:
         mids = [(e[i] + e[i + 1]) / 2 for i in range(len(e) - 1)]
         return np.array(mids + [HEADWAY_CLIP])
 
-    def index(self, speed_bin: np.ndarray, lane: np.ndarray, hw_bin: np.ndarray, side: np.ndarray | int = 0) -> np.ndarray:
-        """State index; ``side = 2 * left_clear + right_clear`` (0 without side lanes)."""
-        return ((np.asarray(speed_bin) * self.lanes + np.asarray(lane)) * self.n_headway
-                + np.asarray(hw_bin)) * self.n_side + np.asarray(side)
+    def index(self, speed_bin: np.ndarray, lane: np.ndarray, hw_bin: np.ndarray, side: np.ndarray | int = 0,
+              closing: np.ndarray | int = 0) -> np.ndarray:
+        """State index; ``side = 2 * left_clear + right_clear`` (0 without side lanes), ``closing`` 0 or 1 (0
+        without the closing flag)."""
+        hk = (np.asarray(speed_bin) * self.lanes + np.asarray(lane)) * self.n_headway + np.asarray(hw_bin)
+        return (hk * self.n_closing + np.asarray(closing)) * self.n_side + np.asarray(side)
 
-    def unravel(self, s: int) -> tuple[int, int, int, int]:
-        """``(speed bin, lane, headway bin, side)`` of a non-crashed state."""
+    def unravel(self, s: int) -> tuple[int, int, int, int, int]:
+        """``(speed bin, lane, headway bin, side, closing)`` of a non-crashed state."""
         o = s % self.n_side
         rest = s // self.n_side
+        k = rest % self.n_closing
+        rest //= self.n_closing
         hw = rest % self.n_headway
         rest //= self.n_headway
-        return rest // self.lanes, rest % self.lanes, hw, o
+        return rest // self.lanes, rest % self.lanes, hw, o, k
 
     def possible(self, s: int) -> bool:
         """Whether a non-crashed state can occur: no clear flag for a lane that does not exist."""
-        _, l, _, o = self.unravel(s)
+        _, l, _, o, _ = self.unravel(s)
         return not ((o & 2 and l >= self.lanes - 1) or (o & 1 and l <= 0))
 
     def state_name(self, s: int) -> str:
         if s == self.crashed:
             return "crashed"
-        v, l, h, o = self.unravel(s)
+        v, l, h, o, k = self.unravel(s)
         hw = self.headway_reps()[h]
         name = f"v={self.speeds[v]:g} lane={l} thw~{hw:g}s"
+        if self.closing:
+            name += " closing" if k else " not-closing"
         if self.side_lanes:
             name += f" left={'clear' if o & 2 else 'blocked'} right={'clear' if o & 1 else 'blocked'}"
         return name
 
     def encode(self, speed: np.ndarray, lane: np.ndarray, gap: np.ndarray, crashed: np.ndarray,
-               side: np.ndarray | None = None) -> np.ndarray:
+               side: np.ndarray | None = None, leader_speed: np.ndarray | None = None) -> np.ndarray:
         """Map per-row continuous values to state indices.
 
         Parameters
         ----------
         speed : [m/s]; lane : index, 0 = rightmost (values >= ``lanes`` are clipped to the leftmost lane);
         gap : [m], NaN for no leader; crashed : bool; side : ``2 * left_clear + right_clear`` per row
-        (:meth:`side_flags`), required with ``side_lanes``.
+        (:meth:`side_flags`), required with ``side_lanes``; leader_speed : [m/s], NaN for no leader, required
+        with ``closing``.
         """
         speed = np.asarray(speed, dtype=float)
         sp_bin = np.abs(speed[:, None] - np.asarray(self.speeds)[None, :]).argmin(axis=1)
@@ -161,7 +184,14 @@ class Discretisation:
             o = o & np.where(lane >= self.lanes - 1, 1, 3) & np.where(lane <= 0, 2, 3)
         else:
             o = 0
-        s = self.index(sp_bin, lane, hw_bin, o)
+        if self.closing:
+            if leader_speed is None:
+                raise DriveIRLError("Discretisation.encode: closing is on, so the leaders' speeds are needed")
+            with np.errstate(invalid="ignore"):
+                k = ((speed - np.asarray(leader_speed, dtype=float) > self.closing_speed) & ~np.isnan(gap)).astype(int)
+        else:
+            k = 0
+        s = self.index(sp_bin, lane, hw_bin, o, k)
         return np.where(np.asarray(crashed, dtype=bool), self.crashed, s)
 
     def side_flags(self, df: pd.DataFrame | Mapping[str, Any]) -> np.ndarray:
@@ -199,11 +229,23 @@ class Discretisation:
 
         return 2 * clear("left", lane < lanes - 1).astype(int) + clear("right", lane > 0).astype(int)
 
+    def _leader_speed(self, df: pd.DataFrame | Mapping[str, Any]) -> np.ndarray | None:
+        if not self.closing:
+            return None
+        if "leader_speed" not in df:
+            raise DriveIRLError("the driving MDP sees whether the ego closes on its leader (closing = true) but the "
+                                "table lacks the column 'leader_speed' (speed of the leader, m/s)")
+        v = df["leader_speed"]
+        if np.isscalar(v) or v is None or v is pd.NA:
+            return np.array([np.nan if v is None or v is pd.NA else v], dtype=float)
+        return pd.Series(v).to_numpy(dtype=float, na_value=np.nan)
+
     def encode_table(self, df: pd.DataFrame) -> np.ndarray:
         """State index of every row of a trajectory table (see :meth:`encode`)."""
         side = self.side_flags(df) if self.side_lanes else None
         return self.encode(df["speed"].to_numpy(float), df["lane"].to_numpy(float, na_value=np.nan),
-                           df["gap"].to_numpy(float, na_value=np.nan), df["crashed"].to_numpy(bool), side)
+                           df["gap"].to_numpy(float, na_value=np.nan), df["crashed"].to_numpy(bool), side,
+                           self._leader_speed(df))
 
     def encode_row(self, row: Mapping[str, Any]) -> int:
         """State index of one row given as a dict (a policy's observation)."""
@@ -211,7 +253,8 @@ class Discretisation:
         lane = row.get("lane")
         return int(self.encode(np.array([row["speed"]], dtype=float),
                                np.array([np.nan if lane is None or lane is pd.NA else lane], dtype=float),
-                               np.array([row["gap"]], dtype=float), np.array([bool(row["crashed"])]), side)[0])
+                               np.array([row["gap"]], dtype=float), np.array([bool(row["crashed"])]), side,
+                               self._leader_speed(row))[0])
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -224,7 +267,8 @@ class Discretisation:
         return cls(speeds=tuple(d["speeds"]), lanes=int(d["lanes"]), headway_edges=tuple(d["headway_edges"]),
                    decision_period=float(d.get("decision_period", 1.0)),
                    side_lanes=bool(d.get("side_lanes", False)), side_headway=float(d.get("side_headway", 0.75)),
-                   side_rear_gap=float(d.get("side_rear_gap", 5.0)))
+                   side_rear_gap=float(d.get("side_rear_gap", 5.0)), closing=bool(d.get("closing", False)),
+                   closing_speed=float(d.get("closing_speed", 2.5)))
 
 
 def has_side_gaps(df: pd.DataFrame) -> bool:
@@ -240,7 +284,7 @@ def state_features(disc: Discretisation, names: Sequence[str] = DEFAULT_FEATURES
     hw = disc.headway_reps()
     step = np.diff(disc.speeds).mean() if disc.n_speeds > 1 else 0.0
     for s in range(S - 1):
-        v, l, h, _ = disc.unravel(s)
+        v, l, h, _, _ = disc.unravel(s)
         speed = disc.speeds[v]
         for a in range(A):
             vals = {
@@ -273,26 +317,29 @@ def _change_context(disc: Discretisation, l: np.ndarray, o: np.ndarray, a: np.nd
 def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2: np.ndarray, alpha: float) -> np.ndarray:
     """Factored estimate of P(s' | s, a), shape (S*A, S).
 
-    ``P(s'|s,a) = p_crash(v,h,c,a) [s' = crashed] + (1 - p_crash) P(v'|v,a) P(l'|l,a) P(h'|v,h,c,a) P(o'|v,o,a,l')``
-    with ``c`` the lane-change context (:func:`_change_context`) and ``o`` the side flags. ``p_crash`` backs off
-    to the crash rate per (c, a), ``P(h'|v,h,c,a)`` to the pooled ``P(h'|h,c)``, the speed and lane factors to
-    the intended outcome of the action, each side flag to its rate per (o, a); each with pseudo-count ``alpha``.
-    A side flag of a lane that does not exist at ``l'`` is 0.
+    ``P(s'|s,a) = p_crash(v,h,k,c,a) [s' = crashed]
+    + (1 - p_crash) P(v'|v,a) P(l'|l,a) P(h',k'|v,h,k,c,a) P(o'|v,o,a,l')``
+    with ``c`` the lane-change context (:func:`_change_context`), ``k`` the closing flag and ``o`` the side flags.
+    ``p_crash`` backs off to the crash rate per (h, k, c, a) and that to the rate per (c, a);
+    ``P(h',k'|v,h,k,c,a)`` backs off to the pooled ``P(h',k'|h,k,c)``, the speed and lane factors to the intended
+    outcome of the action, each side flag to its rate per (o, a); each with pseudo-count ``alpha``. A side flag of
+    a lane that does not exist at ``l'`` is 0.
     """
-    nv, L, nh, A, no = disc.n_speeds, disc.lanes, disc.n_headway, len(ACTIONS), disc.n_side
+    nv, L, nh, A, no, nk = disc.n_speeds, disc.lanes, disc.n_headway, len(ACTIONS), disc.n_side, disc.n_closing
     crash = s2 == disc.crashed
-    v, l, h, o = np.array([disc.unravel(int(x)) for x in s]).T.reshape(4, -1)
+    v, l, h, o, k = np.array([disc.unravel(int(x)) for x in s]).T.reshape(5, -1)
     c = _change_context(disc, l, o, a)
     ok = ~crash
-    v2, l2, h2, o2 = (np.array([disc.unravel(int(x)) for x in s2[ok]]).T.reshape(4, -1) if ok.any()
-                      else (np.zeros(0, int),) * 4)
-    # crash factor
-    n = np.zeros((nv, nh, 3, A))
-    nc = np.zeros((nv, nh, 3, A))
-    np.add.at(n, (v, h, c, a), 1.0)
-    np.add.at(nc, (v[crash], h[crash], c[crash], a[crash]), 1.0)
-    pc_ca = (nc.sum(axis=(0, 1)) + 0.5) / (n.sum(axis=(0, 1)) + 1.0)
-    p_crash = (nc + alpha * pc_ca) / (n + alpha)
+    v2, l2, h2, o2, k2 = (np.array([disc.unravel(int(x)) for x in s2[ok]]).T.reshape(5, -1) if ok.any()
+                          else (np.zeros(0, int),) * 5)
+    # crash factor, backed off (v, h, k, c, a) -> (h, k, c, a) -> (c, a)
+    n = np.zeros((nv, nh, nk, 3, A))
+    nc = np.zeros((nv, nh, nk, 3, A))
+    np.add.at(n, (v, h, k, c, a), 1.0)
+    np.add.at(nc, (v[crash], h[crash], k[crash], c[crash], a[crash]), 1.0)
+    pc_ca = (nc.sum(axis=(0, 1, 2)) + 0.5) / (n.sum(axis=(0, 1, 2)) + 1.0)
+    pc_hkca = (nc.sum(axis=0) + alpha * pc_ca) / (n.sum(axis=0) + alpha)
+    p_crash = (nc + alpha * pc_hkca) / (n + alpha)
     # speed and lane factors, backed off to the intended outcome
     Pv = np.zeros((nv, A, nv))
     np.add.at(Pv, (v[ok], a[ok], v2), 1.0)
@@ -306,28 +353,31 @@ def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2
             Pl[li, ai, min(li + 1, L - 1) if ai == A_LEFT else max(li - 1, 0) if ai == A_RIGHT else li] += alpha
     Pv /= Pv.sum(axis=2, keepdims=True)
     Pl /= Pl.sum(axis=2, keepdims=True)
-    # headway factor, backed off to the pooled P(h'|h, c)
+    # joint headway-and-closing factor over hk = h * nk + k, backed off to the pooled P(h',k'|h,k,c)
+    nhk = nh * nk
+    hk, hk2 = h * nk + k, h2 * nk + k2
     c_ok = c[ok]
-    Nh = np.zeros((nv, nh, 3, A, nh))
-    np.add.at(Nh, (v[ok], h[ok], c_ok, a[ok], h2), 1.0)
-    pool = Nh.sum(axis=(0, 3)) + np.eye(nh)[:, None, :]  # (h, c, h')
+    Nh = np.zeros((nv, nhk, 3, A, nhk))
+    np.add.at(Nh, (v[ok], hk[ok], c_ok, a[ok], hk2), 1.0)
+    pool = Nh.sum(axis=(0, 3)) + np.eye(nhk)[:, None, :]  # (hk, c, hk')
     pool /= pool.sum(axis=2, keepdims=True)
     Ph = (Nh + alpha * pool[None, :, :, None, :]) / (Nh.sum(axis=4, keepdims=True) + alpha)
     # side factors: P(left clear' | v, o, a) where the left lane exists at l', likewise right
     q = np.full((2, nv, no, A), 0.5)
     if disc.side_lanes:
-        for k, (bit, exists) in enumerate(((2, l2 < L - 1), (1, l2 > 0))):
+        for j, (bit, exists) in enumerate(((2, l2 < L - 1), (1, l2 > 0))):
             m = exists
             cnt = np.zeros((nv, no, A))
             pos = np.zeros((nv, no, A))
             np.add.at(cnt, (v[ok][m], o[ok][m], a[ok][m]), 1.0)
             np.add.at(pos, (v[ok][m], o[ok][m], a[ok][m]), ((o2[m] & bit) > 0).astype(float))
             back = (pos.sum(axis=0) + 0.5) / (cnt.sum(axis=0) + 1.0)  # per (o, a)
-            q[k] = (pos + alpha * back) / (cnt + alpha)
+            q[j] = (pos + alpha * back) / (cnt + alpha)
     S = disc.n_states
     P = np.zeros((S, A, S))
     for si in range(S - 1):
-        vi, li, hi, oi = disc.unravel(si)
+        vi, li, hi, oi, ki = disc.unravel(si)
+        hki = hi * nk + ki
         for ai in range(A):
             ci = int(_change_context(disc, np.array([li]), np.array([oi]), np.array([ai]))[0])
             if disc.side_lanes:
@@ -340,9 +390,10 @@ def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2
                 lo = Pl[li, ai][:, None] * po  # (l', o')
             else:
                 lo = Pl[li, ai][:, None]
-            joint = np.einsum("i,jl,k->ijkl", Pv[vi, ai], lo, Ph[vi, hi, ci, ai])  # (v', l', h', o')
-            P[si, ai, : S - 1] = (1 - p_crash[vi, hi, ci, ai]) * joint.ravel()
-            P[si, ai, S - 1] = p_crash[vi, hi, ci, ai]
+            # state order (v, l, h, k, o): hk' is the flattened (h', k') axis
+            joint = np.einsum("i,jl,k->ijkl", Pv[vi, ai], lo, Ph[vi, hki, ci, ai])  # (v', l', hk', o')
+            P[si, ai, : S - 1] = (1 - p_crash[vi, hi, ki, ci, ai]) * joint.ravel()
+            P[si, ai, S - 1] = p_crash[vi, hi, ki, ci, ai]
     return P.reshape(S * A, S)
 
 
@@ -351,11 +402,11 @@ def _intended(disc: Discretisation) -> np.ndarray:
     S, A = disc.n_states, len(ACTIONS)
     nxt = np.empty((S, A), dtype=int)
     for s in range(S - 1):
-        v, l, h, o = disc.unravel(s)
+        v, l, h, o, k = disc.unravel(s)
         for a in range(A):
             v2 = min(v + 1, disc.n_speeds - 1) if a == A_FASTER else max(v - 1, 0) if a == A_SLOWER else v
             l2 = min(l + 1, disc.lanes - 1) if a == A_LEFT else max(l - 1, 0) if a == A_RIGHT else l
-            nxt[s, a] = disc.index(v2, l2, h, o if disc.possible(disc.index(v2, l2, h, o)) else 0)
+            nxt[s, a] = disc.index(v2, l2, h, o if disc.possible(disc.index(v2, l2, h, o, k)) else 0, k)
     nxt[S - 1] = S - 1
     return nxt
 

@@ -163,7 +163,8 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
     if "env_id" not in d:
         raise ScenarioError(f"{p}: missing key 'env_id' (a highway-env id such as 'highway-fast-v0')")
     disc_d = d.get("discretisation", {})
-    known_disc = {"speeds", "headway_edges", "lanes", "decision_period", "side_lanes", "side_headway", "side_rear_gap"}
+    known_disc = {"speeds", "headway_edges", "lanes", "decision_period", "side_lanes", "side_headway", "side_rear_gap",
+              "closing", "closing_speed"}
     bad = set(disc_d) - known_disc
     if bad:
         raise ScenarioError(f"{p}: unknown key(s) {sorted(bad)} in [discretisation]; known: {sorted(known_disc)}")
@@ -179,6 +180,9 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
         side_lanes=bool(disc_d.get("side_lanes", True)),
         side_headway=float(disc_d.get("side_headway", 0.75)),
         side_rear_gap=float(disc_d.get("side_rear_gap", 5.0)),
+        # and the leader's speed: a planner that only sees the time headway runs into slower leaders
+        closing=bool(disc_d.get("closing", True)),
+        closing_speed=float(disc_d.get("closing_speed", 2.5)),
     )
     sc = Scenario(name=d.get("name", p.stem), env_id=d["env_id"], config=config, disc=disc,
                   explore_episodes=int(d.get("explore_episodes", 30)), description=d.get("description", ""),

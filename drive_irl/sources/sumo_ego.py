@@ -103,7 +103,8 @@ PREFIX = "sumo:"
 _TOP_KEYS = {"name", "description", "sumocfg", "explore_episodes", "ego", "discretisation"}
 _EGO_KEYS = {"route", "depart", "depart_lane", "depart_speed", "duration", "insert_timeout", "accel", "decel",
              "length", "min_gap", "max_speed", "speed_mode", "lane_change_mode"}
-_DISC_KEYS = {"speeds", "headway_edges", "lanes", "decision_period", "side_lanes", "side_headway", "side_rear_gap"}
+_DISC_KEYS = {"speeds", "headway_edges", "lanes", "decision_period", "side_lanes", "side_headway", "side_rear_gap",
+              "closing", "closing_speed"}
 
 
 @dataclass
@@ -256,6 +257,8 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
             side_lanes=bool(dd.get("side_lanes", True)),
             side_headway=float(dd.get("side_headway", 0.75)),
             side_rear_gap=float(dd.get("side_rear_gap", 5.0)),
+            closing=bool(dd.get("closing", False)),
+            closing_speed=float(dd.get("closing_speed", 2.5)),
         )
     except (TypeError, ValueError) as exc:
         raise ScenarioError(f"{p}: a value in [discretisation] has the wrong type: {exc}") from None

@@ -322,7 +322,7 @@ def _write_report(tmp: Path, summary: dict, fits, heldout_parts, rollouts) -> No
                 for n, v in ws.items():
                     lines.append(f"  | {n} | {true.get(n, 0.0):.2f} | {_num(v.get('mean'))} | "
                                  f"[{_num(v.get('lo'))}, {_num(v.get('hi'))}] |")
-                lines.append(f"\n  max R-hat {post.get('max_rhat')}, min ESS {post.get('min_ess')}")
+                lines.append(f"\n  max R-hat {_num(post.get('max_rhat'), 3)}, min ESS {_num(post.get('min_ess'), 0)}")
         lines.append("")
     if "transfer" in summary:
         lines += ["## Transfer to new traffic", "", f"See [transfer/report.md](transfer/report.md) (scenario "

@@ -29,7 +29,8 @@ sys.path.insert(0, str(ROOT))
 
 from drive_irl.demo import run_demo
 from drive_irl.parallel import close_client, local_client
-from drive_irl.evaluate.transfer import evaluate_transfer, markdown_table, target_rows, transfer_targets
+from drive_irl.evaluate.transfer import (TARGETS_HEADER, evaluate_transfer, markdown_table, target_rows,
+                                         transfer_targets)
 from drive_irl.reward import _jsonable, load_reward
 from drive_irl.schema import read_table
 from drive_irl.sources.highway import load_style
@@ -95,7 +96,8 @@ def main() -> int:
         results = {}
         for p in sorted(runs.glob("transfer-*/transfer.json")):
             res = json.loads(p.read_text())
-            res["targets"] = transfer_targets(res["summary"])  # recomputed: older runs lack the one-sided target
+            res["targets"] = transfer_targets(res["summary"], res.get("episodes"),
+                                              bootstrap=res["settings"].get("bootstrap", 400))  # recomputed from the saved rows
             results[p.parent.name.removeprefix("transfer-")] = res
         out = ROOT / "bench" / "results"
         out.mkdir(parents=True, exist_ok=True)
@@ -110,8 +112,7 @@ def main() -> int:
             tab = markdown_table(res, scenario_column=True)
             lines += tab if first else tab[2:]
             first = False
-        lines += ["", "| scenario | style | learned beats BC on EVD | collision rate expert / learned | within 10 points "
-                  "| not worse by > 10 points |", "|---|---|---|---|---|---|"]
+        lines += ["", "| scenario | style | " + TARGETS_HEADER, "|---" * 7 + "|"]
         for name, res in results.items():
             lines += target_rows(res["targets"], prefix=f"{name} | ")
         lines += ["", "Settings: " + "; ".join(

@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 
 from bench_transfer import compact_table as highway_table  # noqa: E402  (bench/ is on sys.path)
 from drive_irl.cli import main as cli
-from drive_irl.evaluate.transfer import target_rows
+from drive_irl.evaluate.transfer import TARGETS_HEADER, target_rows, transfer_targets
 from drive_irl.reward import _jsonable
 
 STYLES = ("speedy", "cautious", "keep-right")
@@ -70,10 +70,10 @@ def main() -> int:
             res = json.loads(p.read_text())
             results[res["scenario"]["name"]] = res
         lines = compact_table(results)
-        head = ("| scenario | style | learned beats BC on EVD | collision rate expert / learned | "
-                "within 10 points | not worse by > 10 points |")
-        lines += ["", head, "|---|---|---|---|---|---|"]
+        lines += ["", "| scenario | style | " + TARGETS_HEADER, "|---" * 7 + "|"]
         for name, res in results.items():
+            res["targets"] = transfer_targets(res["summary"], res.get("episodes"),
+                                              bootstrap=res["settings"].get("bootstrap", 400))
             lines += target_rows(res["targets"], prefix=f"sumo:{name} | ")
         out = ROOT / "bench" / "results"
         out.mkdir(parents=True, exist_ok=True)

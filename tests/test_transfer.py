@@ -223,3 +223,22 @@ def test_true_reward_as_learned_reward_gives_zero_evd(tmp_path):
     assert back["summary"]["keep-right"]["learned"]["evd"]["mean"] == 0.0
     assert len(back["episodes"]) == 4 * 2
     assert "| keep-right | learned | 0.00 [0.00, 0.00]" in (out / "report.md").read_text()
+
+
+def test_learned_minus_bc_is_paired_by_seed():
+    from drive_irl.evaluate.transfer import learned_minus_bc, transfer_targets
+
+    # BC earns 1 less than the learned reward on every seed, whatever the seed's own level: a paired difference
+    # of exactly -1 (the learned reward is better), although the unpaired spreads overlap widely
+    levels = [0.0, 50.0, -30.0, 10.0, 80.0]
+    rows = [{"style": "s", "driver": d, "episode": e, "return": lv - (1.0 if d == "bc" else 0.0)}
+            for e, lv in enumerate(levels) for d in ("learned", "bc")]
+    diff = learned_minus_bc(rows, "s")
+    assert diff["mean"] == pytest.approx(-1.0) and diff["hi"] == pytest.approx(-1.0) and diff["n"] == 5
+    assert learned_minus_bc(rows, "other") is None
+    summary = {"s": {d: {"evd": {"mean": m}, "collision_rate": {"mean": 0.0}}
+                     for d, m in (("expert", 0.0), ("learned", 0.0), ("bc", 1.0))}}
+    t = transfer_targets(summary, rows)["s"]
+    assert t["learned_vs_bc"] == "better" and t["learned_beats_bc_on_evd"]
+    flipped = [{**r, "return": -r["return"]} for r in rows]  # now BC is better on every seed
+    assert transfer_targets(summary, flipped)["s"]["learned_vs_bc"] == "worse"

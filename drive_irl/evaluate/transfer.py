@@ -615,7 +615,7 @@ def evaluate_transfer(
             summary[s][d] = entry
         if bc_note:
             summary[s]["bc"] = {"note": bc_note}
-    targets = transfer_targets(summary)
+    targets = transfer_targets(summary, ep_rows, bootstrap=bootstrap)
 
     res: dict[str, Any] = {
         "scenario": sc.to_dict(),
@@ -648,17 +648,42 @@ def evaluate_transfer(
     return res
 
 
-def transfer_targets(summary: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
+def learned_minus_bc(episodes: Sequence[Mapping[str, Any]], style: str, *, bootstrap: int = 400,
+                     seed: int = 0) -> dict[str, float] | None:
+    """EVD of the learned reward minus that of BC, paired by episode seed, with a 95% bootstrap interval.
+
+    ``EVD_learned - EVD_bc = mean over seeds of (G_bc - G_learned)``: negative means the learned reward earns more
+    of the true reward than BC on the same traffic. ``None`` without both drivers.
+    """
+    g = {d: {int(r["episode"]): float(r["return"]) for r in episodes
+             if r.get("style") == style and r.get("driver") == d and r.get("return") is not None}
+         for d in ("learned", "bc")}
+    common = sorted(set(g["learned"]) & set(g["bc"]))
+    if not common:
+        return None
+    diff = np.array([g["bc"][e] - g["learned"][e] for e in common])
+    return _boot_mean(diff, np.random.default_rng([seed, 7]), bootstrap)
+
+
+def transfer_targets(summary: Mapping[str, Any], episodes: Sequence[Mapping[str, Any]] | None = None,
+                     *, bootstrap: int = 400) -> dict[str, dict[str, Any]]:
     """The issue's targets per style: learned beats BC on EVD; collision rate within 10 points of the expert's.
 
     ``collision_within_10pts`` is two-sided (``|c_learned - c_expert| <= 0.10``); ``collision_not_worse_10pts``
-    one-sided (``c_learned <= c_expert + 0.10``: no more dangerous than the expert by more than 10 points).
+    one-sided (``c_learned <= c_expert + 0.10``: no more dangerous than the expert by more than 10 points). With the
+    per-episode rows, ``evd_learned_minus_bc`` is the paired difference (:func:`learned_minus_bc`) and
+    ``learned_vs_bc`` says whether its interval lies below 0 (``"better"``), above (``"worse"``) or covers it
+    (``"tie"``).
     """
     targets: dict[str, dict[str, Any]] = {}
     for s, by in summary.items():
         t: dict[str, Any] = {}
         if "learned" in by and isinstance(by.get("bc"), dict) and "evd" in by["bc"]:
             t["learned_beats_bc_on_evd"] = bool(by["learned"]["evd"]["mean"] < by["bc"]["evd"]["mean"])
+            diff = learned_minus_bc(episodes, s, bootstrap=bootstrap) if episodes else None
+            if diff is not None:
+                t["evd_learned_minus_bc"] = diff
+                t["learned_vs_bc"] = "better" if diff["hi"] < 0 else "worse" if diff["lo"] > 0 else "tie"
         if "learned" in by:
             ce = by["expert"]["collision_rate"]["mean"]
             cl = by["learned"]["collision_rate"]["mean"]
@@ -668,6 +693,11 @@ def transfer_targets(summary: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
             t["collision_not_worse_10pts"] = bool(cl <= ce + 0.10 + 1e-12)
         targets[s] = t
     return targets
+
+
+#: Header of the targets table rendered by :func:`target_rows` (after the optional prefix columns).
+TARGETS_HEADER = ("learned beats BC on EVD | learned − BC EVD [95%] | collision rate expert / learned | "
+                  "within 10 points | not worse by > 10 points |")
 
 
 # ------------------------------------------------------------------------------------------------ report
@@ -692,11 +722,13 @@ def _fmt(e: Mapping[str, Any] | None, digits: int = 2) -> str:
 
 
 def target_rows(targets: Mapping[str, Mapping[str, Any]], *, prefix: str = "") -> list[str]:
-    """Markdown rows of the targets table, one per style: ``| [prefix |] style | beats BC | collisions | ... |``."""
+    """Markdown rows of the targets table, one per style (columns: :data:`TARGETS_HEADER`)."""
     rows = []
     for s, t in targets.items():
         b = t.get("learned_beats_bc_on_evd")
+        diff = t.get("evd_learned_minus_bc")
         rows.append(f"| {prefix}{s} | {'–' if b is None else ('yes' if b else 'no')} | "
+                    f"{_fmt(diff, 1)}{' (' + t['learned_vs_bc'] + ')' if diff else ''} | "
                     f"{t.get('collision_rate_expert', float('nan')):.2f} / {t.get('collision_rate_learned', float('nan')):.2f} | "
                     f"{'yes' if t.get('collision_within_10pts') else 'no'} | "
                     f"{'yes' if t.get('collision_not_worse_10pts') else 'no'} |")
@@ -816,8 +848,7 @@ def _report(tmp: Path, res: dict) -> None:
         "better, 0 is the expert. Headway W1 and lane-occupancy TV are distances to the expert's distributions.", "",
     ]
     lines += markdown_table(res)
-    lines += ["", "## Targets", "", "| style | learned beats BC on EVD | collision rate expert / learned | "
-              "within 10 points | not worse by > 10 points |", "|---|---|---|---|---|"]
+    lines += ["", "## Targets", "", "| style | " + TARGETS_HEADER, "|---" * 6 + "|"]
     lines += target_rows(res["targets"])
     if res["failed"]:
         lines += ["", "## Failed episodes (kept in the statistics as collisions)", ""]

@@ -240,5 +240,9 @@ def test_learned_minus_bc_is_paired_by_seed():
                      for d, m in (("expert", 0.0), ("learned", 0.0), ("bc", 1.0))}}
     t = transfer_targets(summary, rows)["s"]
     assert t["learned_vs_bc"] == "better" and t["learned_beats_bc_on_evd"]
+    from drive_irl.evaluate.transfer import scenario_learned_minus_bc
+
+    two = rows + [{**r, "style": "t", "return": r["return"] + (3.0 if r["driver"] == "bc" else 0.0)} for r in rows]
+    assert scenario_learned_minus_bc(two)["mean"] == pytest.approx((-1.0 + 2.0) / 2)  # style t: BC better by 2
     flipped = [{**r, "return": -r["return"]} for r in rows]  # now BC is better on every seed
     assert transfer_targets(summary, flipped)["s"]["learned_vs_bc"] == "worse"

@@ -655,14 +655,34 @@ def learned_minus_bc(episodes: Sequence[Mapping[str, Any]], style: str, *, boots
     ``EVD_learned - EVD_bc = mean over seeds of (G_bc - G_learned)``: negative means the learned reward earns more
     of the true reward than BC on the same traffic. ``None`` without both drivers.
     """
-    g = {d: {int(r["episode"]): float(r["return"]) for r in episodes
-             if r.get("style") == style and r.get("driver") == d and r.get("return") is not None}
-         for d in ("learned", "bc")}
-    common = sorted(set(g["learned"]) & set(g["bc"]))
+    diff = _paired_bc_gaps(episodes, [style])
+    return None if diff is None else _boot_mean(diff, np.random.default_rng([seed, 7]), bootstrap)
+
+
+def scenario_learned_minus_bc(episodes: Sequence[Mapping[str, Any]], *, bootstrap: int = 400,
+                              seed: int = 0) -> dict[str, float] | None:
+    """:func:`learned_minus_bc` over all styles of a scenario: per seed the mean over styles, then the bootstrap.
+
+    Every style drives the same traffic seeds, so the styles' differences are averaged per seed before resampling
+    seeds (a style-balanced mean with its interval). ``None`` unless every style has both drivers on a seed.
+    """
+    styles = sorted({r["style"] for r in episodes if r.get("driver") == "learned"})
+    diff = _paired_bc_gaps(episodes, styles)
+    return None if diff is None else _boot_mean(diff, np.random.default_rng([seed, 8]), bootstrap)
+
+
+def _paired_bc_gaps(episodes: Sequence[Mapping[str, Any]], styles: Sequence[str]) -> np.ndarray | None:
+    """Per seed common to every style: the mean over ``styles`` of ``G_bc - G_learned``."""
+    per = []
+    for st in styles:
+        g = {d: {int(r["episode"]): float(r["return"]) for r in episodes
+                 if r.get("style") == st and r.get("driver") == d and r.get("return") is not None}
+             for d in ("learned", "bc")}
+        per.append({e: g["bc"][e] - g["learned"][e] for e in set(g["learned"]) & set(g["bc"])})
+    common = sorted(set.intersection(*(set(p) for p in per))) if per else []
     if not common:
         return None
-    diff = np.array([g["bc"][e] - g["learned"][e] for e in common])
-    return _boot_mean(diff, np.random.default_rng([seed, 7]), bootstrap)
+    return np.array([np.mean([p[e] for p in per]) for e in common])
 
 
 def transfer_targets(summary: Mapping[str, Any], episodes: Sequence[Mapping[str, Any]] | None = None,
@@ -850,6 +870,9 @@ def _report(tmp: Path, res: dict) -> None:
     lines += markdown_table(res)
     lines += ["", "## Targets", "", "| style | " + TARGETS_HEADER, "|---" * 6 + "|"]
     lines += target_rows(res["targets"])
+    overall = scenario_learned_minus_bc(res["episodes"], bootstrap=res["settings"]["bootstrap"])
+    if overall is not None:
+        lines += ["", f"All styles (mean over styles per seed, paired): learned − BC EVD {_fmt(overall, 2)}."]
     if res["failed"]:
         lines += ["", "## Failed episodes (kept in the statistics as collisions)", ""]
         for r in res["failed"]:

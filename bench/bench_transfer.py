@@ -28,9 +28,15 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from drive_irl.demo import run_demo
+from drive_irl.evaluate.transfer import (
+    TARGETS_HEADER,
+    evaluate_transfer,
+    markdown_table,
+    scenario_learned_minus_bc,
+    target_rows,
+    transfer_targets,
+)
 from drive_irl.parallel import close_client, local_client
-from drive_irl.evaluate.transfer import (TARGETS_HEADER, evaluate_transfer, markdown_table, scenario_learned_minus_bc,
-                                         target_rows, transfer_targets)
 from drive_irl.reward import _jsonable, load_reward
 from drive_irl.schema import read_table
 from drive_irl.sources.highway import load_style

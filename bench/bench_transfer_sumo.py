@@ -26,8 +26,14 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
 from bench_transfer import compact_table as highway_table  # noqa: E402  (bench/ is on sys.path)
+
 from drive_irl.cli import main as cli
-from drive_irl.evaluate.transfer import TARGETS_HEADER, scenario_learned_minus_bc, target_rows, transfer_targets
+from drive_irl.evaluate.transfer import (
+    TARGETS_HEADER,
+    scenario_learned_minus_bc,
+    target_rows,
+    transfer_targets,
+)
 from drive_irl.reward import _jsonable
 
 STYLES = ("speedy", "cautious", "keep-right")

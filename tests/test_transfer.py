@@ -231,7 +231,7 @@ def test_learned_minus_bc_is_paired_by_seed():
     # BC earns 1 less than the learned reward on every seed, whatever the seed's own level: a paired difference
     # of exactly -1 (the learned reward is better), although the unpaired spreads overlap widely
     levels = [0.0, 50.0, -30.0, 10.0, 80.0]
-    rows = [{"style": "s", "driver": d, "episode": e, "return": lv - (1.0 if d == "bc" else 0.0)}
+    rows = [{"style": "s", "driver": d, "episode": e + (10 if d == "bc" else 0), "seed": 900 + e, "return": lv - (1.0 if d == "bc" else 0.0)}
             for e, lv in enumerate(levels) for d in ("learned", "bc")]
     diff = learned_minus_bc(rows, "s")
     assert diff["mean"] == pytest.approx(-1.0) and diff["hi"] == pytest.approx(-1.0) and diff["n"] == 5

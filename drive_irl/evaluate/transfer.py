@@ -672,10 +672,11 @@ def scenario_learned_minus_bc(episodes: Sequence[Mapping[str, Any]], *, bootstra
 
 
 def _paired_bc_gaps(episodes: Sequence[Mapping[str, Any]], styles: Sequence[str]) -> np.ndarray | None:
-    """Per seed common to every style: the mean over ``styles`` of ``G_bc - G_learned``."""
+    """Per traffic seed common to every style: the mean over ``styles`` of ``G_bc - G_learned`` (rows are paired
+    by ``seed``; ``episode`` numbers differ between drivers)."""
     per = []
     for st in styles:
-        g = {d: {int(r["episode"]): float(r["return"]) for r in episodes
+        g = {d: {int(r.get("seed", r["episode"])): float(r["return"]) for r in episodes
                  if r.get("style") == st and r.get("driver") == d and r.get("return") is not None}
              for d in ("learned", "bc")}
         per.append({e: g["bc"][e] - g["learned"][e] for e in set(g["learned"]) & set(g["bc"])})

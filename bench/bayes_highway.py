@@ -21,7 +21,18 @@ Several *fit configurations* run on the same demonstrations, so that they differ
 ``world/soft/<a prior that contains the truth>/alpha=1`` is the correctly specified model: only then is 90 %
 coverage what a calibrated posterior must give (approximately, as the truth is fixed, not drawn from the prior).
 
+*Data configurations* (``--data SOURCE:TRUTH``) say where the demonstrations come from:
+
+* ``SOURCE``: ``sim`` -- the experts drive highway-env; ``mdp`` -- the experts' soft-optimal policy is rolled out
+  *inside* the world model (start states from its ``p0``, next states drawn from its ``P``, an episode ends at
+  the crashed state or after the highway-env episode's number of decisions), which separates the sampler and
+  likelihood from the simulator;
+* ``TRUTH``: ``styles`` -- the three styles' known weights; ``prior`` -- one weight vector per style slot drawn
+  from ``--truth-prior`` (default: the first fit's prior). Only with the truth drawn from the very prior the
+  fit uses are 90 % intervals guaranteed to cover 90 % of the time (averaged over the prior).
+
     nice .venv/bin/python bench/bayes_highway.py --repeats 3 --fits world/soft/gaussian:0,10 explore/soft/gaussian:0,10/alpha=1
+    nice .venv/bin/python bench/bayes_highway.py --data mdp:prior sim:prior --fits world/soft/gaussian:0,3/alpha=1
 
 Writes bench/results/<out>.{json,md}.
 """
@@ -35,14 +46,54 @@ import numpy as np
 
 from bayes_common import machine, write_result
 
-from drive_irl.irl.bayesian import fit_bayesian
-from drive_irl.mdp.driving import to_demonstrations
+from drive_irl.irl.bayesian import fit_bayesian, parse_prior
+from drive_irl.irl.maxent import Demonstrations
+from drive_irl.mdp.driving import DrivingMDP, to_demonstrations
 from drive_irl.reward import cosine
-from drive_irl.sources.highway import ExpertPolicy, collect, list_styles, load_scenario, load_style, world_model
+from drive_irl.sources.highway import (ExpertPolicy, collect, list_styles, load_scenario, load_style, make_env,
+                                       world_model)
 
 
 def _se(p: float, n: int) -> float:
     return float(np.sqrt(p * (1 - p) / n)) if n else float("nan")
+
+
+def mdp_demonstrations(model: DrivingMDP, pi: np.ndarray, *, episodes: int, horizon: int,
+                       rng: np.random.Generator) -> Demonstrations:
+    """Roll a policy out inside a driving MDP, the way highway-env episodes are recorded.
+
+    Parameters
+    ----------
+    model : DrivingMDP
+    pi : numpy.ndarray, shape (S, A)
+        Policy (rows sum to 1).
+    episodes, horizon : int
+        Episodes, and decisions per episode at most; an episode also ends when it reaches the crashed state.
+    rng : numpy.random.Generator
+
+    Returns
+    -------
+    Demonstrations
+        One sequence per episode; its last state (crashed, or the state after the last decision) has action -1,
+        like the last row of a recorded episode.
+    """
+    mdp = model.mdp
+    S, A = mdp.n_states, mdp.n_actions
+    P = mdp.dense_P().reshape(S, A, S)
+    states, actions = [], []
+    for _ in range(episodes):
+        s = int(rng.choice(S, p=mdp.p0))
+        ss, aa = [], []
+        for _ in range(horizon):
+            if s == model.disc.crashed:
+                break
+            a = int(rng.choice(A, p=pi[s]))
+            ss.append(s)
+            aa.append(a)
+            s = int(rng.choice(S, p=P[s, a]))
+        states.append(np.array(ss + [s]))
+        actions.append(np.array(aa + [-1]))
+    return Demonstrations(states, actions)
 
 
 def main() -> None:
@@ -55,8 +106,16 @@ def main() -> None:
     ap.add_argument("--fits", nargs="+", default=["world/soft/gaussian:0,10"],
                     help="fit configurations MDP/Q/PRIOR[/alpha=A] with MDP in {world, explore}, Q in {hard, soft}; "
                          "alpha=A fixes alpha (the experts' true value is 1 on the soft Q), default: inferred")
+    ap.add_argument("--data", nargs="+", default=["sim:styles"],
+                    help="data configurations SOURCE:TRUTH with SOURCE in {sim, mdp} (highway-env, or rollouts inside "
+                         "the world model) and TRUTH in {styles, prior} (the styles' weights, or draws from "
+                         "--truth-prior)")
+    ap.add_argument("--truth-prior", default=None, help="prior of the drawn truths (default: the first fit's prior)")
     ap.add_argument("--out", default="bayes_highway")
     args = ap.parse_args()
+    data = [tuple(d.split(":")) for d in args.data]
+    if any(len(d) != 2 or d[0] not in ("sim", "mdp") or d[1] not in ("styles", "prior") for d in data):
+        raise SystemExit(f"bad data configuration in {args.data}: expected sim|mdp : styles|prior")
     fits = []
     for f in args.fits:
         parts = f.split("/")
@@ -66,6 +125,7 @@ def main() -> None:
             raise SystemExit(f"bad fit configuration {f!r}: expected world|explore / hard|soft / PRIOR [/ alpha=A]")
         fits.append((f, mdp_kind, q, prior, alpha))
     warmup = args.warmup if args.warmup is not None else args.samples // 2
+    truth_prior = parse_prior(args.truth_prior or fits[0][3])
     t0 = time.time()
     sc = load_scenario(args.scenario)
     styles = [load_style(n) for n in list_styles()]
@@ -74,17 +134,31 @@ def main() -> None:
     if any(f[1] == "explore" for f in fits):
         models["explore"], _ = world_model(sc)  # exploration table only (shared cache with the world model)
     names = list(world.feature_names)
+    u = make_env(sc).unwrapped  # decisions per highway-env episode, for the in-MDP rollouts
+    horizon = int(u.config.get("duration", 40) * u.config.get("policy_frequency", 1))
     rows: list[dict] = []
     # repeat-major, and the report rewritten after every repeat: an interrupted run leaves complete repeats
     for rep in range(args.repeats):
-        for st in styles:
-            w = np.array([st.weights.get(n, 0.0) for n in names])
+        for (source, truth), (j, st) in ((d, js) for d in data for js in enumerate(styles)):
+            if truth == "styles":
+                w, label = np.array([st.weights.get(n, 0.0) for n in names]), st.name
+            else:  # one draw per style slot, the same draws for either source
+                w, label = truth_prior.sample(np.random.default_rng([70_000, rep, j]), len(names)), f"prior-{j}"
             u_true = w / np.linalg.norm(w)
-            df = collect(sc, ExpertPolicy(world, st.weights), episodes=args.episodes, seed=50_000 + 100 * rep,
-                         style=st.name)
+            expert = ExpertPolicy(world, w)
+            if source == "sim":
+                df = collect(sc, expert, episodes=args.episodes, seed=50_000 + 100 * rep, style=label)
+            else:
+                mdp_demos = mdp_demonstrations(world, expert.pi, episodes=args.episodes, horizon=horizon,
+                                               rng=np.random.default_rng([60_000, rep, j, int(truth == "prior")]))
             for fname, mdp_kind, q, prior, alpha in fits:
                 model = models[mdp_kind]
-                demos = to_demonstrations(df, model.disc)
+                if source == "sim":
+                    demos = to_demonstrations(df, model.disc)
+                elif mdp_kind == "world":
+                    demos = mdp_demos
+                else:
+                    raise SystemExit("in-MDP data (mdp:...) are states of the world model: fit them with world/...")
                 res = fit_bayesian(model.mdp, demos, prior=prior, chains=2, samples=args.samples, warmup=warmup,
                                    sampler="hmc", seed=rep, compute_map=False, q=q, alpha=alpha)
                 W = res.samples[names].to_numpy()
@@ -93,7 +167,8 @@ def main() -> None:
                 raw_lo = np.array([res.summary["weights"][n]["lo"] for n in names])
                 raw_hi = np.array([res.summary["weights"][n]["hi"] for n in names])
                 a = res.summary["alpha"] if alpha is None else {"mean": alpha, "lo": alpha, "hi": alpha}
-                row = {"fit": fname, "style": st.name, "repeat": rep,
+                row = {"data": f"{source}:{truth}", "fit": fname, "style": label, "repeat": rep,
+                       "true": w.tolist(),
                        "n_decisions": int(sum((x >= 0).sum() for x in demos.actions)),
                        "true_unit": u_true.tolist(), "mean_unit": U.mean(axis=0).tolist(), "lo": lo.tolist(),
                        "hi": hi.tolist(), "cover": [bool(lo[k] <= u_true[k] <= hi[k]) for k in range(len(names))],
@@ -103,29 +178,33 @@ def main() -> None:
                        "max_rhat": res.summary["max_rhat"], "min_ess": res.summary["min_ess"],
                        "excluded": res.summary["excluded"], "seconds": res.summary["seconds"]}
                 rows.append(row)
-                print(fname, st.name, rep, "cover", row["cover"], "cos", round(row["cosine"], 3), "alpha",
+                print(f"{source}:{truth}", fname, label, rep, "n", row["n_decisions"], "cover", row["cover"], "cos", round(row["cosine"], 3), "alpha",
                       round(a["mean"], 2), "|w|", round(row["norm_mean"], 2), "rhat", round(row["max_rhat"], 3),
                       f"{row['seconds']:.0f}s", flush=True)
-        report(args, fits, styles, names, models, rows, rep + 1, warmup, t0)
+        report(args, data, fits, styles, names, models, rows, rep + 1, warmup, t0, horizon, truth_prior)
 
 
-def report(args: argparse.Namespace, fits: list, styles: list, names: list[str], models: dict, rows: list[dict],
-           repeats_done: int, warmup: int, t0: float) -> None:
+def report(args: argparse.Namespace, data: list, fits: list, styles: list, names: list[str], models: dict,
+           rows: list[dict], repeats_done: int, warmup: int, t0: float, horizon: int, truth_prior) -> None:
     """Coverage tables over the repeats done so far; writes bench/results/<out>.{json,md}."""
     summary = {}
-    for fname, mdp_kind, q, prior, alpha in fits:
-        rs = [r for r in rows if r["fit"] == fname]
+    for (source, truth), (fname, mdp_kind, q, prior, alpha) in ((d, f) for d in data for f in fits):
+        key = f"{source}:{truth} {fname}"
+        rs = [r for r in rows if r["fit"] == fname and r["data"] == f"{source}:{truth}"]
+        if not rs:
+            continue
         cov = np.array([r["cover"] for r in rs])
         cov_raw = np.array([r["cover_raw"] for r in rs])
-        summary[fname] = {
-            "mdp": mdp_kind, "q": q, "prior": prior, "alpha_fixed": alpha, "n_intervals": int(cov.size),
+        labels = sorted({r["style"] for r in rs}, key=[r["style"] for r in rs].index)
+        summary[key] = {
+            "data": f"{source}:{truth}", "n_fits": len(rs), "mdp": mdp_kind, "q": q, "prior": prior, "alpha_fixed": alpha, "n_intervals": int(cov.size),
             "coverage_unit": float(cov.mean()), "se_unit": _se(float(cov.mean()), cov.size),
             "coverage_raw": float(cov_raw.mean()), "se_raw": _se(float(cov_raw.mean()), cov_raw.size),
             "coverage_by_feature": dict(zip(names, cov.mean(axis=0).tolist())),
             "alpha_covers_1": float(np.mean([r["alpha_lo"] <= 1.0 <= r["alpha_hi"] for r in rs])),
             "alpha_mean": float(np.mean([r["alpha"] for r in rs])),
-            "cosine_by_style": {st.name: float(np.mean([r["cosine"] for r in rs if r["style"] == st.name]))
-                                for st in styles},
+            "cosine_by_style": {lab: float(np.mean([r["cosine"] for r in rs if r["style"] == lab]))
+                                for lab in labels},
             "max_rhat": float(max(r["max_rhat"] for r in rs)), "median_min_ess": float(np.median([r["min_ess"] for r in rs])),
             "fits_with_excluded_chains": int(sum(bool(r["excluded"]) for r in rs)),
         }
@@ -134,37 +213,43 @@ def report(args: argparse.Namespace, fits: list, styles: list, names: list[str],
            "mdp": {k: m.describe() for k, m in models.items()}}
     cmd = (f"bench/bayes_highway.py --scenario {args.scenario} --repeats {args.repeats} --episodes {args.episodes} "
            f"--samples {args.samples}" + (f" --warmup {args.warmup}" if args.warmup is not None else "")
-           + f" --fits {' '.join(args.fits)} --out {args.out}")
-    lines = ["| fit (MDP / Q / prior) | coverage of unit weights | s.e. | intervals | coverage of raw weights | "
-             "alpha (mean) | alpha's interval covers 1 | cosine cautious / keep-right / speedy | max R-hat |",
-             "|---|---|---|---|---|---|---|---|---|"]
-    for fname, s in summary.items():
+           + f" --fits {' '.join(args.fits)} --data {' '.join(args.data)}"
+           + (f" --truth-prior {args.truth_prior}" if args.truth_prior else "") + f" --out {args.out}")
+    lines = ["| data (source:truth) | fit (MDP / Q / prior) | coverage of unit weights | s.e. | intervals | fits | "
+             "coverage of raw weights | alpha (mean) | alpha's interval covers 1 | cosine per style slot | max R-hat |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for key, s in summary.items():
+        fname = key.split(" ", 1)[1]
         cs = " / ".join(f"{v:.2f}" for v in s["cosine_by_style"].values())
-        lines.append(f"| {fname} | **{s['coverage_unit']:.3f}** | {s['se_unit']:.3f} | {s['n_intervals']} | "
+        lines.append(f"| {s['data']} | {fname} | **{s['coverage_unit']:.3f}** | {s['se_unit']:.3f} | "
+                     f"{s['n_intervals']} | {s['n_fits']} | "
                      f"{s['coverage_raw']:.3f} | "
                      + (f"fixed {s['alpha_fixed']:g} | - | " if s["alpha_fixed"] is not None else
                         f"{s['alpha_mean']:.2f} | {s['alpha_covers_1']:.2f} | ") + f"{cs} | "
                      f"{s['max_rhat']:.3f} |")
-    feat = ["| fit | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
-    for fname, s in summary.items():
-        feat.append(f"| {fname} | " + " | ".join(f"{s['coverage_by_feature'][n]:.2f}" for n in names) + " |")
+    feat = ["| data | fit | " + " | ".join(names) + " |", "|---|---|" + "---|" * len(names)]
+    for key, s in summary.items():
+        feat.append(f"| {s['data']} | {key.split(' ', 1)[1]} | " + " | ".join(f"{s['coverage_by_feature'][n]:.2f}" for n in names) + " |")
     first = fits[0][0]
     ex = ["| style | weight | true (unit) | posterior mean (unit) | 90 % interval | covered |",
           "|---|---|---|---|---|---|"]
-    for r in (r for r in rows if r["repeat"] == 0 and r["fit"] == first):
+    first_data = f"{data[0][0]}:{data[0][1]}"
+    for r in (r for r in rows if r["repeat"] == 0 and r["fit"] == first and r["data"] == first_data):
         for k, n in enumerate(names):
             ex.append(f"| {r['style']} | {n} | {r['true_unit'][k]:+.3f} | {r['mean_unit'][k]:+.3f} | "
                       f"[{r['lo'][k]:+.3f}, {r['hi'][k]:+.3f}] | {'yes' if r['cover'][k] else 'no'} |")
     desc = {k: f"{m.mdp.n_states} states" for k, m in models.items()}
     md = (f"# Bayesian IRL on highway-env experts: per-style posteriors and calibration\n\n`{cmd}`\n\n"
           f"Scenario `{args.scenario}`; driving MDPs: " + ", ".join(f"{k} {v}" for k, v in desc.items()) +
-          f". {args.episodes} expert episodes per style and repeat ({len(styles)} styles x {repeats_done} repeats"
+          f". {args.episodes} expert episodes per style slot and repeat ({len(styles)} slots x {repeats_done} repeats"
           + (f" of the {args.repeats} asked for" if repeats_done < args.repeats else "") + ", "
-          f"the same demonstrations for every fit); HMC 2 chains x {args.samples} draws after {warmup} warm-up, "
+          f"the same demonstrations for every fit). Data `sim`: driven in highway-env; `mdp`: rolled out inside the "
+          f"world model (at most {horizon} decisions per episode). Truth `styles`: the styles' weights; `prior`: drawn "
+          f"from {truth_prior.describe()}. HMC 2 chains x {args.samples} draws after {warmup} warm-up, "
           "alpha inferred (log-normal prior) unless the fit fixes it (`alpha=1`). MDP `world`: the model the experts planned on; `explore`: estimated "
           "from the exploration table only.\n\n" + "\n".join(lines) +
           "\n\nCoverage per feature (unit-normalised weights):\n\n" + "\n".join(feat) +
-          f"\n\nRepeat 0 of `{first}`, weights normalised to unit length:\n\n" + "\n".join(ex) +
+          f"\n\nRepeat 0 of `{first_data} {first}`, weights normalised to unit length:\n\n" + "\n".join(ex) +
           f"\n\nWall time {out['wall_seconds']:.0f} s.\n")
     write_result(args.out, out, md)
     print(md, flush=True)

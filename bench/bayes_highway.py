@@ -58,6 +58,31 @@ def _se(p: float, n: int) -> float:
     return float(np.sqrt(p * (1 - p) / n)) if n else float("nan")
 
 
+class LoggedExpert(ExpertPolicy):
+    """An :class:`ExpertPolicy` that records the state index and action of every decision it takes."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.decisions: list[tuple[int, int]] = []
+
+    def __call__(self, row, rng: np.random.Generator) -> int:
+        a = super().__call__(row, rng)
+        self.decisions.append((self.model.disc.encode_row(row), a))
+        return a
+
+
+def pairing_mismatches(expert: LoggedExpert, demos: Demonstrations) -> int:
+    """Decisions whose recorded (state, action) differ from what the expert saw and chose (should be 0).
+
+    The episodes are recorded in the order they were driven, so the demonstrations' decisions (action >= 0), in
+    order, must be exactly the expert's log.
+    """
+    got = [(int(s), int(a)) for ss, aa in zip(demos.states, demos.actions) for s, a in zip(ss, aa) if a >= 0]
+    if len(got) != len(expert.decisions):
+        return max(len(got), len(expert.decisions))
+    return sum(g != e for g, e in zip(got, expert.decisions))
+
+
 def mdp_demonstrations(model: DrivingMDP, pi: np.ndarray, *, episodes: int, horizon: int,
                        rng: np.random.Generator) -> Demonstrations:
     """Roll a policy out inside a driving MDP, the way highway-env episodes are recorded.
@@ -145,9 +170,10 @@ def main() -> None:
             else:  # one draw per style slot, the same draws for either source
                 w, label = truth_prior.sample(np.random.default_rng([70_000, rep, j]), len(names)), f"prior-{j}"
             u_true = w / np.linalg.norm(w)
-            expert = ExpertPolicy(world, w)
+            expert = LoggedExpert(world, w)
             if source == "sim":
                 df = collect(sc, expert, episodes=args.episodes, seed=50_000 + 100 * rep, style=label)
+                mismatches = pairing_mismatches(expert, to_demonstrations(df, world.disc))
             else:
                 mdp_demos = mdp_demonstrations(world, expert.pi, episodes=args.episodes, horizon=horizon,
                                                rng=np.random.default_rng([60_000, rep, j, int(truth == "prior")]))
@@ -170,6 +196,7 @@ def main() -> None:
                 row = {"data": f"{source}:{truth}", "fit": fname, "style": label, "repeat": rep,
                        "true": w.tolist(),
                        "n_decisions": int(sum((x >= 0).sum() for x in demos.actions)),
+                       "pairing_mismatches": mismatches if source == "sim" else None,
                        "true_unit": u_true.tolist(), "mean_unit": U.mean(axis=0).tolist(), "lo": lo.tolist(),
                        "hi": hi.tolist(), "cover": [bool(lo[k] <= u_true[k] <= hi[k]) for k in range(len(names))],
                        "cover_raw": [bool(raw_lo[k] <= w[k] <= raw_hi[k]) for k in range(len(names))],
@@ -178,7 +205,8 @@ def main() -> None:
                        "max_rhat": res.summary["max_rhat"], "min_ess": res.summary["min_ess"],
                        "excluded": res.summary["excluded"], "seconds": res.summary["seconds"]}
                 rows.append(row)
-                print(f"{source}:{truth}", fname, label, rep, "n", row["n_decisions"], "cover", row["cover"], "cos", round(row["cosine"], 3), "alpha",
+                print(f"{source}:{truth}", fname, label, rep, "n", row["n_decisions"], "mismatch",
+                      row["pairing_mismatches"], "cover", row["cover"], "cos", round(row["cosine"], 3), "alpha",
                       round(a["mean"], 2), "|w|", round(row["norm_mean"], 2), "rhat", round(row["max_rhat"], 3),
                       f"{row['seconds']:.0f}s", flush=True)
         report(args, data, fits, styles, names, models, rows, rep + 1, warmup, t0, horizon, truth_prior)
@@ -207,6 +235,8 @@ def report(args: argparse.Namespace, data: list, fits: list, styles: list, names
                                 for lab in labels},
             "max_rhat": float(max(r["max_rhat"] for r in rs)), "median_min_ess": float(np.median([r["min_ess"] for r in rs])),
             "fits_with_excluded_chains": int(sum(bool(r["excluded"]) for r in rs)),
+            "pairing_mismatches": (None if source != "sim" else
+                                   int(sum(r.get("pairing_mismatches") or 0 for r in rs))),
         }
     out = {"settings": vars(args), "repeats_done": repeats_done, "features": names, "rows": rows, "summary": summary,
            "wall_seconds": time.time() - t0, "machine": machine(),
@@ -239,6 +269,8 @@ def report(args: argparse.Namespace, data: list, fits: list, styles: list, names
             ex.append(f"| {r['style']} | {n} | {r['true_unit'][k]:+.3f} | {r['mean_unit'][k]:+.3f} | "
                       f"[{r['lo'][k]:+.3f}, {r['hi'][k]:+.3f}] | {'yes' if r['cover'][k] else 'no'} |")
     desc = {k: f"{m.mdp.n_states} states" for k, m in models.items()}
+    sim_rows = [r for r in rows if r.get("pairing_mismatches") is not None and r["fit"] == fits[0][0]]
+    n_mis, n_sim = sum(r["pairing_mismatches"] for r in sim_rows), sum(r["n_decisions"] for r in sim_rows)
     md = (f"# Bayesian IRL on highway-env experts: per-style posteriors and calibration\n\n`{cmd}`\n\n"
           f"Scenario `{args.scenario}`; driving MDPs: " + ", ".join(f"{k} {v}" for k, v in desc.items()) +
           f". {args.episodes} expert episodes per style slot and repeat ({len(styles)} slots x {repeats_done} repeats"
@@ -248,6 +280,8 @@ def report(args: argparse.Namespace, data: list, fits: list, styles: list, names
           f"from {truth_prior.describe()}. HMC 2 chains x {args.samples} draws after {warmup} warm-up, "
           "alpha inferred (log-normal prior) unless the fit fixes it (`alpha=1`). MDP `world`: the model the experts planned on; `explore`: estimated "
           "from the exploration table only.\n\n" + "\n".join(lines) +
+          (f"\n\nState-action pairing of the highway-env demonstrations: {n_mis} of {n_sim} recorded decisions differ "
+           "from the state index and action the expert used (`pairing_mismatches`)." if n_sim else "") +
           "\n\nCoverage per feature (unit-normalised weights):\n\n" + "\n".join(feat) +
           f"\n\nRepeat 0 of `{first_data} {first}`, weights normalised to unit length:\n\n" + "\n".join(ex) +
           f"\n\nWall time {out['wall_seconds']:.0f} s.\n")

@@ -388,3 +388,47 @@ def test_progress_reports_per_chain():
                  delta=0.2, progress=seen.append, seed=0)
     assert {e["chain"] for e in seen} == {0, 1}
     assert max(e["draw"] for e in seen if e["chain"] == 1) == 50
+
+
+def test_highway_demonstrations_pair_with_the_experts_states():
+    """The calibration on highway-env experts needs every recorded decision at the state the expert acted in.
+
+    ``ExpertPolicy`` encodes the live observation (``Discretisation.encode_row``); the demonstrations encode the
+    recorded table (``to_demonstrations`` -> ``encode_table``). Rows as ``observe`` returns them -- missing
+    leaders and side lanes (NaN), lanes at the road's edges, a crash that ends the episode -- must give the
+    same state index and the recorded action, and the crashed row no decision.
+    """
+    from drive_irl.mdp.driving import Discretisation, to_demonstrations
+    from drive_irl.schema import ACTIONS
+    from drive_irl.sources.highway import _to_table
+
+    disc = Discretisation(side_lanes=True)
+    rng = np.random.default_rng(3)
+    rows, live = [], []
+    for ep in range(4):
+        n = 12
+        for k in range(n + 1):
+            lane = int(rng.integers(0, 3))
+            gaps = {c: (np.nan if rng.random() < 0.3 else float(rng.uniform(0, 80)))
+                    for c in ("left_lead_gap", "left_follow_gap", "right_lead_gap", "right_follow_gap")}
+            if lane == 2:
+                gaps["left_lead_gap"] = gaps["left_follow_gap"] = np.nan  # no lane to the left
+            if lane == 0:
+                gaps["right_lead_gap"] = gaps["right_follow_gap"] = np.nan
+            crashed = ep == 1 and k == 7
+            row = {"x": 10.0 * k, "y": 4.0 * lane, "speed": float(rng.uniform(12, 37)), "heading": 0.0,
+                   "lane": lane, "lanes": 3, "gap": np.nan if rng.random() < 0.3 else float(rng.uniform(0, 120)),
+                   "leader_speed": 25.0, "crashed": crashed, **gaps}
+            last = k == n or crashed
+            a = None if last else int(rng.integers(0, len(ACTIONS)))
+            if a is not None:
+                live.append((disc.encode_row(row), a))  # what the expert saw and chose
+            rows.append({**row, "episode": ep, "vehicle": "ego", "t": float(k), "style": "x",
+                         "action": None if a is None else ACTIONS[a]})
+            if last:
+                break
+    demos = to_demonstrations(_to_table(rows), disc)
+    recorded = [(int(s), int(a)) for ss, aa in zip(demos.states, demos.actions) for s, a in zip(ss, aa) if a >= 0]
+    assert recorded == live
+    assert demos.states[1][-1] == disc.crashed and demos.actions[1][-1] == -1
+    assert sum(len(s) for s in demos.states) == len(rows)

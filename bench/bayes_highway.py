@@ -83,6 +83,50 @@ def pairing_mismatches(expert: LoggedExpert, demos: Demonstrations) -> int:
     return sum(g != e for g, e in zip(got, expert.decisions))
 
 
+def gaussian_coverage(mdp, w: np.ndarray, demos: Demonstrations, prior_sd: float, prior_loc: float = 0.0,
+                      level: float = 0.9) -> tuple[np.ndarray, np.ndarray]:
+    """What a 90 % interval of each raw weight covers at the fixed truth ``w`` if the posterior were Gaussian.
+
+    The soft-Q likelihood (alpha = 1) is replaced by its quadratic approximation at the truth: Fisher
+    information ``I = sum_s N_s Cov_{pi(.|s)}[dQ_soft(s, .)/dw]`` of the demonstrated states, with
+    ``dQ/dw = phi + gamma P Phi_V`` and ``Phi_V = (I - gamma P_pi)^-1 phi_pi`` (the soft policy's discounted
+    feature expectations). In that linear-Gaussian model the posterior mean is ``M w_hat + (I + T)^-1 T mu`` with
+    ``M = (I + T)^-1 I``, ``T`` the prior precision and ``w_hat ~ N(w, I^-1)``, so the frequentist coverage of
+    the equal-tailed interval has a closed form. It shows how far the prior pulls at this truth: a weight whose
+    posterior sd is close to the prior's is decided by the prior, and a truth in the prior's tail is then missed.
+
+    Returns
+    -------
+    (posterior sd, predicted coverage), each of shape (K,).
+    """
+    from scipy.stats import norm
+
+    from drive_irl.mdp.tabular import soft_value_iteration
+
+    S, A, K = mdp.n_states, mdp.n_actions, mdp.n_features
+    P = mdp.dense_P().reshape(S, A, S)
+    pi = soft_value_iteration(mdp, mdp.reward(w), tol=1e-12).pi
+    phi_v = np.linalg.solve(np.eye(S) - mdp.discount * np.einsum("sa,sat->st", pi, P),
+                            np.einsum("sa,sak->sk", pi, mdp.features))
+    dq = mdp.features + mdp.discount * np.einsum("sat,tk->sak", P, phi_v)
+    n = np.zeros(S)
+    for ss, aa in zip(demos.states, demos.actions):
+        np.add.at(n, ss[aa >= 0], 1.0)
+    d = dq - np.einsum("sa,sak->sk", pi, dq)[:, None, :]
+    info = np.einsum("s,sa,sak,sal->kl", n, pi, d, d)
+    T = np.eye(K) / prior_sd**2
+    post = np.linalg.inv(info + T)
+    M = post @ info
+    bias = M @ w + post @ T @ np.full(K, prior_loc) - w
+    sd_mean = np.sqrt(np.diag(M @ np.linalg.pinv(info) @ M.T))
+    sd_post = np.sqrt(np.diag(post))
+    h = norm.ppf(0.5 + level / 2) * sd_post
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cover = np.where(sd_mean > 0, norm.cdf((h - bias) / sd_mean) - norm.cdf((-h - bias) / sd_mean),
+                         (np.abs(bias) <= h).astype(float))
+    return sd_post, cover
+
+
 def mdp_demonstrations(model: DrivingMDP, pi: np.ndarray, *, episodes: int, horizon: int,
                        rng: np.random.Generator) -> Demonstrations:
     """Roll a policy out inside a driving MDP, the way highway-env episodes are recorded.
@@ -193,8 +237,14 @@ def main() -> None:
                 raw_lo = np.array([res.summary["weights"][n]["lo"] for n in names])
                 raw_hi = np.array([res.summary["weights"][n]["hi"] for n in names])
                 a = res.summary["alpha"] if alpha is None else {"mean": alpha, "lo": alpha, "hi": alpha}
+                pr = parse_prior(prior)
+                if q == "soft" and pr.kind == "gaussian" and alpha in (None, 1.0):
+                    sd_g, cov_g = gaussian_coverage(model.mdp, w, demos, pr.scale, pr.loc)
+                else:
+                    sd_g = cov_g = np.full(len(names), np.nan)
                 row = {"data": f"{source}:{truth}", "fit": fname, "style": label, "repeat": rep,
-                       "true": w.tolist(),
+                       "true": w.tolist(), "gaussian_sd": sd_g.tolist(), "gaussian_cover_raw": cov_g.tolist(),
+                       "post_mean_raw": W.mean(axis=0).tolist(), "post_sd_raw": W.std(axis=0).tolist(),
                        "n_decisions": int(sum((x >= 0).sum() for x in demos.actions)),
                        "pairing_mismatches": mismatches if source == "sim" else None,
                        "true_unit": u_true.tolist(), "mean_unit": U.mean(axis=0).tolist(), "lo": lo.tolist(),
@@ -229,6 +279,10 @@ def report(args: argparse.Namespace, data: list, fits: list, styles: list, names
             "coverage_unit": float(cov.mean()), "se_unit": _se(float(cov.mean()), cov.size),
             "coverage_raw": float(cov_raw.mean()), "se_raw": _se(float(cov_raw.mean()), cov_raw.size),
             "coverage_by_feature": dict(zip(names, cov.mean(axis=0).tolist())),
+            "coverage_raw_by_feature": dict(zip(names, cov_raw.mean(axis=0).tolist())),
+            "gaussian_cover_raw": float(np.mean([r.get("gaussian_cover_raw", np.nan) for r in rs])),
+            "gaussian_cover_raw_by_feature": dict(zip(names, np.mean(
+                [r.get("gaussian_cover_raw", [np.nan] * len(names)) for r in rs], axis=0).tolist())),
             "alpha_covers_1": float(np.mean([r["alpha_lo"] <= 1.0 <= r["alpha_hi"] for r in rs])),
             "alpha_mean": float(np.mean([r["alpha"] for r in rs])),
             "cosine_by_style": {lab: float(np.mean([r["cosine"] for r in rs if r["style"] == lab]))
@@ -260,6 +314,11 @@ def report(args: argparse.Namespace, data: list, fits: list, styles: list, names
     feat = ["| data | fit | " + " | ".join(names) + " |", "|---|---|" + "---|" * len(names)]
     for key, s in summary.items():
         feat.append(f"| {s['data']} | {key.split(' ', 1)[1]} | " + " | ".join(f"{s['coverage_by_feature'][n]:.2f}" for n in names) + " |")
+    raw = ["| data | fit | " + " | ".join(names) + " | all |", "|---|---|" + "---|" * (len(names) + 1)]
+    for key, s in summary.items():
+        raw.append(f"| {s['data']} | {key.split(' ', 1)[1]} | " + " | ".join(
+            f"{s['coverage_raw_by_feature'][n]:.2f} ({s['gaussian_cover_raw_by_feature'][n]:.2f})" for n in names)
+            + f" | {s['coverage_raw']:.3f} ({s['gaussian_cover_raw']:.3f}) |")
     first = fits[0][0]
     ex = ["| style | weight | true (unit) | posterior mean (unit) | 90 % interval | covered |",
           "|---|---|---|---|---|---|"]
@@ -283,6 +342,9 @@ def report(args: argparse.Namespace, data: list, fits: list, styles: list, names
           (f"\n\nState-action pairing of the highway-env demonstrations: {n_mis} of {n_sim} recorded decisions differ "
            "from the state index and action the expert used (`pairing_mismatches`)." if n_sim else "") +
           "\n\nCoverage per feature (unit-normalised weights):\n\n" + "\n".join(feat) +
+          "\n\nCoverage per feature of the raw weights, measured (in brackets: what a Gaussian posterior would cover "
+          "at the truth, from the Fisher information of the demonstrated states, `gaussian_coverage`):\n\n"
+          + "\n".join(raw) +
           f"\n\nRepeat 0 of `{first_data} {first}`, weights normalised to unit length:\n\n" + "\n".join(ex) +
           f"\n\nWall time {out['wall_seconds']:.0f} s.\n")
     write_result(args.out, out, md)

@@ -180,6 +180,8 @@ def main() -> None:
                          "the world model) and TRUTH in {styles, prior} (the styles' weights, or draws from "
                          "--truth-prior)")
     ap.add_argument("--truth-prior", default=None, help="prior of the drawn truths (default: the first fit's prior)")
+    ap.add_argument("--gaussian-only", action="store_true",
+                    help="no sampling: only the coverage a Gaussian posterior would have at the truth (fast)")
     ap.add_argument("--out", default="bayes_highway")
     args = ap.parse_args()
     data = [tuple(d.split(":")) for d in args.data]
@@ -229,6 +231,13 @@ def main() -> None:
                     demos = mdp_demos
                 else:
                     raise SystemExit("in-MDP data (mdp:...) are states of the world model: fit them with world/...")
+                if args.gaussian_only:
+                    pr = parse_prior(prior)
+                    sd_g, cov_g = gaussian_coverage(model.mdp, w, demos, pr.scale, pr.loc)
+                    rows.append({"data": f"{source}:{truth}", "fit": fname, "style": label, "repeat": rep,
+                                 "n_decisions": int(sum((x >= 0).sum() for x in demos.actions)), "true": w.tolist(),
+                                 "gaussian_sd": sd_g.tolist(), "gaussian_cover_raw": cov_g.tolist()})
+                    continue
                 res = fit_bayesian(model.mdp, demos, prior=prior, chains=2, samples=args.samples, warmup=warmup,
                                    sampler="hmc", seed=rep, compute_map=False, q=q, alpha=alpha)
                 W = res.samples[names].to_numpy()
@@ -259,7 +268,33 @@ def main() -> None:
                       row["pairing_mismatches"], "cover", row["cover"], "cos", round(row["cosine"], 3), "alpha",
                       round(a["mean"], 2), "|w|", round(row["norm_mean"], 2), "rhat", round(row["max_rhat"], 3),
                       f"{row['seconds']:.0f}s", flush=True)
-        report(args, data, fits, styles, names, models, rows, rep + 1, warmup, t0, horizon, truth_prior)
+        if args.gaussian_only:
+            report_gaussian(args, names, rows, rep + 1)
+        else:
+            report(args, data, fits, styles, names, models, rows, rep + 1, warmup, t0, horizon, truth_prior)
+
+
+def report_gaussian(args: argparse.Namespace, names: list[str], rows: list[dict], repeats_done: int) -> None:
+    """``--gaussian-only``: the coverage a Gaussian posterior would have, per data and fit; no sampling."""
+    lines = ["| data | fit | decisions (mean) | " + " | ".join(f"{n} sd / cover" for n in names) + " | all |",
+             "|---|---|---|" + "---|" * (len(names) + 1)]
+    summary = {}
+    for key in dict.fromkeys((r["data"], r["fit"]) for r in rows):
+        rs = [r for r in rows if (r["data"], r["fit"]) == key]
+        sd, cov = np.mean([r["gaussian_sd"] for r in rs], axis=0), np.mean([r["gaussian_cover_raw"] for r in rs], axis=0)
+        summary[" ".join(key)] = {"gaussian_sd": dict(zip(names, sd.tolist())),
+                                  "gaussian_cover_raw": dict(zip(names, cov.tolist())), "all": float(cov.mean())}
+        lines.append(f"| {key[0]} | {key[1]} | {np.mean([r['n_decisions'] for r in rs]):.0f} | "
+                     + " | ".join(f"{a:.2f} / {c:.2f}" for a, c in zip(sd, cov)) + f" | {cov.mean():.3f} |")
+    cmd = " ".join(["bench/bayes_highway.py", "--gaussian-only", "--repeats", str(args.repeats), "--episodes",
+                    str(args.episodes), "--fits", *args.fits, "--data", *args.data, "--out", args.out])
+    md = (f"# Bayesian IRL on highway-env experts: what a Gaussian posterior would cover at the truth\n\n`{cmd}`\n\n"
+          f"No sampling: posterior sd of each raw weight from the Fisher information of the demonstrated states at "
+          f"the true weights plus the prior, and the frequentist coverage of its 90 % interval at that truth "
+          f"(`gaussian_coverage`), averaged over {repeats_done} repeats x the style slots.\n\n" + "\n".join(lines) + "\n")
+    write_result(args.out, {"settings": vars(args), "repeats_done": repeats_done, "features": names, "rows": rows,
+                            "summary": summary, "machine": machine()}, md)
+    print(md, flush=True)
 
 
 def report(args: argparse.Namespace, data: list, fits: list, styles: list, names: list[str], models: dict,

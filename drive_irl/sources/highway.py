@@ -164,7 +164,7 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
         raise ScenarioError(f"{p}: missing key 'env_id' (a highway-env id such as 'highway-fast-v0')")
     disc_d = d.get("discretisation", {})
     known_disc = {"speeds", "headway_edges", "lanes", "decision_period", "side_lanes", "side_headway", "side_rear_gap",
-              "closing", "closing_speed"}
+                  "closing", "closing_speed"}
     bad = set(disc_d) - known_disc
     if bad:
         raise ScenarioError(f"{p}: unknown key(s) {sorted(bad)} in [discretisation]; known: {sorted(known_disc)}")

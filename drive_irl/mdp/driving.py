@@ -13,7 +13,7 @@ Features are evaluated at each state's representative values with the definition
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -33,7 +33,7 @@ from drive_irl.irl.maxent import Demonstrations
 from drive_irl.mdp.tabular import TabularMDP
 from drive_irl.schema import ACTIONS, SIDE_COLUMNS
 
-__all__ = ["Discretisation", "DrivingMDP", "SIDE_GAPS", "build_driving_mdp", "has_side_gaps", "to_demonstrations",
+__all__ = ["DISCRETISATION_KEYS", "Discretisation", "DrivingMDP", "SIDE_GAPS", "build_driving_mdp", "has_side_gaps", "to_demonstrations",
            "state_features"]
 
 A_LEFT, A_IDLE, A_RIGHT, A_FASTER, A_SLOWER = range(5)
@@ -210,18 +210,13 @@ class Discretisation:
             raise DriveIRLError(f"the driving MDP sees the side lanes (side_lanes = true) but the table lacks the "
                                 f"column(s) {missing} (gaps to the leader/follower in the adjacent lanes, m)")
 
-        def col(name: str) -> np.ndarray:
-            v = df[name]
-            return (np.asarray([v], dtype=float) if np.isscalar(v) or v is None
-                    else pd.Series(v).to_numpy(dtype=float, na_value=np.nan))
-
-        speed = col("speed")
-        lane = np.nan_to_num(col("lane"), nan=0.0)
-        lanes = col("lanes") if "lanes" in df else np.full_like(lane, np.nan)
+        speed = _float_column(df, "speed")
+        lane = np.nan_to_num(_float_column(df, "lane"), nan=0.0)
+        lanes = _float_column(df, "lanes") if "lanes" in df else np.full_like(lane, np.nan)
         lanes = np.where(np.isnan(lanes), self.lanes, lanes)
 
         def clear(side: str, exists: np.ndarray) -> np.ndarray:
-            lead, follow = col(f"{side}_lead_gap"), col(f"{side}_follow_gap")
+            lead, follow = _float_column(df, f"{side}_lead_gap"), _float_column(df, f"{side}_follow_gap")
             with np.errstate(invalid="ignore"):
                 ok_lead = np.isnan(lead) | (lead >= self.side_headway * np.maximum(speed, 1.0))
                 ok_follow = np.isnan(follow) | (follow >= self.side_rear_gap)
@@ -235,10 +230,7 @@ class Discretisation:
         if "leader_speed" not in df:
             raise DriveIRLError("the driving MDP sees whether the ego closes on its leader (closing = true) but the "
                                 "table lacks the column 'leader_speed' (speed of the leader, m/s)")
-        v = df["leader_speed"]
-        if np.isscalar(v) or v is None or v is pd.NA:
-            return np.array([np.nan if v is None or v is pd.NA else v], dtype=float)
-        return pd.Series(v).to_numpy(dtype=float, na_value=np.nan)
+        return _float_column(df, "leader_speed")
 
     def encode_table(self, df: pd.DataFrame) -> np.ndarray:
         """State index of every row of a trajectory table (see :meth:`encode`)."""
@@ -263,12 +255,31 @@ class Discretisation:
         return d
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Discretisation":
-        return cls(speeds=tuple(d["speeds"]), lanes=int(d["lanes"]), headway_edges=tuple(d["headway_edges"]),
-                   decision_period=float(d.get("decision_period", 1.0)),
-                   side_lanes=bool(d.get("side_lanes", False)), side_headway=float(d.get("side_headway", 0.75)),
-                   side_rear_gap=float(d.get("side_rear_gap", 5.0)), closing=bool(d.get("closing", False)),
-                   closing_speed=float(d.get("closing_speed", 2.5)))
+    def from_dict(cls, d: Mapping[str, Any], **defaults: Any) -> "Discretisation":
+        """The discretisation a dict describes (:meth:`to_dict`, or a scenario's ``[discretisation]`` table).
+
+        A key missing from ``d`` takes its value from ``defaults``, else the attribute's default; values are cast
+        to the attribute's type (``ValueError`` / ``TypeError`` if they cannot be).
+        """
+        given = {**defaults, **d}
+        kw: dict[str, Any] = {}
+        for f in fields(cls):
+            if f.name in given:
+                v = given[f.name]
+                kw[f.name] = tuple(float(x) for x in v) if isinstance(f.default, tuple) else type(f.default)(v)
+        return cls(**kw)
+
+
+#: The keys a ``[discretisation]`` table may hold: the attributes of :class:`Discretisation`.
+DISCRETISATION_KEYS: frozenset[str] = frozenset(f.name for f in fields(Discretisation))
+
+
+def _float_column(df: pd.DataFrame | Mapping[str, Any], name: str) -> np.ndarray:
+    """A column of a table, or one row's value (a dict), as floats; missing values (None, NA) are NaN."""
+    v = df[name]
+    if np.isscalar(v) or v is None or v is pd.NA:
+        return np.array([np.nan if v is None or v is pd.NA else v], dtype=float)
+    return pd.Series(v).to_numpy(dtype=float, na_value=np.nan)
 
 
 def has_side_gaps(df: pd.DataFrame) -> bool:

@@ -29,7 +29,7 @@ import pandas as pd
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_specs
-from drive_irl.mdp.driving import Discretisation, DrivingMDP, build_driving_mdp
+from drive_irl.mdp.driving import DISCRETISATION_KEYS, Discretisation, DrivingMDP, build_driving_mdp
 from drive_irl.mdp.tabular import soft_value_iteration
 from drive_irl.reward import Reward, load_reward
 from drive_irl.schema import ACTIONS, coerce, set_meta, validate
@@ -163,27 +163,17 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
     if "env_id" not in d:
         raise ScenarioError(f"{p}: missing key 'env_id' (a highway-env id such as 'highway-fast-v0')")
     disc_d = d.get("discretisation", {})
-    known_disc = {"speeds", "headway_edges", "lanes", "decision_period", "side_lanes", "side_headway", "side_rear_gap",
-                  "closing", "closing_speed"}
-    bad = set(disc_d) - known_disc
+    bad = set(disc_d) - DISCRETISATION_KEYS
     if bad:
-        raise ScenarioError(f"{p}: unknown key(s) {sorted(bad)} in [discretisation]; known: {sorted(known_disc)}")
+        raise ScenarioError(f"{p}: unknown key(s) {sorted(bad)} in [discretisation]; known: {sorted(DISCRETISATION_KEYS)}")
     config = dict(d.get("config", {}))
     lanes = int(disc_d.get("lanes", config.get("lanes_count", 4 if d["env_id"].startswith("highway") else 2)))
     policy_freq = float(config.get("policy_frequency", 1))
-    disc = Discretisation(
-        speeds=tuple(float(v) for v in disc_d.get("speeds", (15.0, 20.0, 25.0, 30.0, 35.0))),
-        lanes=lanes,
-        headway_edges=tuple(float(v) for v in disc_d.get("headway_edges", (0.5, 1.0, 2.0, 3.0))),
-        decision_period=float(disc_d.get("decision_period", 1.0 / policy_freq)),
-        # highway-env rollouts record the side-lane gaps, so its experts and learners see the adjacent lanes
-        side_lanes=bool(disc_d.get("side_lanes", True)),
-        side_headway=float(disc_d.get("side_headway", 0.75)),
-        side_rear_gap=float(disc_d.get("side_rear_gap", 5.0)),
-        # and the leader's speed: a planner that only sees the time headway runs into slower leaders
-        closing=bool(disc_d.get("closing", True)),
-        closing_speed=float(disc_d.get("closing_speed", 2.5)),
-    )
+    # highway-env rollouts record the side-lane gaps and the leader's speed, so its experts and learners see the
+    # adjacent lanes and whether they close on their leader (a planner that only sees the time headway runs into
+    # slower leaders)
+    disc = Discretisation.from_dict(disc_d, lanes=lanes, decision_period=1.0 / policy_freq, side_lanes=True,
+                                    closing=True)
     sc = Scenario(name=d.get("name", p.stem), env_id=d["env_id"], config=config, disc=disc,
                   explore_episodes=int(d.get("explore_episodes", 30)), description=d.get("description", ""),
                   path=str(p))

@@ -57,7 +57,7 @@ import numpy as np
 import pandas as pd
 
 from drive_irl.features.driving import DEFAULT_FEATURES
-from drive_irl.mdp.driving import Discretisation, DrivingMDP
+from drive_irl.mdp.driving import DISCRETISATION_KEYS, Discretisation, DrivingMDP
 from drive_irl.schema import ACTIONS, coerce, empty_table, set_meta, validate
 from drive_irl.sources.highway import (
     EXPLORE_EPISODE_BASE,
@@ -103,8 +103,6 @@ PREFIX = "sumo:"
 _TOP_KEYS = {"name", "description", "sumocfg", "explore_episodes", "ego", "discretisation"}
 _EGO_KEYS = {"route", "depart", "depart_lane", "depart_speed", "duration", "insert_timeout", "accel", "decel",
              "length", "min_gap", "max_speed", "speed_mode", "lane_change_mode"}
-_DISC_KEYS = {"speeds", "headway_edges", "lanes", "decision_period", "side_lanes", "side_headway", "side_rear_gap",
-              "closing", "closing_speed"}
 
 
 @dataclass
@@ -222,7 +220,7 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"{p}: not valid TOML: {exc}") from None
     for where, got, known in (("the top level", d, _TOP_KEYS), ("[ego]", d.get("ego", {}), _EGO_KEYS),
-                              ("[discretisation]", d.get("discretisation", {}), _DISC_KEYS)):
+                              ("[discretisation]", d.get("discretisation", {}), DISCRETISATION_KEYS)):
         bad = sorted(set(got) - known)
         if bad:
             raise ScenarioError(f"{p}: unknown key(s) {bad} in {where}; known: {sorted(known)}")
@@ -249,17 +247,7 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
         raise ScenarioError(f"{p}: [ego] route: edge(s) {bad_edges} not in the network {nets[0].name}")
     dd = d.get("discretisation", {})
     try:
-        disc = Discretisation(
-            speeds=tuple(float(v) for v in dd.get("speeds", (15.0, 20.0, 25.0, 30.0, 35.0))),
-            lanes=int(dd.get("lanes", max(lanes_of[x] for x in route))),
-            headway_edges=tuple(float(v) for v in dd.get("headway_edges", (0.5, 1.0, 2.0, 3.0))),
-            decision_period=float(dd.get("decision_period", 1.0)),
-            side_lanes=bool(dd.get("side_lanes", True)),
-            side_headway=float(dd.get("side_headway", 0.75)),
-            side_rear_gap=float(dd.get("side_rear_gap", 5.0)),
-            closing=bool(dd.get("closing", False)),
-            closing_speed=float(dd.get("closing_speed", 2.5)),
-        )
+        disc = Discretisation.from_dict(dd, lanes=max(lanes_of[x] for x in route), side_lanes=True)
     except (TypeError, ValueError) as exc:
         raise ScenarioError(f"{p}: a value in [discretisation] has the wrong type: {exc}") from None
     ego = {"accel": 5.0, "decel": 7.5, "length": 5.0, "min_gap": 2.5, "max_speed": max(disc.speeds) + 5.0,

@@ -28,14 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from drive_irl.demo import run_demo
-from drive_irl.evaluate.transfer import (
-    TARGETS_HEADER,
-    evaluate_transfer,
-    markdown_table,
-    scenario_learned_minus_bc,
-    target_rows,
-    transfer_targets,
-)
+from drive_irl.evaluate.transfer import evaluate_transfer, markdown_table, targets_tables, transfer_targets
 from drive_irl.parallel import close_client, local_client
 from drive_irl.reward import _jsonable, load_reward
 from drive_irl.schema import read_table
@@ -118,13 +111,7 @@ def main() -> int:
             tab = markdown_table(res, scenario_column=True)
             lines += tab if first else tab[2:]
             first = False
-        lines += ["", "| scenario | style | " + TARGETS_HEADER, "|---" * 7 + "|"]
-        for name, res in results.items():
-            lines += target_rows(res["targets"], prefix=f"{name} | ")
-        lines += ["", "| scenario | learned − BC EVD, all styles (paired by seed) [95%] |", "|---|---|"]
-        for name, res in results.items():
-            d = scenario_learned_minus_bc(res.get("episodes") or [], bootstrap=res["settings"].get("bootstrap", 400))
-            lines.append(f"| {name} | " + ("–" if d is None else f"{d['mean']:.2f} [{d['lo']:.2f}, {d['hi']:.2f}]") + " |")
+        lines += [""] + targets_tables(results)
         lines += ["", "Settings: " + "; ".join(
             f"{n}: {r['settings']['episodes']} episodes/driver, {r['settings']['explore_episodes']} exploratory, "
             f"{r['elapsed_s']:.0f} s wall" for n, r in results.items()), ""]

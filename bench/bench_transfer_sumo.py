@@ -28,12 +28,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 from bench_transfer import compact_table as highway_table  # noqa: E402  (bench/ is on sys.path)
 
 from drive_irl.cli import main as cli
-from drive_irl.evaluate.transfer import (
-    TARGETS_HEADER,
-    scenario_learned_minus_bc,
-    target_rows,
-    transfer_targets,
-)
+from drive_irl.evaluate.transfer import targets_tables, transfer_targets
 from drive_irl.reward import _jsonable
 
 STYLES = ("speedy", "cautious", "keep-right")
@@ -74,17 +69,11 @@ def main() -> int:
         results = {}
         for p in sorted(runs.glob("transfer-*/transfer.json")):
             res = json.loads(p.read_text())
+            res["targets"] = transfer_targets(res["summary"], res.get("episodes"),
+                                              bootstrap=res["settings"].get("bootstrap", 400))  # recomputed from the saved rows
             results[res["scenario"]["name"]] = res
         lines = compact_table(results)
-        lines += ["", "| scenario | style | " + TARGETS_HEADER, "|---" * 7 + "|"]
-        for name, res in results.items():
-            res["targets"] = transfer_targets(res["summary"], res.get("episodes"),
-                                              bootstrap=res["settings"].get("bootstrap", 400))
-            lines += target_rows(res["targets"], prefix=f"sumo:{name} | ")
-        lines += ["", "| scenario | learned − BC EVD, all styles (paired by seed) [95%] |", "|---|---|"]
-        for name, res in results.items():
-            d = scenario_learned_minus_bc(res.get("episodes") or [], bootstrap=res["settings"].get("bootstrap", 400))
-            lines.append(f"| sumo:{name} | " + ("–" if d is None else f"{d['mean']:.2f} [{d['lo']:.2f}, {d['hi']:.2f}]") + " |")
+        lines += [""] + targets_tables(results, prefix="sumo:")
         out = ROOT / "bench" / "results"
         out.mkdir(parents=True, exist_ok=True)
         (out / "sumo_transfer.md").write_text("\n".join(lines) + "\n")

@@ -756,6 +756,21 @@ def target_rows(targets: Mapping[str, Mapping[str, Any]], *, prefix: str = "") -
     return rows
 
 
+def targets_tables(results: Mapping[str, Mapping[str, Any]], *, prefix: str = "") -> list[str]:
+    """Markdown of the targets over several scenarios (``{name: transfer result}``): one row per scenario and
+    style (:func:`target_rows`), then the style-balanced learned-minus-BC EVD per scenario
+    (:func:`scenario_learned_minus_bc`). ``prefix`` goes before each scenario name (e.g. ``"sumo:"``)."""
+    lines = ["| scenario | style | " + TARGETS_HEADER, "|---" * 7 + "|"]
+    for name, res in results.items():
+        lines += target_rows(res["targets"], prefix=f"{prefix}{name} | ")
+    lines += ["", "| scenario | learned − BC EVD, all styles (paired by seed) [95%] |", "|---|---|"]
+    for name, res in results.items():
+        d = scenario_learned_minus_bc(res.get("episodes") or [], bootstrap=res["settings"].get("bootstrap", 400))
+        lines.append(f"| {prefix}{name} | " + ("–" if d is None else f"{d['mean']:.2f} [{d['lo']:.2f}, {d['hi']:.2f}]")
+                     + " |")
+    return lines
+
+
 def markdown_table(res: Mapping[str, Any], *, scenario_column: bool = False) -> list[str]:
     """The report's main table as Markdown lines (one row per style and driver)."""
     head = ("| scenario " if scenario_column else "") + "| style | driver | EVD | collision rate | headway W1 [s] | " \

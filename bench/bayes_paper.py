@@ -41,6 +41,9 @@ def main() -> None:
     ap.add_argument("--k", type=int, default=6, help="k of the k-step planner")
     ap.add_argument("--samples", type=int, default=200)
     ap.add_argument("--leapfrog", type=int, default=10)
+    ap.add_argument("--target-accept", type=float, default=0.75, help="HMC step-size adaptation target")
+    ap.add_argument("--trajectory-length", type=float, default=None,
+                    help="HMC integration time instead of --leapfrog steps (fit_bayesian's trajectory_length)")
     ap.add_argument("--samples-large", type=int, default=100, help="BIRL draws (= warm-up) per chain when N > 100")
     ap.add_argument("--warmup-large", type=int, default=None,
                     help="BIRL warm-up draws per chain when N > 100 (default: --samples-large)")
@@ -73,6 +76,7 @@ def main() -> None:
                 warmup = samples if N <= 100 or args.warmup_large is None else args.warmup_large
                 res = fit_bayesian(mdp, demos, prior="gaussian:0,1", parameterization="state", chains=2,
                                    samples=samples, warmup=warmup, sampler="hmc", n_leapfrog=args.leapfrog,
+                                   trajectory_length=args.trajectory_length, target_accept=args.target_accept,
                                    seed=rep)
                 t_birl = time.time() - t
                 row = {"N": N, "repeat": rep, "expert": ename, "expert_agreement": float((epol == pol).mean()),
@@ -84,7 +88,8 @@ def main() -> None:
                 if args.reuse_lp and prev is not None and "lp_reward_loss" in prev:
                     row.update({k: prev[k] for k in ("lp_reward_loss", "lp_policy_loss", "lp_seconds")})
                     row["lp_source"] = "reused from the earlier row of this (N, repeat, expert)"
-                    assert abs(prev["expert_policy_loss"] - row["expert_policy_loss"]) < 1e-6 * (1 + row["expert_policy_loss"]), \
+                    # 1e-3: the N = 10 and 100 rows were kept from a log that rounded to 3 decimals
+                    assert abs(prev["expert_policy_loss"] - row["expert_policy_loss"]) < 1e-3 + 1e-6 * row["expert_policy_loss"], \
                         "the earlier row is not the same MDP / expert"
                 else:
                     t = time.time()
@@ -95,6 +100,10 @@ def main() -> None:
                 row.update({"birl_seconds": t_birl, "birl_max_rhat": res.summary["max_rhat"],
                             "birl_min_ess": res.summary["min_ess"], "birl_alpha": res.summary["alpha"]["mean"],
                             "birl_samples": samples, "birl_warmup": warmup,
+                            "birl_leapfrog": [c["n_leapfrog"] for c in res.summary["chain_info"]],
+                            "birl_step_size": [c["step_size"] for c in res.summary["chain_info"]],
+                            "birl_trajectory_length": args.trajectory_length,
+                            "birl_target_accept": args.target_accept,
                             "birl_excluded": res.summary["excluded"]})
                 rows.append(row)
                 with rows_file.open("a") as fh:  # one line per fit, so an interrupted run keeps what it did
@@ -108,28 +117,33 @@ def main() -> None:
     sizes = sorted({r["N"] for r in rows})
     keys = ["expert_agreement", "expert_policy_loss", "birl_mean_reward_loss", "birl_mean_policy_loss",
             "birl_map_reward_loss", "birl_map_policy_loss", "lp_reward_loss", "lp_policy_loss", "birl_seconds",
-            "birl_max_rhat"]
+            "birl_max_rhat", "birl_min_ess"]
     agg = {}
     for N in sizes:
         for e in ("q-learner", "k-step"):
             rs = [x for x in rows if x["N"] == N and x["expert"] == e]
             if rs:
-                agg[f"{N}/{e}"] = {k: float(np.mean([x[k] for x in rs])) for k in keys} | {"repeats": len(rs)}
+                # a missing R-hat (a chain excluded as divergent) shows as nan, not as a mean of the others
+                agg[f"{N}/{e}"] = {k: float(np.mean([np.nan if x[k] is None else x[k] for x in rs])) for k in keys
+                                   } | {"repeats": len(rs)}
     lines = ["| N | expert | repeats | expert agrees with optimal | reward loss BIRL (mean) | BIRL (MAP) | LP IRL "
-             "| policy loss BIRL (mean) | BIRL (MAP) | LP IRL | expert's own policy loss | BIRL s | max R-hat |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| policy loss BIRL (mean) | BIRL (MAP) | LP IRL | expert's own policy loss | BIRL s | max R-hat "
+             "| min bulk ESS |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for key, a in agg.items():
         N, e = key.split("/")
         lines.append(f"| {N} | {e} | {a['repeats']} | {a['expert_agreement']:.2f} | {a['birl_mean_reward_loss']:.2f} | "
                      f"{a['birl_map_reward_loss']:.2f} | {a['lp_reward_loss']:.2f} | {a['birl_mean_policy_loss']:.2f} | "
                      f"{a['birl_map_policy_loss']:.2f} | {a['lp_policy_loss']:.2f} | {a['expert_policy_loss']:.2f} | "
-                     f"{a['birl_seconds']:.0f} | {a['birl_max_rhat']:.2f} |")
+                     f"{a['birl_seconds']:.0f} | {a['birl_max_rhat']:.2f} | {a['birl_min_ess']:.0f} |")
     out = {"settings": vars(args), "summary": agg, "rows": rows, "wall_seconds": time.time() - t0,
            "machine": machine()}
     md = (f"# Bayesian IRL vs LP IRL on random MDPs (Ramachandran & Amir 2007, Sec. 6)\n\n"
           f"`bench/bayes_paper.py --sizes {' '.join(map(str, args.sizes))} --repeats {' '.join(map(str, args.repeats))} "
           f"--sweeps {args.sweeps} --k {args.k} --samples {args.samples} --samples-large {args.samples_large} "
-          f"--leapfrog {args.leapfrog}"
+          + (f"--leapfrog {args.leapfrog}" if args.trajectory_length is None
+             else f"--trajectory-length {args.trajectory_length:g}")
+          + (f" --target-accept {args.target_accept:g}" if args.target_accept != 0.75 else "")
           + (f" --warmup-large {args.warmup_large}" if args.warmup_large is not None else "")
           + (f" --experts {' '.join(args.experts)}" if len(args.experts) < 2 else "")
           + (f" --first-repeat {args.first_repeat}" if args.first_repeat else "")

@@ -56,16 +56,16 @@ L2_GRID_OPTIMAL = (1e-3, 3e-3, 1e-2, 3e-2, 1e-1, 3e-1)
 class ExactVisits(Demonstrations):
     """The expected visit weights of ``n``-step demonstrations from ``policy`` (the infinite-data limit)."""
 
-    def __init__(self, world: Testbed, policy: np.ndarray, length: int) -> None:
+    def __init__(self, world: Testbed, policy: np.ndarray, length: int, uniform: bool = False) -> None:
         super().__init__([np.zeros(1, int)], [np.zeros(1, int)])
-        self.world, self.policy, self.length = world, policy, length
+        self.world, self.policy, self.length, self.uniform = world, policy, length, uniform
 
     def weights(self, mdp, horizon):
         d = mdp.p0.copy()
         W = np.zeros_like(self.policy)
         for t in range(self.length):
             sa = d[:, None] * self.policy
-            W += mdp.discount ** t * sa
+            W += (1.0 if self.uniform else mdp.discount ** t) * sa
             d = mdp.PT @ sa.ravel()
         return W, W.sum(axis=1)
 
@@ -85,16 +85,25 @@ def true_indicators(world: Testbed) -> np.ndarray:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--expert", choices=["eps-greedy", "optimal"], default="eps-greedy")
+    ap.add_argument("--length", type=int, default=16, help="steps per demonstration (the toolkit's default is 100)")
+    ap.add_argument("--step-weights", choices=["discounted", "uniform"], default="discounted",
+                    help="weight of a demonstrated step: gamma^t, or 1 as in Levine's maxentrun")
     ap.add_argument("--objectworld-features", choices=["continuous", "discrete"], default="continuous",
                     help="deep MaxEnt's Objectworld features; 'discrete' runs Objectworld only")
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
     optimal = args.expert == "optimal"
+    uniform = args.step_weights == "uniform"
+    if uniform and not optimal:
+        ap.error("--step-weights uniform is run with --expert optimal (the toolkit's setting)")
     grid = L2_GRID_OPTIMAL if optimal else L2_GRID
     rows = []
 
     def fit(world, key, others, demos, tag, wd, opt="lbfgs", hidden=(64, 64), n_iter=200, **kw):
         t0 = time.process_time()
+        kw.setdefault("step_weights", args.step_weights)
+        if isinstance(demos, ExactVisits):
+            kw["step_weights"] = "discounted"  # its weights() already applies demo_weights
         res = fit_deep_maxent(world.mdp_with(key), demos, hidden=hidden, n_iter=n_iter, lr=1e-2, weight_decay=wd,
                               optimizer=opt, seed=0, **kw)
         row = {"world": world.name, "run": tag, "optimizer": opt, "weight_decay": wd, "hidden": list(hidden),
@@ -113,14 +122,14 @@ def main(argv: list[str] | None = None) -> int:
         world = binaryworld(32, seed=7) if name == "binaryworld" else objectworld(32, seed=7, n_objects=64)
         key = "bits" if name == "binaryworld" else args.objectworld_features
         others = [world.new_map(20_000 + j) for j in range(2)]
-        demos = world.demonstrations(128, 16, seed=107, random_action=0.0 if optimal else 0.3)
+        demos = world.demonstrations(128, args.length, seed=107, random_action=0.0 if optimal else 0.3)
         fit(world, key, others, demos, "tuning", 1e-4, opt="adam")
         tuned = [fit(world, key, others, demos, "tuning", wd) for wd in grid]
         best = min(tuned, key=lambda r: r["evd_train"] + r["evd_transfer"])["weight_decay"]
         chosen[name] = best
         fit(world, key, others, demos, "convergence", best, n_iter=1000)
         if optimal:
-            fit(world, key, others, ExactVisits(world, eps_greedy(world, 0.0), 16), "exact", best)
+            fit(world, key, others, ExactVisits(world, eps_greedy(world, 0.0), args.length, uniform), "exact", best)
             continue
         fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", best)
         fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", 1e-2)
@@ -137,9 +146,11 @@ def main(argv: list[str] | None = None) -> int:
         th = fit_maxent(mdp, demos, l2=1e-3, max_iter=200, kind="tabular").weights
         rows.append({"world": name, "run": "true-features", "optimizer": "linear", "evd_train": world.evd(F @ th)})
         print(f"{name:12s} true-features    linear MaxEnt EVD train {rows[-1]['evd_train']:.3f}", flush=True)
-    stem = "deep_tuning" + ("_optimal" if optimal else "") + ("_discrete" if discrete else "")
+    stem = ("deep_tuning" + ("_optimal" if optimal else "") + ("_discrete" if discrete else "")
+            + (f"_L{args.length}" if args.length != 16 else "") + ("_uniform" if uniform else ""))
     out = Path(__file__).parent / "results" / f"{stem}.json"
-    text = json.dumps({"settings": {"size": 32, "map_seed": 7, "demos": 128, "length": 16, "hidden": [64, 64],
+    text = json.dumps({"settings": {"size": 32, "map_seed": 7, "demos": 128, "length": args.length,
+                                    "step_weights": args.step_weights, "hidden": [64, 64],
                                     "n_iter": 200, "transfer_seeds": [20000, 20001], "l2_grid": list(grid),
                                     "expert": args.expert, "random_action": 0.0 if optimal else 0.3,
                                     "objectworld_features": args.objectworld_features,

@@ -315,6 +315,21 @@ def test_map_estimate_on_two_state():
 
 
 # ------------------------------------------------------------------------------------------ bad input
+def test_trajectory_length_sets_the_leapfrog_count_and_samples_the_same_posterior():
+    mdp, demos = two_state(), two_state_demos()
+    prior = Prior("uniform", low=-2, high=2)
+    _, _, mean, (q05, q95) = quad_posterior(lambda t: np.zeros_like(t), -2, 2)
+    res = fit_bayesian(mdp, demos, prior=prior, chains=2, samples=800, warmup=300, alpha=2.0, seed=3,
+                       trajectory_length=1.5, target_accept=0.9)
+    for info in res.summary["chain_info"]:
+        assert info["n_leapfrog"] == int(np.ceil(1.5 / info["step_size"]))
+        assert info["trajectory_length"] == 1.5
+    s = res.summary["weights"]["in_s0"]
+    assert abs(s["mean"] - mean) < 4 * s["sd"] / np.sqrt(s["ess_bulk"])
+    assert s["lo"] == pytest.approx(q05, abs=0.15) and s["hi"] == pytest.approx(q95, abs=0.15)
+    assert res.reward.provenance["settings"]["trajectory_length"] == 1.5
+
+
 def test_bad_settings_refused_before_sampling():
     mdp, demos = two_state(), two_state_demos()
     calls = []
@@ -336,6 +351,9 @@ def test_bad_settings_refused_before_sampling():
         (dict(parameterization="deep"), "parameterization"),
         (dict(q="soft", sampler="policywalk"), "PolicyWalk needs the hard optimal Q"),
         (dict(q="medium"), "q 'medium'"),
+        (dict(trajectory_length=0.0), "trajectory_length must be > 0"),
+        (dict(trajectory_length=2.0, sampler="policywalk"), "trajectory_length is an HMC setting"),
+        (dict(target_accept=1.0), r"target_accept must lie in \(0, 1\)"),
     ]
     for kw, msg in cases:
         with pytest.raises(BayesianError, match=msg):

@@ -738,6 +738,8 @@ def hmc(
     alpha0: float | None = None,
     n_leapfrog: int = 8,
     step_size: float | None = None,
+    trajectory_length: float | None = None,
+    max_leapfrog: int = 1000,
     target_accept: float = 0.75,
     rng: np.random.Generator,
     chain: int = 0,
@@ -749,6 +751,12 @@ def hmc(
     from the draws of the middle of warm-up; the step is jittered by +-20 % so that a fixed trajectory length
     cannot resonate with the posterior. A transition whose energy error exceeds 1000 is *divergent*: rejected and
     flagged. Each leapfrog step costs one warm-started policy iteration and one adjoint solve.
+
+    ``trajectory_length`` (in the mass matrix's units, i.e. posterior standard deviations once the mass matrix is
+    adapted): each transition takes ``ceil(trajectory_length / step)`` leapfrog steps (at most ``max_leapfrog``)
+    instead of a fixed ``n_leapfrog``, as Stan's static HMC does with its integration time. A fixed step count
+    explores less as the adapted step shrinks with the dimension: at N = 100 random-MDP states, 10 steps of
+    0.05-0.09 mix badly (R-hat 1.35-1.69), 40 steps well (1.04).
     """
     m = model
     K = m.K
@@ -765,15 +773,21 @@ def hmc(
     D = z.size
     inv_mass = np.ones(D)
 
+    def n_steps(eps: float) -> int:
+        if trajectory_length is None:
+            return n_leapfrog
+        return int(min(max_leapfrog, max(1, math.ceil(trajectory_length / eps))))
+
     def leapfrog(z: np.ndarray, p: np.ndarray, grad: np.ndarray, eps: float):
+        n = n_steps(eps)
         p = p + 0.5 * eps * grad
         out = None
-        for step in range(n_leapfrog):
+        for step in range(n):
             z = z + eps * inv_mass * p
             out = target(z)
             if not np.isfinite(out[0]):
                 return z, p, out
-            p = p + (eps if step < n_leapfrog - 1 else 0.5 * eps) * out[1]
+            p = p + (eps if step < n - 1 else 0.5 * eps) * out[1]
         return z, p, out
 
     def energy(lp: float, p: np.ndarray) -> float:
@@ -849,7 +863,8 @@ def hmc(
         _report(progress, chain, i, n_total, acc_total, n_warmup)
     return ChainResult(out_theta, out["alpha"], out["lpost"], out["ll"], out_acc, out_div, pred / max(n_samples, 1),
                        m.n_solves - s0, m.n_evaluations - e0, time.perf_counter() - t0,
-                       {"sampler": "mala" if n_leapfrog == 1 else "hmc", "step_size": eps, "n_leapfrog": n_leapfrog,
+                       {"sampler": "mala" if n_leapfrog == 1 and trajectory_length is None else "hmc",
+                        "step_size": eps, "n_leapfrog": n_steps(eps), "trajectory_length": trajectory_length,
                         "accept_rate": float(out_acc.mean()) if n_samples else 0.0,
                         "divergent": int(out_div.sum())})
 
@@ -1161,6 +1176,8 @@ def fit_bayesian(
     delta: float | None = None,
     n_leapfrog: int = 8,
     step_size: float | None = None,
+    trajectory_length: float | None = None,
+    target_accept: float = 0.75,
     interval: float = 0.9,
     require_rhat: bool = True,
     theta0: np.ndarray | None = None,
@@ -1199,7 +1216,14 @@ def fit_bayesian(
     delta : float, optional
         PolicyWalk's grid step (default: :func:`auto_delta`, the median conditional posterior sd at the MAP).
     n_leapfrog, step_size : int, float, optional
-        HMC trajectory length and (fixed) step; ``step_size=None`` adapts it.
+        HMC leapfrog steps per transition and (fixed) step; ``step_size=None`` adapts it.
+    trajectory_length : float, optional
+        HMC integration time instead of a fixed step count: ``ceil(trajectory_length / step)`` leapfrog steps
+        per transition (at most 1000), in posterior standard deviations once the mass matrix is adapted. About 2
+        mixes the per-state posteriors of the paper's random MDPs (see :func:`hmc`).
+    target_accept : float
+        HMC's (and MALA's) step-size adaptation target, the mean acceptance probability in (0, 1); raise it
+        (e.g. 0.9) when a chain reports divergent transitions.
     interval : float
         Credible-interval mass in (0, 1) (default 0.9: the 5 % and 95 % quantiles).
     theta0 : numpy.ndarray, optional
@@ -1261,6 +1285,12 @@ def fit_bayesian(
         raise BayesianError(f"n_leapfrog must be >= 1, got {n_leapfrog}")
     if step_size is not None and not step_size > 0:
         raise BayesianError(f"step_size must be > 0, got {step_size}")
+    if not 0.0 < target_accept < 1.0:
+        raise BayesianError(f"target_accept must lie in (0, 1), got {target_accept}")
+    if trajectory_length is not None and not (np.isfinite(trajectory_length) and trajectory_length > 0):
+        raise BayesianError(f"trajectory_length must be > 0, got {trajectory_length}")
+    if trajectory_length is not None and sampler != "hmc":
+        raise BayesianError(f"trajectory_length is an HMC setting; sampler is {sampler!r}")
     rng = np.random.default_rng(seed)
     if theta0 is not None:
         theta0 = np.asarray(theta0, dtype=float)
@@ -1293,14 +1323,17 @@ def fit_bayesian(
     with _one_blas_thread():
         return _fit(model, pr, mdp, demos, names=names, chains=chains, samples=samples, warmup=warmup, alpha=alpha,
                     sampler=sampler, parameterization=parameterization, delta=delta, n_leapfrog=n_leapfrog,
-                    step_size=step_size, interval=interval, starts=starts, alpha_starts=alpha_starts,
+                    step_size=step_size, trajectory_length=trajectory_length, target_accept=target_accept,
+                    interval=interval, starts=starts, alpha_starts=alpha_starts,
                     compute_map=compute_map, seed=seed, progress=progress, feature_specs=feature_specs,
                     provenance=provenance, kind=kind)
 
 
 def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstrations, *, names: list[str], chains: int,
          samples: int, warmup: int, alpha: float | None, sampler: str, parameterization: str, delta: float | None,
-         n_leapfrog: int, step_size: float | None, interval: float, starts: list[np.ndarray],
+         n_leapfrog: int, step_size: float | None, trajectory_length: float | None, target_accept: float,
+         interval: float,
+         starts: list[np.ndarray],
          alpha_starts: list[float | None], compute_map: bool, seed: int, progress: Progress | None,
          feature_specs: Sequence[FeatureSpec] | None, provenance: dict[str, Any] | None, kind: str | None
          ) -> BayesResult:
@@ -1316,7 +1349,8 @@ def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstration
                               alpha0=alpha_starts[c], rng=crng, chain=c, progress=progress)
         else:
             res = hmc(model, n_samples=samples, n_warmup=warmup, theta0=starts[c], alpha0=alpha_starts[c],
-                      n_leapfrog=1 if sampler == "mala" else n_leapfrog, step_size=step_size, rng=crng, chain=c,
+                      n_leapfrog=1 if sampler == "mala" else n_leapfrog, step_size=step_size,
+                      trajectory_length=trajectory_length, target_accept=target_accept, rng=crng, chain=c,
                       progress=progress)
         problem = res.problem()
         if problem:
@@ -1381,7 +1415,8 @@ def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstration
     prov = {"method": "bayesian", "settings": {
         "sampler": sampler, "prior": pr.describe(), "chains": chains, "samples": samples, "warmup": warmup,
         "alpha": alpha, "parameterization": parameterization, "q": model.q, "discount": mdp.discount, "seed": seed,
-        "delta": delta if sampler == "policywalk" else None, "n_leapfrog": n_leapfrog if sampler == "hmc" else None},
+        "delta": delta if sampler == "policywalk" else None, "n_leapfrog": n_leapfrog if sampler == "hmc" else None,
+        "trajectory_length": trajectory_length, "target_accept": target_accept},
         "n_demonstrations": len(demos), "n_decisions": int(model.N.sum())}
     prov.update(provenance or {})
     if kind is None:

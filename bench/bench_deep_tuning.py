@@ -30,6 +30,13 @@ L2 grid reaches lower (0.001) because a deterministic demonstrator needs less sm
 
 ``--objectworld-features discrete``: deep MaxEnt on Objectworld's 128 discrete features (the ones linear
 MaxEnt gets) instead of the 4 continuous distances; Objectworld only, ``deep_tuning[_optimal]_discrete.json``.
+
+``--length 100 --step-weights uniform`` (with ``--expert optimal``): the toolkit's own estimator. Levine's
+``runtest`` samples demonstrations of 100 steps by default, and its ``maxentrun`` counts every demonstrated step
+once (``mu_sa += 1``) with the initial distribution ``initD = counts - gamma P^T counts`` that makes those counts
+a discounted occupancy: the stationary policy's likelihood of every decision, ``step_weights="uniform"``.
+``--architectures`` adds other depths and widths at the chosen L2, three network initialisations each. Suffixes
+``_L100_uniform`` and ``_architectures`` name the output file.
 """
 
 from __future__ import annotations
@@ -88,6 +95,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--length", type=int, default=16, help="steps per demonstration (the toolkit's default is 100)")
     ap.add_argument("--step-weights", choices=["discounted", "uniform"], default="discounted",
                     help="weight of a demonstrated step: gamma^t, or 1 as in Levine's maxentrun")
+    ap.add_argument("--architectures", action="store_true",
+                    help="with --expert optimal: also other depths and widths, three initialisations each")
     ap.add_argument("--objectworld-features", choices=["continuous", "discrete"], default="continuous",
                     help="deep MaxEnt's Objectworld features; 'discrete' runs Objectworld only")
     args = ap.parse_args(argv)
@@ -99,20 +108,21 @@ def main(argv: list[str] | None = None) -> int:
     grid = L2_GRID_OPTIMAL if optimal else L2_GRID
     rows = []
 
-    def fit(world, key, others, demos, tag, wd, opt="lbfgs", hidden=(64, 64), n_iter=200, **kw):
+    def fit(world, key, others, demos, tag, wd, opt="lbfgs", hidden=(64, 64), n_iter=200, init_seed=0, **kw):
         t0 = time.process_time()
         kw.setdefault("step_weights", args.step_weights)
         if isinstance(demos, ExactVisits):
             kw["step_weights"] = "discounted"  # its weights() already applies demo_weights
         res = fit_deep_maxent(world.mdp_with(key), demos, hidden=hidden, n_iter=n_iter, lr=1e-2, weight_decay=wd,
-                              optimizer=opt, seed=0, **kw)
+                              optimizer=opt, seed=init_seed, **kw)
         row = {"world": world.name, "run": tag, "optimizer": opt, "weight_decay": wd, "hidden": list(hidden),
+               "init_seed": init_seed,
                "evaluations": len(res.curve), "cpu_seconds": time.process_time() - t0,
                "evd_train": world.evd(res.r[:, 0]),
                "evd_transfer": float(np.mean([o.evd(res.net.reward(o.features[key])) for o in others])),
                "loglik": res.curve[-1]["loglik"]}
         rows.append(row)
-        print(f"{world.name:12s} {tag:16s} {opt:6s} L2 {wd:<7g} EVD train {row['evd_train']:.3f} transfer "
+        print(f"{world.name:12s} {tag:16s} {opt:6s} L2 {wd:<7g} {'-'.join(map(str, hidden)):11s} init {init_seed} EVD train {row['evd_train']:.3f} transfer "
               f"{row['evd_transfer']:.3f} ({row['cpu_seconds']:.0f} s CPU)", flush=True)
         return row
 
@@ -130,6 +140,11 @@ def main(argv: list[str] | None = None) -> int:
         fit(world, key, others, demos, "convergence", best, n_iter=1000)
         if optimal:
             fit(world, key, others, ExactVisits(world, eps_greedy(world, 0.0), args.length, uniform), "exact", best)
+            if args.architectures:  # depth and width at the chosen L2, three network initialisations each
+                for h in ((64, 64), (32, 32), (128, 128), (64, 64, 64), (128, 128, 128)):
+                    for init in range(3):
+                        if h != (64, 64) or init > 0:
+                            fit(world, key, others, demos, "architecture", best, hidden=h, init_seed=init)
             continue
         fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", best)
         fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", 1e-2)
@@ -147,13 +162,15 @@ def main(argv: list[str] | None = None) -> int:
         rows.append({"world": name, "run": "true-features", "optimizer": "linear", "evd_train": world.evd(F @ th)})
         print(f"{name:12s} true-features    linear MaxEnt EVD train {rows[-1]['evd_train']:.3f}", flush=True)
     stem = ("deep_tuning" + ("_optimal" if optimal else "") + ("_discrete" if discrete else "")
-            + (f"_L{args.length}" if args.length != 16 else "") + ("_uniform" if uniform else ""))
+            + (f"_L{args.length}" if args.length != 16 else "") + ("_uniform" if uniform else "")
+            + ("_architectures" if args.architectures else ""))
     out = Path(__file__).parent / "results" / f"{stem}.json"
     text = json.dumps({"settings": {"size": 32, "map_seed": 7, "demos": 128, "length": args.length,
                                     "step_weights": args.step_weights, "hidden": [64, 64],
                                     "n_iter": 200, "transfer_seeds": [20000, 20001], "l2_grid": list(grid),
                                     "expert": args.expert, "random_action": 0.0 if optimal else 0.3,
                                     "objectworld_features": args.objectworld_features,
+                                    "architectures": args.architectures,
                                     "criterion": "lowest evd_train + evd_transfer"},
                        "chosen_l2": chosen, "rows": rows}, indent=2)
     atomic_write(out, lambda tmp: Path(tmp).write_text(text))

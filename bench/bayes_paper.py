@@ -109,11 +109,15 @@ def main() -> None:
                 with rows_file.open("a") as fh:  # one line per fit, so an interrupted run keeps what it did
                     fh.write(json.dumps(row) + "\n")
                 print({k: (round(v, 3) if isinstance(v, float) else v) for k, v in row.items()}, flush=True)
-    done = {(r["N"], r["repeat"], r["expert"]) for r in rows}
-    rows = [r for r in old if (r["N"], r["repeat"], r["expert"]) not in done] + rows
     if args.append:
-        with rows_file.open("w") as fh:
-            fh.writelines(json.dumps(r) + "\n" for r in rows)
+        # the file as it is now, not as it was at the start: rows another run appended meanwhile are kept; per
+        # (N, repeat, expert) the last line wins, and this run's own rows win over all
+        on_file = [json.loads(x) for x in rows_file.read_text().splitlines()] if rows_file.exists() else []
+        merged = {(r["N"], r["repeat"], r["expert"]): r for r in old + on_file + rows}
+        rows = sorted(merged.values(), key=lambda r: (r["N"], r["repeat"], r["expert"] != "q-learner"))
+        tmp = rows_file.with_suffix(".jsonl.tmp")
+        tmp.write_text("".join(json.dumps(r) + "\n" for r in rows))
+        tmp.replace(rows_file)
     sizes = sorted({r["N"] for r in rows})
     keys = ["expert_agreement", "expert_policy_loss", "birl_mean_reward_loss", "birl_mean_policy_loss",
             "birl_map_reward_loss", "birl_map_policy_loss", "lp_reward_loss", "lp_policy_loss", "birl_seconds",

@@ -115,6 +115,17 @@ def test_cli_collect_then_fit(tmp_path, capsys):
     assert np.ptp(deep.score_table(df).to_numpy()) > 0  # a fitted network, not a constant
     assert main(["fit", "--demos", str(out), "--method", "deep", "--hidden", "4,x", "--out", str(tmp_path / "d2")]) == 2
     assert "--hidden: expected comma-separated layer widths" in capsys.readouterr().err
+    # Bayesian IRL with an HMC integration time: the reward JSON records it, and each chain took ceil(T / step)
+    rc = main(["fit", "--demos", str(out), "--group-by", "style", "--method", "bayesian", "--samples", "20",
+               "--trajectory-length", "1.0", "--target-accept", "0.9", "--out", str(tmp_path / "bayes")])
+    assert rc == 0
+    b = load_reward(tmp_path / "bayes" / "cautious.json")
+    assert b.provenance["settings"]["trajectory_length"] == 1.0 and b.provenance["settings"]["target_accept"] == 0.9
+    for info in b.posterior["chain_info"]:
+        assert info["n_leapfrog"] == int(np.ceil(1.0 / info["step_size"]))
+    assert main(["fit", "--demos", str(out), "--method", "bayesian", "--target-accept", "1.5",
+                 "--out", str(tmp_path / "b2")]) == 2
+    assert "target_accept must lie in (0, 1)" in capsys.readouterr().err
 
 
 def test_cli_bad_input_is_one_clear_line(tmp_path, capsys):

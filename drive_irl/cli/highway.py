@@ -55,6 +55,11 @@ def register(reg) -> None:
     p.add_argument("--prior", default=None, help="bayesian: prior spec (see irl/bayesian.py)")
     p.add_argument("--chains", type=int, default=2, help="bayesian: chains")
     p.add_argument("--samples", type=int, default=1000, help="bayesian: samples per chain")
+    p.add_argument("--trajectory-length", type=float, default=None,
+                   help="bayesian: HMC integration time (leapfrog steps = its ceiling over the step) instead of "
+                        "8 steps; about 2 for posteriors over hundreds of per-state rewards")
+    p.add_argument("--target-accept", type=float, default=0.75,
+                   help="bayesian: HMC step-size target acceptance (raise to 0.9 if chains report divergences)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, help="output folder: one reward JSON per group + summary.json")
     p.set_defaults(func=_fit)
@@ -135,7 +140,8 @@ def _fit(a) -> int:
 
     kwargs: dict = {}
     if a.method == "bayesian":
-        kwargs = {"chains": a.chains, "samples": a.samples, "seed": a.seed, "prior": a.prior}
+        kwargs = {"chains": a.chains, "samples": a.samples, "seed": a.seed, "prior": a.prior,
+                  "trajectory_length": a.trajectory_length, "target_accept": a.target_accept}
     deep = a.method == "deep"
     if deep:
         try:

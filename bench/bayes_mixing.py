@@ -7,7 +7,11 @@ high; if the slow mixing comes from the sharp, kinked hard-Q likelihood at high 
 linear in R, with a kink wherever the optimal policy changes), then fixing alpha at the inferred value mixes
 as badly as inferring it, and a small fixed alpha mixes well.
 
-    nice .venv/bin/python bench/bayes_mixing.py [--states 100] [--repeats 3] [--alphas 5,25]   # about 3 minutes
+Then the same with the HMC integration time ``--trajectory-lengths`` instead of 10 leapfrog steps (alpha
+inferred, and fixed at the largest of ``--alphas``): if the trouble is that 10 steps of the small step the sharp
+likelihood forces move too short a distance, a trajectory of about 2 posterior sd mixes at either alpha.
+
+    nice .venv/bin/python bench/bayes_mixing.py [--states 100] [--repeats 3] [--alphas 5,25] [--trajectory-lengths 2]
 
 Writes bench/results/bayes_mixing.{json,md}.
 """
@@ -36,47 +40,61 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--alphas", default="5,25", help="fixed confidences to compare with the inferred one")
     ap.add_argument("--samples", type=int, default=200, help="draws (= warm-up) per chain")
     ap.add_argument("--k", type=int, default=6)
+    ap.add_argument("--trajectory-lengths", default="2",
+                    help="HMC integration times to compare with 10 fixed leapfrog steps (alpha inferred and at "
+                         "the largest --alphas)")
     args = ap.parse_args(argv)
-    settings = [None] + [float(a) for a in args.alphas.split(",") if a]
+    alphas = [float(a) for a in args.alphas.split(",") if a]
+    lengths = [float(t) for t in args.trajectory_lengths.split(",") if t]
+    settings = [(None, None)] + [(a, None) for a in alphas]
+    settings += [(a, t) for t in lengths for a in ([None] + alphas[-1:])]
     rows = []
     t0 = time.time()
     for rep in range(args.repeats):
         N = args.states
         mdp, r, rsa, _, V = paper_problem(N, rep)  # the MDPs and rewards of bayes_paper.py
         demos = policy_demos(k_step_planner(mdp, rsa, args.k))
-        for alpha in settings:
+        for alpha, length in settings:
             t = time.time()
             res = fit_bayesian(mdp, demos, prior="gaussian:0,1", parameterization="state", chains=2,
                                samples=args.samples, warmup=args.samples, sampler="hmc", n_leapfrog=10, seed=rep,
-                               alpha=alpha)
+                               alpha=alpha, trajectory_length=length)
             s = res.summary
             rhat = np.array([v["rhat"] for v in s["weights"].values()])
             row = {"N": N, "repeat": rep, "alpha": "inferred" if alpha is None else alpha,
+                   "trajectory_length": length,
+                   "leapfrog_steps": [c["n_leapfrog"] for c in s["chain_info"]],
+                   "gradient_evaluations": int(s["evaluations"]),
                    "alpha_mean": s["alpha"]["mean"] if alpha is None else alpha,
                    "max_rhat": float(s["max_rhat"]), "median_rhat": float(np.median(rhat)),
                    "share_rhat_below_1.1": float((rhat < 1.1).mean()), "min_ess": float(s["min_ess"]),
                    "reward_loss": standardised_l2(r, res.reward.weights),
                    "policy_loss": policy_loss(mdp, rsa, V, state_reward(mdp, res.reward.weights)),
                    "seconds": time.time() - t}
+            row["min_ess_per_second"] = row["min_ess"] / row["seconds"]
             rows.append(row)
             print({k: (round(v, 3) if isinstance(v, float) else v) for k, v in row.items()}, flush=True)
     out = {"settings": vars(args), "rows": rows, "seconds": time.time() - t0}
     text = json.dumps(out, indent=2)
     atomic_write(RESULTS / "bayes_mixing.json", lambda tmp: Path(tmp).write_text(text))
-    md = ["# BIRL mixing on random MDPs: alpha inferred or fixed", "",
+    md = ["# BIRL mixing on random MDPs: alpha inferred or fixed, fixed leapfrog count or integration time", "",
           (f"`bench/bayes_mixing.py --states {args.states} --repeats {args.repeats} --alphas {args.alphas} "
-           f"--samples {args.samples}` (k-step expert, HMC, 2 chains x {args.samples} draws after as many warm-up "
-           "draws, 10 leapfrog steps; means over repeats)"), "",
-          "| alpha | alpha (mean) | max R-hat | median R-hat | share of R-hat < 1.1 | min bulk ESS | reward loss | policy loss |",
-          "|---|---|---|---|---|---|---|---|"]
-    for a in settings:
-        sel = [x for x in rows if x["alpha"] == ("inferred" if a is None else a)]
+           f"--samples {args.samples} --trajectory-lengths {args.trajectory_lengths}` (k-step expert, HMC, 2 chains "
+           f"x {args.samples} draws after as many warm-up draws, 10 leapfrog steps or the integration time T, i.e. "
+           "ceil(T / step) steps; means over repeats)"), "",
+          "| alpha | HMC steps | alpha (mean) | max R-hat | median R-hat | share of R-hat < 1.1 | min bulk ESS "
+          "| min ESS / s | reward loss | policy loss |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
+    for a, length in settings:
+        sel = [x for x in rows if x["alpha"] == ("inferred" if a is None else a) and x["trajectory_length"] == length]
 
         def m(k: str, sel=sel) -> float:
             return float(np.mean([x[k] for x in sel]))
-        md.append(f"| {'inferred' if a is None else f'fixed {a:g}'} | {m('alpha_mean'):.1f} | {m('max_rhat'):.3f} | "
-                  f"{m('median_rhat'):.3f} | {m('share_rhat_below_1.1'):.2f} | {m('min_ess'):.1f} | "
-                  f"{m('reward_loss'):.2f} | {m('policy_loss'):.2f} |")
+        steps = "10" if length is None else f"T = {length:g} ({np.mean([x['leapfrog_steps'] for x in sel]):.0f})"
+        md.append(f"| {'inferred' if a is None else f'fixed {a:g}'} | {steps} | {m('alpha_mean'):.1f} | "
+                  f"{m('max_rhat'):.3f} | {m('median_rhat'):.3f} | {m('share_rhat_below_1.1'):.2f} | "
+                  f"{m('min_ess'):.1f} | {m('min_ess_per_second'):.2f} | {m('reward_loss'):.2f} | "
+                  f"{m('policy_loss'):.2f} |")
     md += ["", f"Wall time {out['seconds']:.0f} s."]
     atomic_write(RESULTS / "bayes_mixing.md", lambda tmp: Path(tmp).write_text("\n".join(md) + "\n"))
     print("\n".join(md))

@@ -54,7 +54,11 @@ def main() -> None:
                          "(LP is deterministic given the MDP and the expert, and costs 5-10 min at N = 1000)")
     ap.add_argument("--append", action="store_true",
                     help="keep the rows already in bench/results/bayes_paper.rows.jsonl (other sizes, earlier runs)")
+    ap.add_argument("--table-only", action="store_true",
+                    help="fit nothing: rebuild bayes_paper.{json,md} from bench/results/bayes_paper.rows.jsonl")
     args = ap.parse_args()
+    if args.table_only:
+        args.append, args.sizes, args.repeats = True, [], []
     rows_file = RESULTS / "bayes_paper.rows.jsonl"
     old = [json.loads(x) for x in rows_file.read_text().splitlines()] if args.append and rows_file.exists() else []
     if not args.append:
@@ -132,17 +136,24 @@ def main() -> None:
                                    } | {"repeats": len(rs)}
     lines = ["| N | expert | repeats | expert agrees with optimal | reward loss BIRL (mean) | BIRL (MAP) | LP IRL "
              "| policy loss BIRL (mean) | BIRL (MAP) | LP IRL | expert's own policy loss | BIRL s | max R-hat "
-             "| min bulk ESS |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| min bulk ESS | HMC per chain |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+
+    def hmc_setting(r: dict) -> str:
+        t = r.get("birl_trajectory_length")
+        steps = (f"T = {t:g}, accept {r.get('birl_target_accept', 0.75):g}" if t is not None
+                 else "fixed leapfrog steps")
+        return f"{r['birl_warmup']} + {r['birl_samples']} draws, {steps}"
     for key, a in agg.items():
         N, e = key.split("/")
+        hmc = "; ".join(sorted({hmc_setting(x) for x in rows if x["N"] == int(N) and x["expert"] == e}))
         lines.append(f"| {N} | {e} | {a['repeats']} | {a['expert_agreement']:.2f} | {a['birl_mean_reward_loss']:.2f} | "
                      f"{a['birl_map_reward_loss']:.2f} | {a['lp_reward_loss']:.2f} | {a['birl_mean_policy_loss']:.2f} | "
                      f"{a['birl_map_policy_loss']:.2f} | {a['lp_policy_loss']:.2f} | {a['expert_policy_loss']:.2f} | "
-                     f"{a['birl_seconds']:.0f} | {a['birl_max_rhat']:.2f} | {a['birl_min_ess']:.0f} |")
+                     f"{a['birl_seconds']:.0f} | {a['birl_max_rhat']:.2f} | {a['birl_min_ess']:.0f} | {hmc} |")
     out = {"settings": vars(args), "summary": agg, "rows": rows, "wall_seconds": time.time() - t0,
            "machine": machine()}
-    md = (f"# Bayesian IRL vs LP IRL on random MDPs (Ramachandran & Amir 2007, Sec. 6)\n\n"
+    command = (
           f"`bench/bayes_paper.py --sizes {' '.join(map(str, args.sizes))} --repeats {' '.join(map(str, args.repeats))} "
           f"--sweeps {args.sweeps} --k {args.k} --samples {args.samples} --samples-large {args.samples_large} "
           + (f"--leapfrog {args.leapfrog}" if args.trajectory_length is None
@@ -153,10 +164,14 @@ def main() -> None:
           + (f" --first-repeat {args.first_repeat}" if args.first_repeat else "")
           + (" --reuse-lp" if args.reuse_lp else "")
           + f"{' --append' if args.append else ''}` (rows of earlier runs kept with --append "
-          "are in bench/results/bayes_paper.rows.jsonl, each with its source)\n\n"
+          "are in bench/results/bayes_paper.rows.jsonl, each with its source)")
+    if args.table_only:
+        command = ("Rebuilt from bench/results/bayes_paper.rows.jsonl by `bench/bayes_paper.py --table-only`; each "
+                   "row there keeps its sampler settings (last column)")
+    md = ("# Bayesian IRL vs LP IRL on random MDPs (Ramachandran & Amir 2007, Sec. 6)\n\n" + command + "\n\n"
           "Reward loss: L2 distance of standardised rewards (an uncorrelated guess scores sqrt(2N): 4.5, 14.1, 44.7 "
           "for N = 10, 100, 1000). Policy loss: sum over states of V* - V^pi under the true reward.\n\n"
-          + "\n".join(lines) + f"\n\nWall time {out['wall_seconds']:.0f} s.\n")
+          + "\n".join(lines) + ("\n" if args.table_only else f"\n\nWall time {out['wall_seconds']:.0f} s.\n"))
     write_result("bayes_paper", out, md)
     print(md)
 

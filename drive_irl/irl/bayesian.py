@@ -864,6 +864,7 @@ def hmc(
     return ChainResult(out_theta, out["alpha"], out["lpost"], out["ll"], out_acc, out_div, pred / max(n_samples, 1),
                        m.n_solves - s0, m.n_evaluations - e0, time.perf_counter() - t0,
                        {"sampler": "mala" if n_leapfrog == 1 and trajectory_length is None else "hmc",
+                        # with trajectory_length: the step count at the final (unjittered) step size
                         "step_size": eps, "n_leapfrog": n_steps(eps), "trajectory_length": trajectory_length,
                         "accept_rate": float(out_acc.mean()) if n_samples else 0.0,
                         "divergent": int(out_div.sum())})
@@ -1332,9 +1333,8 @@ def fit_bayesian(
 def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstrations, *, names: list[str], chains: int,
          samples: int, warmup: int, alpha: float | None, sampler: str, parameterization: str, delta: float | None,
          n_leapfrog: int, step_size: float | None, trajectory_length: float | None, target_accept: float,
-         interval: float,
-         starts: list[np.ndarray],
-         alpha_starts: list[float | None], compute_map: bool, seed: int, progress: Progress | None,
+         interval: float, starts: list[np.ndarray], alpha_starts: list[float | None], compute_map: bool, seed: int,
+         progress: Progress | None,
          feature_specs: Sequence[FeatureSpec] | None, provenance: dict[str, Any] | None, kind: str | None
          ) -> BayesResult:
     results: list[ChainResult] = []

@@ -112,7 +112,9 @@ def main(argv: list[str] | None = None) -> int:
         t0 = time.process_time()
         kw.setdefault("step_weights", args.step_weights)
         if isinstance(demos, ExactVisits):
-            kw["step_weights"] = "discounted"  # its weights() already applies demo_weights
+            # ExactVisits weighs its own steps (uniform or not); "uniform" would make fit_deep_maxent re-wrap it as
+            # StepWeightedDemonstrations of its placeholder states and lose the exact weights
+            kw["step_weights"] = "discounted"
         res = fit_deep_maxent(world.mdp_with(key), demos, hidden=hidden, n_iter=n_iter, lr=1e-2, weight_decay=wd,
                               optimizer=opt, seed=init_seed, **kw)
         row = {"world": world.name, "run": tag, "optimizer": opt, "weight_decay": wd, "hidden": list(hidden),
@@ -122,8 +124,9 @@ def main(argv: list[str] | None = None) -> int:
                "evd_transfer": float(np.mean([o.evd(res.net.reward(o.features[key])) for o in others])),
                "loglik": res.curve[-1]["loglik"]}
         rows.append(row)
-        print(f"{world.name:12s} {tag:16s} {opt:6s} L2 {wd:<7g} {'-'.join(map(str, hidden)):11s} init {init_seed} EVD train {row['evd_train']:.3f} transfer "
-              f"{row['evd_transfer']:.3f} ({row['cpu_seconds']:.0f} s CPU)", flush=True)
+        print(f"{world.name:12s} {tag:16s} {opt:6s} L2 {wd:<7g} {'-'.join(map(str, hidden)):11s} init {init_seed} "
+              f"EVD train {row['evd_train']:.3f} transfer {row['evd_transfer']:.3f} ({row['cpu_seconds']:.0f} s CPU)",
+              flush=True)
         return row
 
     chosen = {}

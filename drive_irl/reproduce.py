@@ -198,13 +198,14 @@ def run_evd_curve(
         raise DriveIRLError(f"run_evd_curve: expert must be one of {', '.join(EXPERTS)}, got {expert!r}")
     random_action = {"eps-greedy": 0.3, "optimal": 0.0, "soft": None}[expert]
     lin_f = linear_features or ("discrete" if name == "objectworld" else "bits")
-    deep_f = deep_features or ("continuous" if name == "objectworld" else "bits")
+    default_deep_f = "continuous" if name == "objectworld" else "bits"
+    deep_f = deep_features or default_deep_f
     allowed = ("continuous", "discrete") if name == "objectworld" else ("bits",)
     for what, f in (("linear_features", lin_f), ("deep_features", deep_f)):
         if f not in allowed:
             raise DriveIRLError(f"run_evd_curve: {what} for {name} must be one of {', '.join(allowed)}, got {f!r}")
     if deep_weight_decay is None:
-        key = name if deep_f == ("continuous" if name == "objectworld" else "bits") else f"{name}-{deep_f}"
+        key = name if deep_f == default_deep_f else f"{name}-{deep_f}"
         deep_weight_decay = DEEP_L2[expert][key] if deep_optimizer == "lbfgs" else 1e-4
     ns = tuple(sorted(int(n) for n in ns))
     per: dict[str, dict[str, dict[int, list[float]]]] = {

@@ -124,13 +124,13 @@ def closed_loop(
         ``episodes < 1``, an unknown ``learned_model``.
     """
     from drive_irl.evaluate.transfer import (
-        NetworkDriver,
         check_reward_features,
         drive,
         episode_metrics,
         episode_returns,
+        learned_driver,
     )
-    from drive_irl.sources.highway import ExpertPolicy, Scenario, Style, load_scenario, world_model
+    from drive_irl.sources.highway import ExpertPolicy, Scenario, load_scenario, world_model
 
     if episodes < 1:
         raise DriveIRLError(f"episodes must be >= 1, got {episodes}")
@@ -146,13 +146,11 @@ def closed_loop(
         features = tuple(reward.feature_names)
         check_reward_features(reward, features, name=name, scenario=sc.name)
         w = reward.weight_dict()
-        refine = [Style(f"{name} (learned)", w)] if learned_model == "refined" else []
-    elif reward.network:
+    else:
         features = _table_features(reward, sc, name)
-        refine = [NetworkDriver(reward, name=name)] if learned_model == "refined" else []
-    else:  # a tabular reward of the scenario's own states: no weights to refine with
-        features = _table_features(reward, sc, name)
-        learned_model, refine = "explore", []
+        if not reward.network:  # a tabular reward of the scenario's own states: no weights to refine with
+            learned_model = "explore"
+    refine = [learned_driver(reward, name)] if learned_model == "refined" else []
     model, _ = world_model(sc, episodes=E, refine_styles=refine, refine_episodes=refine_episodes,
                            features=features, discount=discount, progress=progress)
     if linear:

@@ -90,6 +90,7 @@ __all__ = [
     "episode_returns",
     "evaluate_transfer",
     "install_idm_ego",
+    "learned_driver",
     "markdown_table",
     "network_policy",
     "transfer_targets",
@@ -166,6 +167,14 @@ class NetworkDriver:
 
     def refine_policy(self, model: Any):
         return network_policy(self.reward, model)
+
+
+def learned_driver(reward: Reward, label: str) -> Style | NetworkDriver:
+    """The refinement driver of a learned reward's world model: its :class:`NetworkDriver` for a deep reward,
+    else the :class:`Style` of its linear weights (named ``"<label> (learned)"``)."""
+    if reward.network:
+        return NetworkDriver(reward, name=f"reward '{label}'")
+    return Style(f"{label} (learned)", reward.weight_dict())
 
 
 def network_policy(reward: Reward, model: Any):
@@ -560,9 +569,7 @@ def evaluate_transfer(
     say(f"      world models of '{sc.name}': {E} exploratory episodes, refined with the true styles (experts)"
         f" / {'the learned rewards' if learned_model == 'refined' else 'nothing'} (learned)")
     styles = list(rewards)
-    learned_styles = ([NetworkDriver(rewards[s], name=f"reward '{s}'") if rewards[s].network
-                       else Style(f"{s} (learned)", rewards[s].weight_dict()) for s in styles]
-                      if learned_model == "refined" else [])
+    learned_styles = [learned_driver(rewards[s], s) for s in styles] if learned_model == "refined" else []
     wm = dict(scenario=sc, episodes=E, refine_episodes=refine_episodes, features=features, discount=discount)
     if client is None:
         bar = _bar(2 * E + refine_episodes * len(styles) * (2 if learned_model == "refined" else 1), "world models",

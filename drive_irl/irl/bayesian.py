@@ -1334,9 +1334,8 @@ def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstration
          samples: int, warmup: int, alpha: float | None, sampler: str, parameterization: str, delta: float | None,
          n_leapfrog: int, step_size: float | None, trajectory_length: float | None, target_accept: float,
          interval: float, starts: list[np.ndarray], alpha_starts: list[float | None], compute_map: bool, seed: int,
-         progress: Progress | None,
-         feature_specs: Sequence[FeatureSpec] | None, provenance: dict[str, Any] | None, kind: str | None
-         ) -> BayesResult:
+         progress: Progress | None, feature_specs: Sequence[FeatureSpec] | None, provenance: dict[str, Any] | None,
+         kind: str | None) -> BayesResult:
     results: list[ChainResult] = []
     t_start = time.perf_counter()
     if sampler == "policywalk" and delta is None:

@@ -182,9 +182,9 @@ def machine() -> dict:
 
 def write_result(name: str, payload: dict, markdown: str) -> tuple[Path, Path]:
     RESULTS.mkdir(parents=True, exist_ok=True)
-    from drive_irl.reward import _jsonable
     from drive_irl.schema import atomic_write
+    from drive_irl.serialize import jsonable
 
-    j = atomic_write(RESULTS / f"{name}.json", lambda t: Path(t).write_text(json.dumps(_jsonable(payload), indent=1)))
+    j = atomic_write(RESULTS / f"{name}.json", lambda t: Path(t).write_text(json.dumps(jsonable(payload), indent=1)))
     m = atomic_write(RESULTS / f"{name}.md", lambda t: Path(t).write_text(markdown))
     return j, m

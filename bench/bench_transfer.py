@@ -30,8 +30,9 @@ sys.path.insert(0, str(ROOT))
 from drive_irl.demo import run_demo
 from drive_irl.evaluate.transfer import evaluate_transfer, markdown_table, targets_tables, transfer_targets
 from drive_irl.parallel import close_client, local_client
-from drive_irl.reward import _jsonable, load_reward
+from drive_irl.reward import load_reward
 from drive_irl.schema import read_table
+from drive_irl.serialize import jsonable
 from drive_irl.sources.highway import load_style
 
 STYLES = ("speedy", "cautious", "keep-right")
@@ -102,7 +103,7 @@ def main() -> int:
         out.mkdir(parents=True, exist_ok=True)
         slim = {k: {kk: v[kk] for kk in ("scenario", "settings", "summary", "targets", "failed", "elapsed_s",
                                          "learned_weights", "true_weights")} for k, v in results.items()}
-        (out / "transfer.json").write_text(json.dumps(_jsonable(slim), indent=2))
+        (out / "transfer.json").write_text(json.dumps(jsonable(slim), indent=2))
         lines = ["# Transfer to new traffic", "",
                  "`nice .venv/bin/python bench/bench_transfer.py --train --scenario dense --scenario more-lanes "
                  "--scenario aggressive --scenario merge --table`", ""]

@@ -29,7 +29,7 @@ from bench_transfer import compact_table as highway_table  # noqa: E402  (bench/
 
 from drive_irl.cli import main as cli
 from drive_irl.evaluate.transfer import targets_tables, transfer_targets
-from drive_irl.reward import _jsonable
+from drive_irl.serialize import jsonable
 
 STYLES = ("speedy", "cautious", "keep-right")
 
@@ -77,7 +77,7 @@ def main() -> int:
         out = ROOT / "bench" / "results"
         out.mkdir(parents=True, exist_ok=True)
         (out / "sumo_transfer.md").write_text("\n".join(lines) + "\n")
-        (out / "sumo_transfer.json").write_text(json.dumps(_jsonable(
+        (out / "sumo_transfer.json").write_text(json.dumps(jsonable(
             {n: {"summary": r["summary"], "targets": r["targets"], "settings": r["settings"],
                  "scenario": r["scenario"], "elapsed_s": r["elapsed_s"]} for n, r in results.items()}), indent=2))
         print("\n".join(lines))

@@ -5,11 +5,10 @@ The public API in one place; see the README for a five-minute tour.
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
-
 from .errors import DriveIRLError
 from .reward import FeatureSpec, Reward, RewardFormatError, load_reward
 from .schema import TrajectoryError, read_table, validate, write_table
+from .version import __version__
 
 __all__ = [
     "__version__",

@@ -23,9 +23,9 @@ import pandas as pd
 
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_counts
 from drive_irl.fitting import EXPLORE_STYLE, fit_table
-from drive_irl.reward import _jsonable
-from drive_irl.schema import coerce, set_meta, write_table
 from drive_irl.parallel import close_client, collect_chunked, local_client, run_calls
+from drive_irl.schema import coerce, set_meta, write_table
+from drive_irl.serialize import jsonable
 from drive_irl.sources.highway import ExpertPolicy, collect, load_scenario, load_style, world_model
 
 __all__ = ["run_demo", "heldout_feature_error", "DEFAULT_STYLES"]
@@ -197,7 +197,7 @@ def run_demo(
             log("[5/5] (no transfer scenario)")
 
         summary["elapsed_s"] = round(time.time() - t0, 1)
-        (tmp / "summary.json").write_text(json.dumps(_jsonable(summary), indent=2))
+        (tmp / "summary.json").write_text(json.dumps(jsonable(summary), indent=2))
         _write_report(tmp, summary, fits, heldout_parts, rollouts)
         _publish(tmp, out)
     except BaseException:

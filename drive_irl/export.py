@@ -36,8 +36,9 @@ import numpy as np
 import pandas as pd
 
 from drive_irl.errors import DriveIRLError
-from drive_irl.reward import Reward, _jsonable
+from drive_irl.reward import Reward
 from drive_irl.schema import atomic_write
+from drive_irl.serialize import jsonable
 
 __all__ = [
     "ExportError",
@@ -213,7 +214,7 @@ def export_torchscript(reward: Reward, out: str | os.PathLike, *, force: bool = 
     else:
         mod.eval()
         scripted = _script(mod)
-    meta = json.dumps(_jsonable(reward.to_dict()), indent=2)
+    meta = json.dumps(jsonable(reward.to_dict()), indent=2)
     return atomic_write(out, lambda tmp: torch.jit.save(scripted, tmp, _extra_files={"reward.json": meta}), force=force)
 
 
@@ -447,7 +448,7 @@ def write_sumo_weights(reward: Reward, net_path: str | os.PathLike, out: str | o
     ExportError, drive_irl.mdp.roads.RouteError
         Not a route reward; a network whose features are not the reward's.
     """
-    from drive_irl import __version__
+    from drive_irl.version import __version__
 
     vals = sumo_edge_values(reward, net_path, edge_csv=edge_csv)
     k = vals.scale

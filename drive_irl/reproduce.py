@@ -22,8 +22,8 @@ from typing import Any
 import numpy as np
 
 from drive_irl.errors import DriveIRLError
-from drive_irl.reward import _jsonable
 from drive_irl.schema import atomic_write
+from drive_irl.serialize import jsonable
 
 __all__ = [
     "DEEP_L2",
@@ -387,7 +387,7 @@ def run_experiment(name: str, out: str | Path | None = None, *, quick: bool = Fa
     results["cpu_seconds"] = time.process_time() - c0  # wall time depends on what else shares the machine
     results["quick"] = bool(quick)
     if outp is not None:
-        text = json.dumps(_jsonable(results), indent=2)
+        text = json.dumps(jsonable(results), indent=2)
         atomic_write(outp / "results.json", lambda tmp: Path(tmp).write_text(text))
     return results
 

@@ -23,6 +23,8 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from drive_irl.errors import DriveIRLError
+from drive_irl.serialize import jsonable
+from drive_irl.specs import FeatureSpec
 
 from .schema import atomic_write
 
@@ -55,28 +57,6 @@ SCHEMA_PATH = Path(__file__).resolve().parent / "resources" / "reward.schema.jso
 
 class RewardFormatError(DriveIRLError):
     """A reward file is malformed, truncated, of an unknown (newer) version, or names unknown features."""
-
-
-@dataclass(frozen=True)
-class FeatureSpec:
-    """One named feature of a linear reward.
-
-    Attributes
-    ----------
-    name : str
-        Identifier, e.g. ``"speed"``.
-    unit : str
-        Unit of the raw quantity before normalisation, e.g. ``"m/s"``.
-    normalisation : str
-        How the raw quantity maps to the feature value, e.g. ``"(v - 15) / 20, clipped to [0, 1]"``.
-    description : str
-        How the feature is computed.
-    """
-
-    name: str
-    unit: str = ""
-    normalisation: str = ""
-    description: str = ""
 
 
 @dataclass
@@ -275,7 +255,7 @@ class Reward:
 
     # ---------------------------------------------------------------------------------------------- I/O
     def to_dict(self) -> dict[str, Any]:
-        from . import __version__
+        from drive_irl.version import __version__
 
         prov = {"drive_irl_version": __version__, "date": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")}
         prov.update(self.provenance)
@@ -305,7 +285,7 @@ class Reward:
         bad = [n for n, w in zip(self.feature_names, self.weights) if not math.isfinite(w)]
         if bad:
             raise RewardFormatError(f"{path}: field 'weights': not finite for feature(s) {bad}; refusing to write")
-        text = json.dumps(_jsonable(self.to_dict()), indent=2)
+        text = json.dumps(jsonable(self.to_dict()), indent=2)
         return atomic_write(path, lambda tmp: Path(tmp).write_text(text), force=force)
 
     @classmethod
@@ -566,21 +546,3 @@ def cosine(a: np.ndarray, b: np.ndarray) -> float:
     b = np.asarray(b, dtype=float)
     na, nb = np.linalg.norm(a), np.linalg.norm(b)
     return float(a @ b / (na * nb)) if na > 0 and nb > 0 else 0.0
-
-
-def _jsonable(o: Any) -> Any:
-    if isinstance(o, dict):
-        return {str(k): _jsonable(v) for k, v in o.items()}
-    if isinstance(o, (list, tuple)):
-        return [_jsonable(v) for v in o]
-    if isinstance(o, np.ndarray):
-        return _jsonable(o.tolist())
-    if isinstance(o, (np.floating,)):
-        return float(o)
-    if isinstance(o, (np.integer,)):
-        return int(o)
-    if isinstance(o, (np.bool_,)):
-        return bool(o)
-    if isinstance(o, Path):
-        return str(o)
-    return o

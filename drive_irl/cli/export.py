@@ -82,8 +82,9 @@ def _drive(a) -> int:
     from tqdm.auto import tqdm
 
     from drive_irl.evaluate.metrics import closed_loop
-    from drive_irl.reward import _jsonable, load_reward
+    from drive_irl.reward import load_reward
     from drive_irl.schema import atomic_write
+    from drive_irl.serialize import jsonable
 
     if a.json and not a.force and Path(a.json).exists():
         raise FileExistsError(f"{a.json}: exists; pass --force to overwrite")
@@ -95,7 +96,7 @@ def _drive(a) -> int:
                           name=Path(a.reward).stem, progress=bar.update)
     out = {"reward": str(a.reward), "metrics": res.metrics, "settings": res.settings,
            "episodes": res.episodes.reset_index().to_dict("records")}
-    text = json.dumps(_jsonable(out), indent=2)
+    text = json.dumps(jsonable(out), indent=2)
     if a.json:
         atomic_write(a.json, lambda tmp: Path(tmp).write_text(text), force=a.force)
     m = res.metrics

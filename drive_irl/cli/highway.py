@@ -122,7 +122,7 @@ def _fit(a) -> int:
     from tqdm.auto import tqdm
 
     from drive_irl.fitting import fit_table
-    from drive_irl.reward import _jsonable
+    from drive_irl.serialize import jsonable
     from drive_irl.schema import atomic_write, read_table
 
     df = read_table(a.demos)
@@ -180,7 +180,7 @@ def _fit(a) -> int:
         cos = f"  cosine vs true {f.cosine:.3f}" if f.cosine is not None else ""
         w = ", ".join(f"{k}={v:+.2f}" for k, v in f.reward.weight_dict().items())
         print(f"{name}: {w}{cos}")
-    text = json.dumps(_jsonable(summary), indent=2)
+    text = json.dumps(jsonable(summary), indent=2)
     atomic_write(out / "summary.json", lambda tmp: Path(tmp).write_text(text))
     print(f"wrote {len(fits)} reward(s) to {out}/")
     return 0

@@ -67,8 +67,9 @@ from drive_irl.errors import DriveIRLError
 from drive_irl.evaluate.bc import fit_bc
 from drive_irl.features.driving import DEFAULT_FEATURES, HEADWAY_CLIP, step_features
 from drive_irl.parallel import run_calls
-from drive_irl.reward import Reward, _jsonable
+from drive_irl.reward import Reward
 from drive_irl.schema import ACTIONS, coerce, set_meta, write_table
+from drive_irl.serialize import jsonable
 from drive_irl.sources.highway import (
     ExpertPolicy,
     Scenario,
@@ -648,7 +649,7 @@ def evaluate_transfer(
                        "lane": _per_episode(tab, tab["lane"].to_numpy(dtype=float, na_value=0).astype(int), eps),
                        "speed": tab["speed"].to_numpy(float)}
         for e, row in m.iterrows():
-            ep_rows.append({"style": s, "driver": d, "episode": int(e), **{c: _jsonable(v) for c, v in row.items()}})
+            ep_rows.append({"style": s, "driver": d, "episode": int(e), **{c: jsonable(v) for c, v in row.items()}})
     for s in styles:
         ex = per[(s, "expert")]
         summary[s] = {}
@@ -854,7 +855,7 @@ def _write(out: Path, res: dict, table: pd.DataFrame | None, per: dict, styles: 
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
     try:
-        (tmp / "transfer.json").write_text(json.dumps(_jsonable(res), indent=2))
+        (tmp / "transfer.json").write_text(json.dumps(jsonable(res), indent=2))
         pd.DataFrame(res["episodes"]).to_csv(tmp / "episodes.csv", index=False)
         if table is not None and len(table):
             table = table.copy()

@@ -26,7 +26,7 @@ import numpy as np
 import pandas as pd
 
 from drive_irl.errors import DriveIRLError
-from drive_irl.reward import FeatureSpec
+from drive_irl.specs import FeatureSpec
 
 __all__ = [
     "DRIVING_FEATURES",

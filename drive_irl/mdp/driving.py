@@ -29,7 +29,7 @@ from drive_irl.features.driving import (
     SPEED_SCALE,
     feature_specs,
 )
-from drive_irl.irl.maxent import Demonstrations
+from drive_irl.mdp.demonstrations import Demonstrations
 from drive_irl.mdp.tabular import TabularMDP
 from drive_irl.schema import ACTIONS, SIDE_COLUMNS
 

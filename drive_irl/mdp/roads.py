@@ -37,7 +37,7 @@ import scipy.sparse as sp
 from scipy.sparse import csgraph
 
 from drive_irl.errors import DriveIRLError
-from drive_irl.reward import FeatureSpec
+from drive_irl.specs import FeatureSpec
 
 __all__ = [
     "COST_FLOOR",

@@ -11,9 +11,9 @@ import pytest
 
 from drive_irl.cli import main
 from drive_irl.evaluate.bc import BC_INPUTS, bc_inputs, fit_bc
+from drive_irl.evaluate.stats import wilson_interval
 from drive_irl.evaluate.transfer import (
     TransferError,
-    _wilson,
     check_reward_features,
     drive,
     episode_metrics,
@@ -124,9 +124,9 @@ def test_episode_returns_known_answer_with_absorbing_crash_and_failure():
 
 
 def test_wilson_interval():
-    p, lo, hi = _wilson(0, 10)
+    p, lo, hi = wilson_interval(0, 10)
     assert p == 0 and lo == 0 and hi == pytest.approx(0.2775, abs=1e-3)
-    p, lo, hi = _wilson(5, 10)
+    p, lo, hi = wilson_interval(5, 10)
     assert (lo, hi) == pytest.approx((0.2366, 0.7634), abs=1e-3)
 
 

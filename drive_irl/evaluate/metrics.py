@@ -5,8 +5,8 @@ One function, :func:`closed_loop`, plans with a reward exactly as the library's 
 :class:`~drive_irl.sources.highway.ExpertPolicy` of the reward on the scenario's world model, estimated from
 exploratory runs and refined with episodes driven by that reward (``learned_model="refined"``), on the traffic
 seeds ``seed .. seed + episodes - 1``; episodes are driven and scored by the same functions
-(:func:`~drive_irl.evaluate.transfer.drive`, :func:`~drive_irl.evaluate.transfer.episode_metrics`,
-:func:`~drive_irl.evaluate.transfer.episode_returns`), so the numbers equal that evaluation's for the same seeds.
+(:func:`~drive_irl.evaluate.driving.drive`, :func:`~drive_irl.evaluate.driving.episode_metrics`,
+:func:`~drive_irl.evaluate.driving.episode_returns`), so the numbers equal that evaluation's for the same seeds.
 
 Deep driving rewards (a network over driving features, :mod:`drive_irl.export`) and tabular rewards of the
 driving MDP are planned the same way with their reward table ``r[s, a]`` on the world model (which is then not
@@ -20,7 +20,7 @@ Metrics (means over episodes):
 * ``mean_time_headway`` [s]: mean over rows of ``min(gap / speed, 4)``, 4 s without a leader (the ``headway``
   feature times 4);
 * ``learned_return`` / ``true_return``: discounted return ``sum_t gamma^t w . phi_t`` under the reward driven /
-  the true reward (when known), a crash being absorbing (see :func:`~drive_irl.evaluate.transfer.episode_returns`).
+  the true reward (when known), a crash being absorbing (see :func:`~drive_irl.evaluate.driving.episode_returns`).
 """
 
 from __future__ import annotations
@@ -32,13 +32,12 @@ import numpy as np
 import pandas as pd
 
 from drive_irl.errors import DriveIRLError
+from drive_irl.evaluate.driving import SEED_BASE, TablePolicy, reward_table, table_features
 from drive_irl.features.driving import HEADWAY_CLIP, step_features
 from drive_irl.reward import Reward
 
 __all__ = ["ClosedLoop", "closed_loop", "summarise", "reward_table", "TablePolicy", "SEED_BASE"]
 
-#: Default traffic seeds: those of the transfer evaluation.
-SEED_BASE = 900_000
 
 
 @dataclass
@@ -123,7 +122,7 @@ def closed_loop(
     DriveIRLError
         ``episodes < 1``, an unknown ``learned_model``.
     """
-    from drive_irl.evaluate.transfer import (
+    from drive_irl.evaluate.driving import (
         check_reward_features,
         drive,
         episode_metrics,
@@ -147,7 +146,7 @@ def closed_loop(
         check_reward_features(reward, features, name=name, scenario=sc.name)
         w = reward.weight_dict()
     else:
-        features = _table_features(reward, sc, name)
+        features = table_features(reward, sc, name)
         if not reward.network:  # a tabular reward of the scenario's own states: no weights to refine with
             learned_model = "explore"
     refine = [learned_driver(reward, name)] if learned_model == "refined" else []
@@ -183,72 +182,8 @@ def closed_loop(
     return ClosedLoop(table, per, summarise(per), settings)
 
 
-def _table_policy_class():
-    from drive_irl.mdp.tabular import soft_value_iteration
-    from drive_irl.sources.highway import ExpertPolicy
-
-    class TablePolicy(ExpertPolicy):
-        """The soft-optimal driver of a reward table ``r[s, a]`` (ExpertPolicy's action choice, another reward)."""
-
-        def __init__(self, model: Any, r: np.ndarray):
-            self.model = model
-            self.weights = None
-            self.greedy = False
-            self.epsilon = 0.0
-            plan = soft_value_iteration(model.mdp, np.asarray(r, dtype=float))
-            self.pi = plan.pi
-            self.Q = plan.Q
-
-    return TablePolicy
-
-
-def TablePolicy(model: Any, r: np.ndarray):
-    """Soft-optimal policy of a reward table ``r`` (S, A) on a driving MDP, used like ExpertPolicy."""
-    return _table_policy_class()(model, r)
-
-
-def _table_features(reward: Reward, sc: Any, name: str) -> tuple[str, ...]:
-    """Driving features of the world model for a deep or tabular reward (raises when it cannot be planned)."""
-    from drive_irl.evaluate.transfer import TransferError
-    from drive_irl.export import network_inputs
-    from drive_irl.features.driving import DEFAULT_FEATURES, DRIVING_FEATURES
-    from drive_irl.mdp.driving import Discretisation
-
-    if reward.network and reward.kind in ("driving", "tabular"):
-        inputs = tuple(network_inputs(reward))
-        unknown = [f for f in inputs if f not in DRIVING_FEATURES]
-        if unknown:
-            raise TransferError(f"{name}: field 'network.inputs' has {unknown}, not driving features; cannot plan it")
-        return inputs
-    mdp = reward.mdp or {}
-    if reward.kind == "tabular" and mdp.get("type") == "driving" and "discretisation" in mdp:
-        disc = Discretisation.from_dict(mdp["discretisation"])
-        if disc != sc.disc:
-            raise TransferError(f"{name}: field 'mdp.discretisation' {disc.to_dict()} is not scenario "
-                                f"'{sc.name}''s {sc.disc.to_dict()}; a tabular reward plans only on its own states")
-        return tuple(mdp.get("features") or DEFAULT_FEATURES)
-    raise TransferError(f"{name}: kind is '{reward.kind}', expected a 'driving' reward (or a tabular one of the "
-                        "driving MDP)")
-
-
-def reward_table(reward: Reward, model: Any) -> np.ndarray:
-    """A deep or tabular reward on a driving MDP's state-action pairs, shape (S, A).
-
-    A network gets each pair's features in the order of its inputs (``network.inputs``), whatever the order of
-    the MDP's ``feature_names``."""
-    S, A, K = model.mdp.features.shape
-    if reward.network:
-        from drive_irl.export import load_network_module, network_inputs
-
-        cols = [list(model.feature_names).index(f) for f in network_inputs(reward)]
-        X = model.mdp.features.reshape(S * A, K)[:, cols]
-        return load_network_module(reward).values(X).reshape(S, A)
-    t = reward._state_table(S)
-    return np.repeat(t[:, None], A, axis=1) if t.ndim == 1 else t
-
-
 def _row_returns(table: pd.DataFrame, r: np.ndarray, crash_reward: float, discount: float, failed) -> pd.Series:
-    """Discounted return per episode from per-row rewards (see :func:`~drive_irl.evaluate.transfer.discounted_returns`)."""
-    from drive_irl.evaluate.transfer import discounted_returns
+    """Discounted return per episode from per-row rewards (see :func:`~drive_irl.evaluate.driving.discounted_returns`)."""
+    from drive_irl.evaluate.driving import discounted_returns
 
     return discounted_returns(table, r, crash_reward, discount=discount, failed=failed)

@@ -17,8 +17,11 @@ How a deep reward is stored: the JSON's ``network`` field is ``{"format": "torch
 "path": "<file beside the JSON>", "architecture": ..., "hidden": ..., "inputs": [feature names]}``.
 ``torch.state_dict`` files are rebuilt with the architecture of :class:`drive_irl.irl.deep.RewardNet`
 (``"mlp-relu"``, driving / tabular rewards) or of the deep route model of :mod:`drive_irl.irl.routes`
-(``"torch_state_dict"``, Linear-Tanh-Linear-Softplus with ``feature_scale`` and ``cost_scale``); ``torchscript``
-files are loaded with ``torch.jit.load``. :func:`save_deep_reward` writes both files atomically.
+(``"torch_state_dict"``, Linear-Tanh-Linear-Softplus with ``feature_scale`` and ``cost_scale``): the file holds
+tensors only and is read with ``torch.load(weights_only=True)`` (:mod:`drive_irl.weights`), the architecture
+comes from the JSON. ``torchscript`` network files carry code: they are loaded with ``torch.jit.load`` only
+when the caller opts in (``trust_code=True``, ``--trust-code``) and refused otherwise. TorchScript stays an
+*output* format (:func:`export_torchscript`). :func:`save_deep_reward` writes both files atomically.
 """
 
 from __future__ import annotations
@@ -26,8 +29,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -36,8 +37,10 @@ import numpy as np
 import pandas as pd
 
 from drive_irl.errors import DriveIRLError
-from drive_irl.reward import Reward, _jsonable
+from drive_irl.reward import Reward, _jsonable, network_file
+from drive_irl.safe_files import iterparse_xml, parse_xml
 from drive_irl.schema import atomic_write
+from drive_irl.validate import check_output
 
 __all__ = [
     "ExportError",
@@ -73,6 +76,8 @@ class ExportError(DriveIRLError):
 def export_json(reward: Reward, out: str | os.PathLike, *, force: bool = False) -> Path:
     """Write the reward JSON; a deep reward's network file is copied beside it (``network.path`` relative).
 
+    Both outputs are checked before either is written, so a refused overwrite leaves nothing new behind.
+
     Raises
     ------
     FileExistsError
@@ -81,25 +86,32 @@ def export_json(reward: Reward, out: str | os.PathLike, *, force: bool = False) 
     out = Path(out)
     r = Reward(reward.kind, list(reward.features), reward.weights.copy(), dict(reward.provenance), reward.posterior,
                reward.mdp, dict(reward.network) if reward.network else None, dict(reward.extra))
+    check_output(out, force=force)
     if reward.is_deep:
         src = Path(_network_path(reward))
         dst = out.with_name(out.stem + (".ts.pt" if reward.network.get("format") == "torchscript" else ".pt"))
-        if src.resolve() != dst.resolve():
-            atomic_write(dst, lambda tmp: shutil.copyfile(src, tmp), force=force)
+        same = src.resolve() == dst.resolve()
+        if not same:
+            check_output(dst, force=force)
         r.network = {k: v for k, v in reward.network.items() if k != "resolved_path"}
         r.network["path"] = dst.name
-    return r.save(out, force=force)
+        if not same:
+            data = src.read_bytes()
+            atomic_write(dst, lambda tmp: Path(tmp).write_bytes(data), force=force)
+    try:
+        return r.save(out, force=force)
+    except BaseException:
+        if reward.is_deep and not same:
+            dst.unlink(missing_ok=True)
+        raise
 
 
 # ------------------------------------------------------------------------------------------------ networks
 
 
 def _network_path(reward: Reward) -> str:
-    info = reward.network or {}
-    path = info.get("resolved_path") or info.get("path")
-    if not path:
-        raise ExportError("reward: field 'network.path' is missing: the reward has no network weights")
-    if not Path(path).exists():
+    path = network_file(reward)
+    if not path.is_file():
         raise ExportError(f"reward: field 'network.path': network file {path} not found (it belongs beside the JSON)")
     return str(path)
 
@@ -119,16 +131,38 @@ def _module_class():
     return ExportedReward, Linear, RouteMLP
 
 
-def load_network_module(reward: Reward):
-    """The reward as a torch module (``ExportedReward``): deep networks rebuilt from their files, linear
+#: Largest hidden-layer width and number of layers a reward file may ask for (a hostile file could otherwise
+#: make the loader allocate gigabytes before the weights are even compared with the architecture).
+MAX_HIDDEN_WIDTH = 4096
+MAX_HIDDEN_LAYERS = 16
+
+
+def _hidden(info: dict[str, Any]) -> list[int]:
+    h = info.get("hidden")
+    hidden = [] if h is None else h if isinstance(h, list) else [h]
+    if (not all(isinstance(x, int) and not isinstance(x, bool) and 1 <= x <= MAX_HIDDEN_WIDTH for x in hidden)
+            or len(hidden) > MAX_HIDDEN_LAYERS):
+        raise ExportError(f"reward: field 'network.hidden' is {h!r}: expected at most {MAX_HIDDEN_LAYERS} layer "
+                          f"widths, each an integer in [1, {MAX_HIDDEN_WIDTH}]")
+    return hidden
+
+
+def load_network_module(reward: Reward, *, trust_code: bool | None = None):
+    """The reward as a torch module (``ExportedReward``): deep networks rebuilt from their weights files, linear
     rewards as a dot product. ``module.values(x)`` evaluates numpy features ``x`` (N, K).
+
+    Weights files (``torch.state_dict``, ``torch_state_dict``) are read with ``torch.load(weights_only=True)``
+    and the architecture from the JSON: nothing in them runs. A ``torchscript`` network file is code; it is
+    loaded only with ``trust_code=True`` (default: the reward's :attr:`~drive_irl.reward.Reward.trust_code`,
+    set by ``load_reward(..., trust_code=True)`` / ``--trust-code``).
 
     Raises
     ------
     ExportError
-        Unknown ``network.format`` / architecture, or a missing network file (field named).
+        Unknown ``network.format`` / architecture, a missing or unloadable network file, weights that do not fit
+        the architecture, or a TorchScript network without ``trust_code`` (field named).
     """
-    import torch
+    from drive_irl.weights import WeightsError, load_state_dict
 
     ExportedReward, Linear, RouteMLP = _module_class()
     floor = -math.inf
@@ -141,35 +175,53 @@ def load_network_module(reward: Reward):
     fmt = info.get("format")
     path = _network_path(reward)
     inputs = network_inputs(reward)
+    trusted = reward.trust_code if trust_code is None else trust_code
     if fmt == "torchscript":
-        return _TorchScriptAdapter(torch.jit.load(path), inputs, output)
+        if not trusted:
+            raise ExportError(f"{path}: field 'network.format' is 'torchscript': loading it runs code stored in the "
+                              "file, so it is refused by default; pass --trust-code (trust_code=True) only for a "
+                              "file you trust, or store the network as weights (format 'torch.state_dict')")
+        import torch
+
+        try:
+            return _TorchScriptAdapter(torch.jit.load(path, map_location="cpu"), inputs, output)
+        except Exception as exc:
+            raise ExportError(f"{path}: not a loadable TorchScript file: {str(exc).strip().splitlines()[0]}") from None
+    if fmt not in ("torch.state_dict", "torch_state_dict"):
+        raise ExportError(f"reward: field 'network.format': unknown network format {fmt!r}; known: "
+                          "torch.state_dict, torch_state_dict, torchscript")
+    try:
+        state = load_state_dict(path, source="reward")
+    except WeightsError as exc:
+        raise ExportError(str(exc)) from None
     if fmt == "torch.state_dict":
         from drive_irl.irl.deep import RewardNet
 
-        hidden = info.get("hidden") or []
-        net = RewardNet(len(inputs), hidden if isinstance(hidden, list) else [int(hidden)])
-        _load_state(net, path)
+        net = RewardNet(len(inputs), _hidden(info))
+        _load_state(net, state, path)
         return ExportedReward(net, inputs, output, floor)
-    if fmt == "torch_state_dict":
-        from drive_irl.irl.routes import _mlp
+    from drive_irl.irl.routes import route_mlp
 
-        for key in ("hidden", "feature_scale"):
-            if key not in info:
-                raise ExportError(f"reward: field 'network.{key}' is missing (needed to rebuild the route network)")
-        mlp = _mlp(len(inputs), int(info["hidden"]))
-        _load_state(mlp, path)
-        return ExportedReward(RouteMLP(mlp, info["feature_scale"], float(info.get("cost_scale", 1.0))), inputs, output, floor)
-    raise ExportError(f"reward: field 'network.format': unknown network format {fmt!r}; known: torch.state_dict, "
-                      "torch_state_dict, torchscript")
+    for key in ("hidden", "feature_scale"):
+        if key not in info:
+            raise ExportError(f"reward: field 'network.{key}' is missing (needed to rebuild the route network)")
+    hidden = _hidden(info)
+    scale = np.asarray(info["feature_scale"], dtype=float) if isinstance(info["feature_scale"], list) else None
+    if len(hidden) != 1 or scale is None or scale.shape != (len(inputs),) or not np.all(np.isfinite(scale)) \
+            or np.any(scale <= 0):
+        raise ExportError(f"reward: field 'network': a route network needs one 'hidden' width and a "
+                          f"'feature_scale' of {len(inputs)} positive numbers")
+    mlp = route_mlp(len(inputs), hidden[0])
+    _load_state(mlp, state, path)
+    return ExportedReward(RouteMLP(mlp, scale, float(info.get("cost_scale", 1.0))), inputs, output, floor)
 
 
-def _load_state(module, path: str) -> None:
-    import torch
-
+def _load_state(module, state: dict[str, Any], path: str) -> None:
     try:
-        module.load_state_dict(torch.load(path, weights_only=True))
-    except (RuntimeError, KeyError) as exc:
-        raise ExportError(f"{path}: network weights do not fit the architecture in field 'network': {exc}") from None
+        module.load_state_dict(state)
+    except (RuntimeError, KeyError, ValueError) as exc:
+        msg = str(exc).strip().splitlines()[0]
+        raise ExportError(f"{path}: network weights do not fit the architecture in field 'network': {msg}") from None
 
 
 class _TorchScriptAdapter:
@@ -190,7 +242,8 @@ class _TorchScriptAdapter:
             return self.module(torch.from_numpy(np.array(x, dtype=np.float64))).numpy()
 
 
-def export_torchscript(reward: Reward, out: str | os.PathLike, *, force: bool = False) -> Path:
+def export_torchscript(reward: Reward, out: str | os.PathLike, *, force: bool = False,
+                       trust_code: bool | None = None) -> Path:
     """Write the reward as a TorchScript file that ``torch.jit.load`` alone evaluates.
 
     The module maps raw features ``x`` (N, K) float64 -- ``module.feature_names`` gives their order, the
@@ -203,11 +256,13 @@ def export_torchscript(reward: Reward, out: str | os.PathLike, *, force: bool = 
     FileExistsError
         If ``out`` exists and ``force`` is False.
     ExportError
-        If the network cannot be rebuilt (see :func:`load_network_module`).
+        If the network cannot be rebuilt (see :func:`load_network_module`; a TorchScript network is read only
+        with ``trust_code``).
     """
     import torch
 
-    mod = load_network_module(reward)
+    check_output(out, force=force)
+    mod = load_network_module(reward, trust_code=trust_code)
     if isinstance(mod, _TorchScriptAdapter):
         scripted = mod.module
     else:
@@ -229,32 +284,58 @@ def _script(module):
         return torch.jit.script(module)
 
 
-def save_deep_reward(reward: Reward, module, json_path: str | os.PathLike, *, fmt: str = "torchscript",
+def save_deep_reward(reward: Reward, module, json_path: str | os.PathLike, *, fmt: str = "state_dict",
                      force: bool = True) -> Path:
-    """Save a deep reward as a JSON plus its network file beside it (``<stem>.ts.pt`` or ``<stem>.pt``).
+    """Save a deep reward as a JSON plus its network file beside it (``<stem>.pt`` or ``<stem>.ts.pt``).
 
-    ``module`` is the trained torch module (a :class:`drive_irl.irl.deep.RewardNet`, or any module mapping raw
-    features (N, K) float64 to (N,) with ``fmt="torchscript"``). ``reward.network`` is updated to point at it.
+    ``fmt="state_dict"`` (default) stores the weights only (:mod:`drive_irl.weights`, byte-identical for the same
+    tensors) and the architecture in the JSON: a :class:`drive_irl.irl.deep.RewardNet` gets ``format
+    "torch.state_dict"``, ``architecture "mlp-relu"``, its ``hidden`` widths and ``inputs`` filled in when
+    ``reward.network`` lacks them. ``fmt="torchscript"`` stores any module mapping raw features (N, K) float64
+    to (N,) as TorchScript: such a file carries code and is read back only with ``trust_code=True``.
+    ``reward.network`` is updated to point at the file. Both outputs are checked before either is written.
+
+    Raises
+    ------
+    FileExistsError
+        An output exists and ``force`` is False.
+    ExportError
+        An unknown ``fmt``.
     """
-    import torch
+    from drive_irl.weights import save_state_dict
 
     json_path = Path(json_path)
+    if fmt not in ("torchscript", "state_dict"):
+        raise ExportError(f"save_deep_reward: fmt must be 'state_dict' or 'torchscript', got {fmt!r}")
+    pt = json_path.with_name(json_path.stem + (".ts.pt" if fmt == "torchscript" else ".pt"))
+    check_output(json_path, force=force)
+    check_output(pt, force=force)
     if fmt == "torchscript":
-        pt = json_path.with_name(json_path.stem + ".ts.pt")
+        import torch
+
         ExportedReward, _, _ = _module_class()
         inputs = network_inputs(reward)
         wrapped = ExportedReward(module, inputs, "cost" if reward.kind == "route" else "reward")
         scripted = _script(wrapped.eval())
         atomic_write(pt, lambda tmp: torch.jit.save(scripted, tmp), force=force)
         reward.network = {"format": "torchscript", "path": pt.name, "inputs": inputs}
-    elif fmt == "state_dict":
-        pt = json_path.with_name(json_path.stem + ".pt")
-        atomic_write(pt, lambda tmp: torch.save(module.state_dict(), tmp), force=force)
-        reward.network = dict(reward.network or {}, path=pt.name)
     else:
-        raise ExportError(f"save_deep_reward: fmt must be 'torchscript' or 'state_dict', got {fmt!r}")
+        from drive_irl.irl.deep import RewardNet
+
+        info = dict(reward.network or {})
+        if isinstance(module, RewardNet):
+            info.setdefault("format", "torch.state_dict")
+            info.setdefault("architecture", "mlp-relu")
+            info.setdefault("hidden", list(module.hidden))
+            info.setdefault("inputs", network_inputs(reward))
+        save_state_dict(module.state_dict(), pt, force=force)
+        reward.network = dict(info, path=pt.name)
     reward.network.pop("resolved_path", None)
-    out = reward.save(json_path, force=force)
+    try:
+        out = reward.save(json_path, force=force)
+    except BaseException:
+        pt.unlink(missing_ok=True)
+        raise
     reward.network["resolved_path"] = str(pt)
     return out
 
@@ -292,14 +373,15 @@ def road_network_for(reward: Reward, net: Any, *, edge_csv: str | os.PathLike | 
     return net
 
 
-def turn_costs(reward: Reward, net) -> np.ndarray:
-    """Learned cost of each turn of ``net`` (T,), as the library's route prediction uses it."""
+def turn_costs(reward: Reward, net, *, trust_code: bool | None = None) -> np.ndarray:
+    """Learned cost of each turn of ``net`` (T,), as the library's route prediction uses it (a TorchScript
+    network only with ``trust_code``, see :func:`load_network_module`)."""
     from drive_irl.irl.routes import network_costs
 
     if reward.is_deep and (reward.network or {}).get("format") == "torchscript":
         from drive_irl.mdp.roads import COST_FLOOR
 
-        return np.maximum(load_network_module(reward).values(net.features), COST_FLOOR)
+        return np.maximum(load_network_module(reward, trust_code=trust_code).values(net.features), COST_FLOOR)
     return network_costs(reward, net)
 
 
@@ -334,7 +416,7 @@ def _internal_chains(net_path: str | os.PathLike) -> dict[tuple[str, str], list[
     ``via`` attributes of the network's connections (streamed: big networks stay cheap)."""
     via_next: dict[str, set[str]] = {}
     first: dict[tuple[str, str], list[str]] = {}
-    for _, el in ET.iterparse(str(net_path), events=("end",)):
+    for _, el in iterparse_xml(str(net_path), ("end",), error=ExportError):
         if el.tag == "connection":
             f, t, via = el.get("from"), el.get("to"), el.get("via")
             if f and f.startswith(":"):
@@ -492,10 +574,7 @@ def read_sumo_weights(path: str | os.PathLike, net: Any = None, *, attribute: st
     path = Path(path)
     if not path.exists():
         raise ExportError(f"{path}: no such weight file")
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as exc:
-        raise ExportError(f"{path}: malformed XML (truncated?): {exc}") from None
+    root = parse_xml(path, error=ExportError)
     interval = root.find("interval")
     if root.tag != "meandata" or interval is None:
         raise ExportError(f"{path}: expected <meandata><interval>...</interval></meandata>, got <{root.tag}>")
@@ -512,7 +591,7 @@ def read_sumo_weights(path: str | os.PathLike, net: Any = None, *, attribute: st
     s = pd.Series(vals, name=attribute, dtype=float)
     if net is not None:
         if isinstance(net, (str, os.PathLike)):
-            known = {el.get("id") for _, el in ET.iterparse(str(net)) if el.tag == "edge"}
+            known = {el.get("id") for _, el in iterparse_xml(str(net), error=ExportError) if el.tag == "edge"}
             where = str(net)
             unknown = [e for e in s.index if e not in known]
         else:  # a RoadNetwork has no internal (':') edges to check against

@@ -38,6 +38,7 @@ __all__ = [
     "KINDS",
     "SCHEMA_PATH",
     "cosine",
+    "network_file",
 ]
 
 #: Version of the reward JSON format written by this release. Readers accept this and older versions.
@@ -101,6 +102,9 @@ class Reward:
         For deep rewards: ``{"path": ..., "format": ...}`` relative to the JSON file (see :mod:`drive_irl.export`).
     extra : dict
         Anything else a method wants to keep (JSON-serialisable).
+    trust_code : bool
+        Not stored: whether this process may run code from the reward's network file (a TorchScript network;
+        ``load_reward(..., trust_code=True)``, the CLI's ``--trust-code``). False: weights files only.
     """
 
     kind: str
@@ -111,6 +115,7 @@ class Reward:
     mdp: dict[str, Any] | None = None
     network: dict[str, Any] | None = None
     extra: dict[str, Any] = field(default_factory=dict)
+    trust_code: bool = field(default=False, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         self.weights = np.asarray(self.weights, dtype=float)
@@ -145,7 +150,7 @@ class Reward:
         return phi @ self.weights
 
     # ------------------------------------------------------------------------------------------- scoring
-    def score_table(self, df: Any) -> Any:
+    def score_table(self, df: Any, *, trust_code: bool | None = None) -> Any:
         """Per-row reward of a trajectory table (:mod:`drive_irl.schema`), a pandas Series indexed like ``df``.
 
         ``kind="driving"``: ``step_features(df) @ weights`` (:func:`drive_irl.features.driving.step_features`), or
@@ -153,10 +158,16 @@ class Reward:
         :mod:`drive_irl.irl.deep` whose network inputs are driving features). ``kind="tabular"`` rewards learned on the driving
         MDP (``mdp["type"] == "driving"``, features ``state_<s>``) look up each row's discrete state.
 
+        ``trust_code`` (default: the reward's own :attr:`trust_code`) is passed to
+        :func:`drive_irl.export.load_network_module`: a network stored as TorchScript runs code from its file and
+        is refused unless it is True.
+
         Raises
         ------
         RewardFormatError
             For a route reward (use :meth:`score_route`) or a tabular reward without a driving discretisation.
+        drive_irl.export.ExportError
+            A TorchScript network without ``trust_code``, or network weights that do not load.
 
         Examples
         --------
@@ -173,7 +184,7 @@ class Reward:
 
                 inputs = network_inputs(self)
                 phi = step_features(df, inputs).to_numpy(dtype=float)
-                vals = load_network_module(self).values(phi)
+                vals = load_network_module(self, trust_code=trust_code).values(phi)
             else:
                 phi = step_features(df, self.feature_names).to_numpy(dtype=float)
                 vals = phi @ self.weights
@@ -305,7 +316,7 @@ class Reward:
         bad = [n for n, w in zip(self.feature_names, self.weights) if not math.isfinite(w)]
         if bad:
             raise RewardFormatError(f"{path}: field 'weights': not finite for feature(s) {bad}; refusing to write")
-        text = json.dumps(_jsonable(self.to_dict()), indent=2)
+        text = json.dumps(_jsonable(self.to_dict()), indent=2, allow_nan=False)
         return atomic_write(path, lambda tmp: Path(tmp).write_text(text), force=force)
 
     @classmethod
@@ -315,8 +326,12 @@ class Reward:
         Older versions are migrated (:func:`migrate`), the result is checked against the JSON Schema and, with
         ``check_features``, every feature name against the library's definitions (:func:`known_feature_check`).
         """
+        from drive_irl.safe_files import check_json_tree
+
+        check_json_tree(d, source=source, error=RewardFormatError)
         d = migrate(d, source=source)
         validate_reward_dict(d, source=source)
+        _check_network_field(d.get("network"), source)
         feats = [FeatureSpec(**f) for f in d["features"]]
         w = d["weights"]
         names = [f.name for f in feats]
@@ -529,35 +544,73 @@ def known_feature_check(kind: str, features: Sequence[FeatureSpec], mdp: dict[st
                                         f"drive_irl computes the feature with {attr} {theirs!r}")
 
 
-def load_reward(path: str | os.PathLike, *, check_features: bool = True) -> Reward:
+def load_reward(path: str | os.PathLike, *, check_features: bool = True, trust_code: bool = False) -> Reward:
     """Load a reward JSON written by :meth:`Reward.save` (any format version up to this release's).
+
+    Loading only reads data: JSON is parsed strictly (no NaN / infinity, bounded nesting,
+    :mod:`drive_irl.safe_files`), and a deep reward's ``network.path`` must name a file inside the JSON's folder
+    (no absolute path, no ``..``, symbolic links resolved). The network itself is read later, when the reward is
+    used, as weights only (:func:`drive_irl.export.load_network_module`); ``trust_code=True`` also allows a
+    TorchScript network, which **runs code from the file** -- only for files you trust.
 
     Raises
     ------
     RewardFormatError
-        If the file is missing, not JSON (truncated files included), of a newer version, malformed (checked
-        against the JSON Schema) or names a feature this drive_irl does not know; the message names the file
-        and the field.
+        If the file is missing, not JSON (truncated files included), has a non-finite number or absurd nesting,
+        of a newer version, malformed (checked against the JSON Schema), names a feature this drive_irl does not
+        know, or a network file outside its folder; the message names the file and the field.
 
     Examples
     --------
     >>> r = load_reward("runs/demo/rewards/speedy.json")  # doctest: +SKIP
     >>> r.weight_dict()  # doctest: +SKIP
     """
+    from drive_irl.safe_files import read_json
+
     path = Path(path)
-    if not path.exists():
-        raise RewardFormatError(f"{path}: no such file")
-    try:
-        d = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise RewardFormatError(f"{path}: not valid JSON (truncated?): {exc}") from None
-    except UnicodeDecodeError as exc:
-        raise RewardFormatError(f"{path}: not a text (JSON) file: {exc}") from None
+    d = read_json(path, error=RewardFormatError)
     r = Reward.from_dict(d, source=str(path), check_features=check_features)
+    r.trust_code = bool(trust_code)
     if r.network and "path" in r.network:
-        p = Path(r.network["path"])
-        r.network = dict(r.network, resolved_path=str(p if p.is_absolute() else path.parent / p))
+        r.network = dict(r.network, resolved_path=str(_confined_network_path(path, r.network["path"])))
     return r
+
+
+def _check_network_field(network: Any, source: str) -> None:
+    """What a file's ``network`` may say: a relative ``path`` with no ``..`` and no ``resolved_path`` (that key
+    is this machine's lookup result, set by :func:`load_reward`, never read from a file)."""
+    if not isinstance(network, dict):
+        return  # the JSON Schema names the type error
+    if "resolved_path" in network:
+        raise RewardFormatError(f"{source}: field 'network.resolved_path' is not part of the reward format "
+                                "(the network file is named by 'network.path', relative to the JSON)")
+    p = network.get("path")
+    if isinstance(p, str):
+        pure = Path(p)
+        if pure.is_absolute() or p.startswith(("/", "\\")) or (len(p) > 1 and p[1] == ":") or ".." in pure.parts \
+                or "\x00" in p:
+            raise RewardFormatError(f"{source}: field 'network.path' is {p!r}: it must be a file name relative to "
+                                    "the reward JSON's folder, without '..' (absolute paths are refused)")
+
+
+def _confined_network_path(json_path: Path, rel: str) -> Path:
+    """``json_path.parent / rel``, refused when it resolves (symbolic links followed) outside that folder."""
+    base = json_path.parent.resolve()
+    target = (base / rel).resolve()
+    if not target.is_relative_to(base):
+        raise RewardFormatError(f"{json_path}: field 'network.path' is {rel!r}, which resolves to a file outside "
+                                f"the reward's folder {base}; refused (network files must sit beside the JSON)")
+    return json_path.parent / rel
+
+
+def network_file(reward: "Reward") -> Path:
+    """Where a deep reward's network file is: the path :func:`load_reward` checked, else ``network.path``
+    (a reward built in this process). Raises :class:`RewardFormatError` when the reward has none."""
+    info = reward.network or {}
+    p = info.get("resolved_path") or info.get("path")
+    if not p:
+        raise RewardFormatError("reward: field 'network.path' is missing: the reward has no network weights")
+    return Path(p)
 
 
 def cosine(a: np.ndarray, b: np.ndarray) -> float:
@@ -575,8 +628,9 @@ def _jsonable(o: Any) -> Any:
         return [_jsonable(v) for v in o]
     if isinstance(o, np.ndarray):
         return _jsonable(o.tolist())
-    if isinstance(o, (np.floating,)):
-        return float(o)
+    if isinstance(o, (float, np.floating)):
+        # JSON has no NaN / infinity (drive_irl's readers refuse them): an undefined number is written as null
+        return float(o) if math.isfinite(o) else None
     if isinstance(o, (np.integer,)):
         return int(o)
     if isinstance(o, (np.bool_,)):

@@ -339,8 +339,16 @@ def _read_xml(path: Path, distributions: str) -> pd.DataFrame:
                     e = max(alts, key=lambda ep: ep[1])[0]
                 rows.append(dict(base, edges=e))
 
+    def no_entities(name: str, *_: Any) -> None:
+        # entity declarations are how "billion laughs" and external-file tricks start; route files need none
+        raise RouteFileError(f"{where()}: forbidden XML construct: entity declaration {name!r} (drive_irl reads "
+                             "no DTD entities)")
+
     parser.StartElementHandler = start
     parser.EndElementHandler = end
+    parser.EntityDeclHandler = no_entities
+    parser.ExternalEntityRefHandler = lambda *a: (_ for _ in ()).throw(
+        RouteFileError(f"{where()}: forbidden XML construct: external entity reference"))
     try:
         with open(path, "rb") as fh:
             parser.ParseFile(fh)

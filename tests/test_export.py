@@ -205,10 +205,15 @@ def test_torchscript_of_a_deep_driving_reward_scores_tables_like_the_library(tmp
     export_torchscript(loaded, tmp_path / "deep.ts.pt")
     np.testing.assert_allclose(_jit_values(tmp_path / "deep.ts.pt", phi)["v"], net.reward(phi), rtol=1e-12)
     # a reward stored as TorchScript beside its JSON scores the same
-    save_deep_reward(Reward("driving", feature_specs(DEFAULT_FEATURES), np.zeros(6)), net, tmp_path / "ts.json")
+    save_deep_reward(Reward("driving", feature_specs(DEFAULT_FEATURES), np.zeros(6)), net, tmp_path / "ts.json",
+                     fmt="torchscript")
     ts = load_reward(tmp_path / "ts.json")
     assert ts.network["format"] == "torchscript"
-    np.testing.assert_allclose(ts.score_table(df).to_numpy(), net.reward(phi), rtol=1e-12)
+    with pytest.raises(ExportError, match="trust-code"):  # TorchScript is code: refused unless the caller opts in
+        ts.score_table(df)
+    np.testing.assert_allclose(ts.score_table(df, trust_code=True).to_numpy(), net.reward(phi), rtol=1e-12)
+    trusted = load_reward(tmp_path / "ts.json", trust_code=True)
+    np.testing.assert_allclose(trusted.score_table(df).to_numpy(), net.reward(phi), rtol=1e-12)
     # the JSON export carries the network file beside it
     export_json(loaded, tmp_path / "copy" / "r.json")
     assert (tmp_path / "copy" / "r.pt").exists()
@@ -359,7 +364,7 @@ def test_drive_plans_a_deep_reward_like_the_equal_linear_one(tmp_path):
     deep = Reward("driving", feature_specs(DEFAULT_FEATURES), np.zeros(6), mdp={"discount": 0.9},
                   network={"format": "torch.state_dict", "architecture": "mlp-relu", "hidden": [],
                            "inputs": list(DEFAULT_FEATURES)})
-    save_deep_reward(deep, net, tmp_path / "deep.json")  # as TorchScript beside the JSON
+    save_deep_reward(deep, net, tmp_path / "deep.json")  # as weights beside the JSON
     lin = Reward("driving", feature_specs(DEFAULT_FEATURES), w, mdp={"discount": 0.9})
     # both world models refined with the reward's own episodes (the network's own policy drives them)
     a = closed_loop(load_reward(tmp_path / "deep.json"), "tiny", episodes=2, seed=5, explore_episodes=3,

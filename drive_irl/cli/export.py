@@ -19,6 +19,7 @@ def register(reg) -> None:
     p.add_argument("--end", type=float, default=1e9, help="sumo-weights: interval end [s]")
     p.add_argument("--out", required=True, help="output file")
     p.add_argument("--force", action="store_true", help="overwrite an existing output file")
+    _add_trust_code(p)
     p.set_defaults(func=_export)
 
     p = reg.top.add_parser("drive", help="drive the highway-env ego by planning with a reward file; report driving metrics")
@@ -34,15 +35,23 @@ def register(reg) -> None:
                    help="true reward for true_return: style name or weights file (default: the reward's style, if known)")
     p.add_argument("--json", default=None, help="write the result as JSON to this file")
     p.add_argument("--force", action="store_true", help="overwrite an existing --json file")
+    _add_trust_code(p)
     p.set_defaults(func=_drive)
+
+
+def _add_trust_code(p) -> None:
+    p.add_argument("--trust-code", action="store_true",
+                   help="allow a reward whose network is stored as TorchScript: this RUNS CODE FROM THE FILE; only "
+                        "for files you trust (default: refused; weights files need no trust)")
 
 
 def _export(a) -> int:
     from drive_irl import export as ex
     from drive_irl.reward import load_reward
+    from drive_irl.validate import check_output
 
-    r = load_reward(a.reward)
-    out = Path(a.out)
+    out = check_output(a.out, force=a.force)
+    r = load_reward(a.reward, trust_code=a.trust_code)
     if a.format == "json":
         ex.export_json(r, out, force=a.force)
         print(f"wrote {out}")
@@ -84,10 +93,15 @@ def _drive(a) -> int:
     from drive_irl.evaluate.metrics import closed_loop
     from drive_irl.reward import _jsonable, load_reward
     from drive_irl.schema import atomic_write
+    from drive_irl.validate import check_output, nonneg_int, optional, positive_int
 
-    if a.json and not a.force and Path(a.json).exists():
-        raise FileExistsError(f"{a.json}: exists; pass --force to overwrite")
-    r = load_reward(a.reward)
+    positive_int("--episodes", a.episodes)
+    nonneg_int("--seed", a.seed)
+    optional(nonneg_int, "--explore-episodes", a.explore_episodes)
+    nonneg_int("--refine-episodes", a.refine_episodes)
+    if a.json:
+        check_output(a.json, force=a.force, option="--json")
+    r = load_reward(a.reward, trust_code=a.trust_code)
     truth = _true_weights(a, r)
     with tqdm(desc="drive", disable=None) as bar:
         res = closed_loop(r, a.scenario, episodes=a.episodes, seed=a.seed, explore_episodes=a.explore_episodes,

@@ -28,6 +28,10 @@ def register(reg) -> None:
     p.add_argument("--seed", type=int, default=900_000, help="first traffic seed")
     p.add_argument("--workers", type=int, default=1,
                    help="dask LocalCluster worker processes for the episodes (default 1: in this process)")
+    p.add_argument("--force", action="store_true", help="write into an existing, non-empty --out folder")
+    p.add_argument("--trust-code", action="store_true",
+                   help="allow rewards whose network is stored as TorchScript: this RUNS CODE FROM THE FILE; only "
+                        "for files you trust (default: refused)")
     p.set_defaults(func=_transfer)
 
 
@@ -55,12 +59,24 @@ def _transfer(a) -> int:
     from drive_irl.schema import get_meta, read_table
     from drive_irl.sources.highway import Style, load_style
 
-    if a.episodes < 1:
-        raise DriveIRLError(f"--episodes must be >= 1, got {a.episodes}")
+    from drive_irl.validate import check_output_dir, nonneg_int, optional, positive_int
+
+    positive_int("--episodes", a.episodes)
+    positive_int("--workers", a.workers)
+    nonneg_int("--seed", a.seed)
+    optional(positive_int, "--explore-episodes", a.explore_episodes)
+    check_output_dir(a.out, force=a.force)
+    drivers = [d for d in a.drivers.split(",") if d]
+    known = ("expert", "learned", "bc", "default")
+    if not drivers or any(d not in known for d in drivers):
+        raise DriveIRLError(f"--drivers {a.drivers!r}: expected a comma-separated subset of {','.join(known)}")
     rewards, demos_path = {}, None
-    for item in [s for s in a.reward.split(",") if s]:
+    items = [s for s in a.reward.split(",") if s]
+    if not items:
+        raise DriveIRLError(f"--reward {a.reward!r}: no reward file given")
+    for item in items:
         path = Path(item)
-        r = load_reward(path)
+        r = load_reward(path, trust_code=a.trust_code)
         name = _style_name(r, path)
         if name in rewards:
             raise DriveIRLError(f"{path}: a second reward for style '{name}'")
@@ -82,7 +98,6 @@ def _transfer(a) -> int:
             raise DriveIRLError(f"--true-style {spec!r}: no reward for style '{name}' (have {sorted(rewards)})")
         st = load_style(src)
         truth[name] = Style(name, st.weights, st.description)
-    drivers = [d for d in a.drivers.split(",") if d]
     print(f"evaluate transfer: {len(rewards)} reward(s) {sorted(rewards)} in scenario '{a.scenario}', "
           f"{a.episodes} episodes per driver; BC demonstrations: {demos_path or 'none (BC skipped)'}")
     from drive_irl.parallel import close_client, local_client

@@ -113,11 +113,15 @@ class DeepMaxEntResult:
     diagnostics: dict[str, Any] = field(default_factory=dict)
 
     def save_network(self, path: str) -> None:
-        """Write the network's state dict (torch format) atomically and record it in ``reward.network``."""
-        from drive_irl.schema import atomic_write
+        """Write the network's state dict (weights only, byte-identical for the same network) atomically and
+        record it in ``reward.network`` (a reward JSON saved in the same folder finds it by its file name)."""
+        from pathlib import Path
 
-        atomic_write(path, lambda tmp: torch.save(self.net.state_dict(), tmp))
-        self.reward.network = dict(self.reward.network or {}, path=str(path), format="torch.state_dict")
+        from drive_irl.weights import save_state_dict
+
+        save_state_dict(self.net.state_dict(), path)
+        self.reward.network = dict(self.reward.network or {}, path=Path(path).name, resolved_path=str(path),
+                                   format="torch.state_dict")
 
 
 def fit_deep_maxent(

@@ -314,30 +314,62 @@ def check_model_network(reward: Reward, net: RoadNetwork, *, source: str = "mode
 
 
 def network_costs(reward: Reward, net: RoadNetwork) -> np.ndarray:
-    """Turn costs (T,) of a route reward on a network (linear, or the torch network of a deep reward)."""
+    """Turn costs (T,) of a route reward on a network (linear, or the torch network of a deep reward).
+
+    Raises
+    ------
+    RouteError
+        Features that are not the network's, a deep network file that does not load as weights, or a network
+        stored as TorchScript (routes read weights only; see :func:`drive_irl.export.turn_costs`).
+    """
     check_model_network(reward, net)
-    if reward.network and reward.network.get("format") == "torch_state_dict":
+    fmt = (reward.network or {}).get("format") if reward.is_deep else None
+    if fmt == "torch_state_dict":
         return _deep_costs(reward, net)
+    if fmt is not None:
+        raise RouteError(f"model: field 'network.format' is {fmt!r}; route prediction reads deep route models "
+                         "stored as weights ('torch_state_dict', written by 'routes fit --deep')")
     return net.turn_costs(reward.weights)
 
 
 # --------------------------------------------------------------------------------------------- deep variant
 
 
-def _mlp(k: int, hidden: int):
+def route_mlp(k: int, hidden: int):
+    """The deep route cost network: Linear(k, hidden) - Tanh - Linear(hidden, 1) - Softplus (costs >= 0)."""
     import torch
 
     return torch.nn.Sequential(torch.nn.Linear(k, hidden), torch.nn.Tanh(), torch.nn.Linear(hidden, 1), torch.nn.Softplus())
 
 
+_mlp = route_mlp  # the name earlier releases used inside this module
+
+
 def _deep_costs(reward: Reward, net: RoadNetwork) -> np.ndarray:
     import torch
 
+    from drive_irl.reward import network_file
+    from drive_irl.weights import WeightsError, load_state_dict
+
     info = reward.network or {}
-    path = info.get("resolved_path") or info.get("path")
-    model = _mlp(len(reward.features), int(info["hidden"]))
-    model.load_state_dict(torch.load(path, weights_only=True))
-    scale = np.asarray(info["feature_scale"], dtype=float)
+    path = network_file(reward)
+    hidden, scale = info.get("hidden"), info.get("feature_scale")
+    k = len(reward.features)
+    if not (isinstance(hidden, int) and not isinstance(hidden, bool) and 1 <= hidden <= 4096):
+        raise RouteError(f"model: field 'network.hidden' is {hidden!r}, expected an integer in [1, 4096]")
+    scale = np.asarray(scale, dtype=float) if isinstance(scale, list) else None
+    if scale is None or scale.shape != (k,) or not np.all(np.isfinite(scale)) or np.any(scale <= 0):
+        raise RouteError(f"model: field 'network.feature_scale' must be {k} positive numbers")
+    try:
+        state = load_state_dict(path, source="model")
+    except WeightsError as exc:
+        raise RouteError(str(exc)) from None
+    model = route_mlp(k, hidden)
+    try:
+        model.load_state_dict(state)
+    except (RuntimeError, KeyError, ValueError) as exc:
+        raise RouteError(f"{path}: network weights do not fit field 'network' of the model: "
+                         f"{str(exc).strip().splitlines()[0]}") from None
     with torch.no_grad():
         c = model(torch.as_tensor(net.features / scale, dtype=torch.float32)).squeeze(1).double().numpy()
     return np.maximum(c * float(info.get("cost_scale", 1.0)), COST_FLOOR)
@@ -375,7 +407,7 @@ def fit_routes_deep(
     torch.manual_seed(seed)
     scale = np.maximum(net.features.max(axis=0), 1e-9)
     X = torch.as_tensor(net.features / scale, dtype=torch.float32)
-    model = _mlp(X.shape[1], hidden)
+    model = route_mlp(X.shape[1], hidden)
     # start near the fastest-path costs used by the linear fit, so MaxEnt's values are finite from the start
     cost_scale = float(np.mean(net.features @ _initial_weights(net))) / float(np.log(2.0))
     opt = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=weight_decay)
@@ -402,19 +434,27 @@ def fit_routes_deep(
     return reward, curve, model
 
 
-def save_deep(reward: Reward, model: Any, json_path: str) -> None:
-    """Save a deep route reward: the state dict beside the JSON (``<name>.pt``), then the JSON, both atomically."""
+def save_deep(reward: Reward, model: Any, json_path: str, *, force: bool = True) -> None:
+    """Save a deep route reward: the state dict beside the JSON (``<name>.pt``, weights only, byte-identical for
+    the same model), then the JSON, both atomically; both outputs are checked before either is written."""
     from pathlib import Path
 
-    import torch
-
-    from drive_irl.schema import atomic_write
+    from drive_irl.validate import check_output
+    from drive_irl.weights import save_state_dict
 
     p = Path(json_path)
     pt = p.with_suffix(".pt")
-    atomic_write(pt, lambda tmp: torch.save(model.state_dict(), tmp))
+    check_output(p, force=force)
+    check_output(pt, force=force)
+    save_state_dict(model.state_dict(), pt, force=force)
     reward.network = dict(reward.network or {}, path=pt.name)
-    reward.save(p)
+    reward.network.pop("resolved_path", None)
+    try:
+        reward.save(p, force=force)
+    except BaseException:
+        pt.unlink(missing_ok=True)
+        raise
+    reward.network["resolved_path"] = str(pt)
 
 
 class RouteFitError(DriveIRLError):

@@ -48,6 +48,7 @@ import pandas as pd
 
 from drive_irl import schema
 from drive_irl.errors import DriveIRLError
+from drive_irl.safe_files import iterparse_xml, parse_xml
 
 __all__ = [
     "ACCEL_THRESHOLD",
@@ -131,18 +132,16 @@ def check_xml(path: str | os.PathLike, *, what: str = "file") -> Path:
     p = Path(path)
     if not p.exists():
         raise SumoError(f"{p}: no such {what}")
-    try:
-        for _ in ET.iterparse(p, events=("start",)):
-            pass
-    except ET.ParseError as exc:
-        line, col = exc.position
-        raise SumoError(f"{p}: invalid XML at line {line}, column {col}: {exc.msg if hasattr(exc, 'msg') else exc}") from None
+    if p.is_dir():
+        raise SumoError(f"{p}: is a folder, expected a {what}")
+    for _ in iterparse_xml(p, ("start",), error=SumoError):
+        pass
     return p
 
 
 def _config_files(cfg: Path) -> list[tuple[str, Path]]:
     """(kind, path) of the net, route and additional files named in a ``.sumocfg``, resolved against it."""
-    root = ET.parse(cfg).getroot()
+    root = parse_xml(cfg, error=SumoError)
     out = []
     for tag, kind in (("net-file", "network"), ("route-files", "route file"), ("additional-files", "additional file")):
         for el in root.iter(tag):
@@ -340,8 +339,8 @@ def _filter_routes(route_files: list[Path], net: Path, out_dir: Path) -> tuple[l
         return None
 
     for k, path in enumerate(route_files):
-        tree = ET.parse(path)
-        root = tree.getroot()
+        root = parse_xml(path, error=SumoError)
+        tree = ET.ElementTree(root)
         named: dict[str, list[list[str]]] = {}
         for el in root:
             if el.tag == "route" and el.get("id"):
@@ -663,23 +662,29 @@ def read_fcd(
         rows = raw.rename(columns={k: v for k, v in _FCD_XML.items()} | {"time": "t"})
     else:
         recs: dict[str, list] = {k: [] for k in ["t", *_FCD_XML.values()]}
-        try:
-            t = math.nan
-            opener = _open_maybe_gz(p)
-            with opener as fh:
-                for ev, el in ET.iterparse(fh, events=("start", "end")):
-                    if ev == "start" and el.tag == "timestep":
-                        t = float(el.get("time"))
-                    elif ev == "end" and el.tag == "vehicle":
-                        a = el.attrib
-                        recs["t"].append(t)
-                        for k, col in _FCD_XML.items():
-                            recs[col].append(a.get(k))
-                        el.clear()
-                    elif ev == "end" and el.tag == "timestep":
-                        el.clear()
-        except ET.ParseError as exc:
-            raise SumoError(f"{p}: invalid XML at line {exc.position[0]}, column {exc.position[1]}") from None
+        n_steps = 0
+        t = math.nan
+        opener = _open_maybe_gz(p)
+        with opener as fh:
+            for ev, el in iterparse_xml(fh, ("start", "end"), error=SumoError, source=str(p)):
+                if ev == "start" and el.tag == "timestep":
+                    raw_t = el.get("time")
+                    try:
+                        t = float(raw_t)
+                    except (TypeError, ValueError):
+                        t = math.nan
+                    if not math.isfinite(t):
+                        raise SumoError(f"{p}: <timestep> number {n_steps + 1}: field 'time' is {raw_t!r}, "
+                                        "expected a finite number [s]")
+                    n_steps += 1
+                elif ev == "end" and el.tag == "vehicle":
+                    a = el.attrib
+                    recs["t"].append(t)
+                    for k, col in _FCD_XML.items():
+                        recs[col].append(a.get(k))
+                    el.clear()
+                elif ev == "end" and el.tag == "timestep":
+                    el.clear()
         rows = pd.DataFrame(recs)
     for need in ("vehicle", "x", "y", "speed", "lane_id"):
         if need not in rows.columns or (len(rows) and rows[need].isna().all()):
@@ -738,7 +743,7 @@ def _lane_counts(net: str | os.PathLike) -> dict[str, int]:
     """Lane count per edge id (internal edges included) from a .net.xml, without sumolib's full net build."""
     p = check_xml(net, what="network")
     counts: dict[str, int] = {}
-    for _, el in ET.iterparse(p, events=("end",)):
+    for _, el in iterparse_xml(p, ("end",), error=SumoError):
         if el.tag == "edge":
             counts[el.get("id")] = sum(1 for c in el if c.tag == "lane")
             el.clear()

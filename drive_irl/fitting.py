@@ -159,8 +159,12 @@ def fit_table(
     DriveIRLError
         Unknown method or group column, no demonstrations.
     """
+    from drive_irl.validate import finite_float
+
     if method not in METHODS:
         raise DriveIRLError(f"unknown method '{method}'; known: {sorted(METHODS)}")
+    finite_float("discount", discount, min=0.0, max=1.0, max_open=True)
+    finite_float("l2", l2, min=0.0)
     if group_by is not None and group_by not in df.columns:
         raise DriveIRLError(f"{source}: --group-by column '{group_by}' is not in the table (columns: {list(df.columns)})")
     demos_df = df[df["style"] != EXPLORE_STYLE]

@@ -26,6 +26,9 @@ def dask_client(scheduler: str | None = None, *, workers: int = 2, processes: bo
     DriveIRLError
         If dask.distributed is not installed.
     """
+    from drive_irl.validate import positive_int
+
+    positive_int("workers", workers)  # 0 workers used to wait 33 s for a cluster that never starts
     try:
         from dask.distributed import Client, LocalCluster
     except ImportError:

@@ -108,6 +108,10 @@ def coerce_routes(df: pd.DataFrame, *, source: str = "route table") -> pd.DataFr
         if c in df.columns:
             s = df[c].reset_index(drop=True)
             if c == "depart" and pd.api.types.is_numeric_dtype(s.dtype):
+                v = s.to_numpy(dtype=float, na_value=np.nan)
+                if np.isinf(v).any():
+                    row = int(np.flatnonzero(np.isinf(v))[0])
+                    raise RouteFileError(f"{source}: row {row}: column 'depart' is {v[row]}, expected a finite time [s]")
                 s = s.map(lambda v: None if pd.isna(v) else _fmt_num(float(v)))
             s = s.astype(pd.StringDtype())
             if c in ("edges", "via"):
@@ -124,9 +128,20 @@ def coerce_routes(df: pd.DataFrame, *, source: str = "route table") -> pd.DataFr
         if k not in ROUTE_COLUMNS:
             out[k] = df[k].reset_index(drop=True)
     if "alternative" in out.columns:
-        out["alternative"] = pd.to_numeric(out["alternative"]).astype("Int64")
-        if "probability" in out.columns:
-            out["probability"] = pd.to_numeric(out["probability"]).astype("float64")
+        for c, dtype in (("alternative", "Int64"), ("probability", "float64")):
+            if c not in out.columns:
+                continue
+            v = pd.to_numeric(out[c], errors="coerce")
+            bad = (v.isna() & out[c].notna()).to_numpy() | ~np.isfinite(v.to_numpy(dtype=float, na_value=0.0))
+            if c == "alternative":
+                bad |= (v.notna() & ((v < 0) | (v != v.round()))).to_numpy()
+            else:  # SUMO's route probabilities are weights: any finite number >= 0
+                bad |= (v.notna() & (v < 0)).to_numpy()
+            if bad.any():
+                row = int(np.flatnonzero(bad)[0])
+                want = "an integer >= 0" if c == "alternative" else "a finite number >= 0"
+                raise RouteFileError(f"{source}: row {row}: column '{c}' is {out[c].iloc[row]!r}, expected {want}")
+            out[c] = v.astype(dtype)
         key = ids.astype(str) + "\x00" + out["alternative"].astype(str)
         dup = key.duplicated().to_numpy()
     else:
@@ -515,6 +530,15 @@ def validate_routes(df: pd.DataFrame, net: Any, *, source: str | None = None, vc
 
 
 def iter_chunks(df: pd.DataFrame, size: int) -> Iterable[tuple[int, pd.DataFrame]]:
-    """``(chunk index, rows)`` for consecutive blocks of ``size`` rows (the CLI writes one file per chunk)."""
+    """``(chunk index, rows)`` for consecutive blocks of ``size`` rows (the CLI writes one file per chunk).
+
+    Raises
+    ------
+    drive_irl.validate.OptionError
+        ``size`` is not an integer >= 1 (a negative size used to yield nothing: every trip silently dropped).
+    """
+    from drive_irl.validate import positive_int
+
+    size = positive_int("chunk size", size)
     for k, start in enumerate(range(0, len(df), size)):
         yield k, df.iloc[start:start + size]

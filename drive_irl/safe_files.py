@@ -8,7 +8,8 @@ Every reader of a user's JSON or XML goes through here, so one place decides wha
   a ``RecursionError``); integers too long to convert are refused.
 * **XML** (:func:`parse_xml`, :func:`iterparse_xml`): parsed with :mod:`defusedxml` (no external entities, no
   entity declarations at all, so no "billion laughs" expansion; DTD-free SUMO files are unaffected); a malformed
-  file, an undefined entity or a forbidden construct becomes ``error("<file>: line L: malformed XML: ...")``.
+  file, an undefined entity or a forbidden construct becomes
+  ``error("<file>: invalid XML at line L, column C: malformed XML (...)")``.
 
 ``error`` is the :class:`~drive_irl.errors.DriveIRLError` subclass of the caller (``RewardFormatError``,
 ``SumoError``, ``ExportError``, ...), so each reader keeps raising its own documented type.
@@ -19,6 +20,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 from pathlib import Path
 from typing import IO, Any, Iterator
 
@@ -143,9 +145,9 @@ def _xml_error(exc: Exception, source: str, error: type[DriveIRLError]) -> Drive
         return error(f"{source}: forbidden XML construct ({exc}); drive_irl reads no DTD entities or external "
                      "references")
     pos = getattr(exc, "position", None)
-    where = f"line {pos[0]}, column {pos[1]}: " if pos else ""
-    msg = getattr(exc, "msg", None) or str(exc)
-    return error(f"{source}: {where}malformed XML: {msg}")
+    where = f" at line {pos[0]}, column {pos[1]}" if pos else ""
+    msg = re.sub(r":\s*line \d+, column \d+$", "", str(exc))
+    return error(f"{source}: invalid XML{where}: malformed XML ({msg})")
 
 
 def parse_xml(path: str | os.PathLike | IO[bytes], *, error: type[DriveIRLError] = DriveIRLError,

@@ -146,10 +146,7 @@ def coerce(df: pd.DataFrame, *, source: str = "table") -> pd.DataFrame:
             if c.dtype == "str":
                 s = s.astype(pd.StringDtype())
             elif c.dtype == "bool":
-                if s.isna().any():
-                    row = int(np.flatnonzero(s.isna().to_numpy())[0])
-                    raise TrajectoryError(f"{source}: column 'crashed' row {row}: missing value, expected true/false")
-                s = s.astype(bool) if s.dtype != object else s.map(_parse_bool).astype(bool)
+                s = _bool_column(s, c.name, source)
             elif c.dtype == "Int64":
                 s = pd.to_numeric(s, errors="raise").astype("Int64")
             else:
@@ -171,6 +168,36 @@ def coerce(df: pd.DataFrame, *, source: str = "table") -> pd.DataFrame:
         res[k] = df[k]
     res.attrs = dict(df.attrs)
     return res.reset_index(drop=True)
+
+
+def _bool_column(s: pd.Series, name: str, source: str) -> pd.Series:
+    """A bool column from bools, 0/1 numbers or the words true/false/yes/no/1/0 (any case).
+
+    Decided by the values, not by ``dtype == object``: pandas 3 reads text as the ``str`` dtype, and
+    ``astype(bool)`` would make every non-empty word -- ``"no"`` included -- True.
+    """
+    na = s.isna().to_numpy()
+    if na.any():
+        row = int(np.flatnonzero(na)[0])
+        raise TrajectoryError(f"{source}: column '{name}' row {row}: missing value, expected true/false")
+    if pd.api.types.is_bool_dtype(s.dtype):
+        return s.astype(bool)
+    if pd.api.types.is_numeric_dtype(s.dtype):
+        v = s.to_numpy(dtype=float)
+        bad = ~np.isin(v, (0.0, 1.0))
+        if bad.any():
+            row = int(np.flatnonzero(bad)[0])
+            raise TrajectoryError(f"{source}: column '{name}' row {row}: {s.iloc[row]!r} is not a boolean, "
+                                  "expected true/false, yes/no or 1/0")
+        return pd.Series(v == 1.0, index=s.index, name=s.name)
+    out = np.empty(len(s), dtype=bool)
+    for i, v in enumerate(s.tolist()):
+        try:
+            out[i] = _parse_bool(v)
+        except ValueError:
+            raise TrajectoryError(f"{source}: column '{name}' row {i}: {v!r} is not a boolean, expected "
+                                  "true/false, yes/no or 1/0") from None
+    return pd.Series(out, index=s.index, name=s.name)
 
 
 def _parse_bool(v: Any) -> bool:
@@ -228,6 +255,14 @@ def validate(df: pd.DataFrame, *, source: str = "table") -> pd.DataFrame:
         bad = ~np.isfinite(df[name].to_numpy(dtype=float))
         if bad.any():
             raise TrajectoryError(f"{source}: column '{name}' row {int(np.flatnonzero(bad)[0])}: not a finite number")
+    # nullable numbers: missing (NaN) is allowed, infinity never; gaps and the leader's speed are >= 0
+    for name, nonneg in (("accel", False), ("heading", False), ("gap", True), ("leader_speed", True)):
+        v = df[name].to_numpy(dtype=float, na_value=np.nan)
+        bad = np.isinf(v) | ((v < 0) if nonneg else np.zeros(len(v), dtype=bool))
+        if bad.any():
+            row = int(np.flatnonzero(bad)[0])
+            want = "a finite number >= 0 or empty" if nonneg else "a finite number or empty"
+            raise TrajectoryError(f"{source}: column '{name}' row {row}: {v[row]}, expected {want}")
     speed = df["speed"].to_numpy(dtype=float)
     if (speed < 0).any():
         row = int(np.flatnonzero(speed < 0)[0])
@@ -312,8 +347,10 @@ def atomic_write(path: str | os.PathLike, write: Any, *, force: bool = True) -> 
     return path
 
 
-def write_table(df: pd.DataFrame, path: str | os.PathLike, *, check: bool = True) -> Path:
+def write_table(df: pd.DataFrame, path: str | os.PathLike, *, check: bool = True, force: bool = True) -> Path:
     """Write a trajectory table to ``.parquet`` or ``.csv`` (atomically), metadata included.
+
+    ``force=False`` refuses to overwrite an existing file (:class:`FileExistsError`).
 
     Parquet keeps ``df.attrs`` in its schema metadata; CSV writes them to ``<path>.meta.json``. Floats are
     written with 17 significant digits so that a CSV round trip is lossless.
@@ -327,9 +364,9 @@ def write_table(df: pd.DataFrame, path: str | os.PathLike, *, check: bool = True
             out = df.copy()
             out.attrs = {META_KEY: meta} if meta is not None else {}
             out.to_parquet(tmp, index=False)
-        return atomic_write(path, _w)
+        return atomic_write(path, _w, force=force)
     if path.suffix == ".csv":
-        atomic_write(path, lambda tmp: df.to_csv(tmp, index=False, float_format="%.17g"))
+        atomic_write(path, lambda tmp: df.to_csv(tmp, index=False, float_format="%.17g"), force=force)
         side = Path(str(path) + ".meta.json")
         if meta is not None:
             atomic_write(side, lambda tmp: Path(tmp).write_text(json.dumps(meta, indent=1)))

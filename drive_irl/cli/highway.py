@@ -39,6 +39,7 @@ def register(reg) -> None:
     p.add_argument("--no-dynamics", action="store_true",
                    help="do not add the exploratory rows (style 'explore') that `fit` uses for the dynamics")
     p.add_argument("--out", required=True, help="output table (.parquet or .csv)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing output table")
     p.set_defaults(func=_collect)
 
     p = reg.top.add_parser("fit", help="learn rewards from a trajectory table")
@@ -62,11 +63,17 @@ def register(reg) -> None:
                    help="bayesian: HMC step-size target acceptance (raise to 0.9 if chains report divergences)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, help="output folder: one reward JSON per group + summary.json")
+    p.add_argument("--force", action="store_true", help="write into an existing, non-empty --out folder")
     p.set_defaults(func=_fit)
 
 
 def _demo(a) -> int:
     from drive_irl.demo import run_demo
+    from drive_irl.validate import nonneg_int, positive_int
+
+    for opt in ("episodes", "heldout", "explore_episodes", "transfer_episodes", "workers"):
+        positive_int("--" + opt.replace("_", "-"), getattr(a, opt))
+    nonneg_int("--seed", a.seed)
 
     styles = [s for s in a.styles.split(",") if s]
     transfer = a.transfer or None
@@ -96,11 +103,15 @@ def _collect(a) -> int:
     from drive_irl.schema import coerce, set_meta, write_table
     from drive_irl.sources.highway import ExpertPolicy, collect, load_scenario, load_style, world_model
 
+    from drive_irl.validate import check_output, nonneg_int, optional, positive_int
+
     out = Path(a.out)
     if out.suffix not in (".parquet", ".csv"):
         raise DriveIRLError(f"{out}: output must end in .parquet or .csv")
-    if a.episodes < 1:
-        raise DriveIRLError(f"--episodes must be >= 1, got {a.episodes}")
+    positive_int("--episodes", a.episodes)
+    nonneg_int("--seed", a.seed)
+    optional(positive_int, "--explore-episodes", a.explore_episodes)
+    check_output(out, force=a.force)
     sc = load_scenario(a.scenario)
     styles = [load_style(s) for s in a.style.split(",") if s]
     with tqdm(desc="world model", total=(a.explore_episodes or sc.explore_episodes) + 8 * len(styles)) as bar:
@@ -113,7 +124,7 @@ def _collect(a) -> int:
     df = coerce(pd.concat(parts, ignore_index=True))
     df.attrs = {}
     set_meta(df, scenario=sc.to_dict(), true_weights={st.name: st.weights for st in styles}, seed=a.seed)
-    write_table(df, out)
+    write_table(df, out, force=a.force)
     print(f"wrote {len(df)} rows ({len(styles)} style(s), {a.episodes} episodes each) to {out}")
     return 0
 
@@ -124,7 +135,18 @@ def _fit(a) -> int:
     from drive_irl.fitting import fit_table
     from drive_irl.reward import _jsonable
     from drive_irl.schema import atomic_write, read_table
+    from drive_irl.validate import check_output_dir, finite_float, nonneg_int, optional, positive_float, positive_int
 
+    # every option is checked before anything is read or written (a NaN --l2 used to hang the fit)
+    finite_float("--discount", a.discount, min=0.0, max=1.0, max_open=True)
+    optional(finite_float, "--l2", a.l2, min=0.0)
+    positive_int("--iterations", a.iterations)
+    positive_int("--chains", a.chains)
+    positive_int("--samples", a.samples)
+    optional(positive_float, "--trajectory-length", a.trajectory_length)
+    finite_float("--target-accept", a.target_accept, min=0.0, max=1.0, min_open=True, max_open=True)
+    nonneg_int("--seed", a.seed)
+    check_output_dir(a.out, force=a.force)
     df = read_table(a.demos)
     dyn = read_table(a.dynamics) if a.dynamics else None
     out = Path(a.out)
@@ -163,17 +185,20 @@ def _fit(a) -> int:
         if f.is_deep:
             from drive_irl.export import save_deep_reward
 
-            save_deep_reward(f.reward, f.result.net, out / f"{safe}.json", fmt="state_dict")
+            save_deep_reward(f.reward, f.result.net, out / f"{safe}.json", fmt="state_dict", force=a.force)
         else:
-            f.reward.save(out / f"{safe}.json")
+            f.reward.save(out / f"{safe}.json", force=a.force)
         summary["groups"][name] = {"reward": f"{safe}.json", "weights": None if f.is_deep else f.reward.weight_dict(),
                                    "trajectories": f.n_trajectories, "decisions": f.n_decisions,
                                    "true_weights": f.true_weights, "cosine": f.cosine}
         if a.method == "bayesian" and getattr(f.result, "samples", None) is not None:
-            f.result.samples.to_parquet(out / f"{safe}.samples.parquet")
+            samples = f.result.samples
+            atomic_write(out / f"{safe}.samples.parquet", lambda tmp: samples.to_parquet(tmp), force=a.force)
         if f.is_deep:
             loglik = f.result.diagnostics["loglik"]
-            summary["groups"][name].update(loglik=loglik, network=f.reward.network)
+            # the network as the reward file names it: no machine-dependent resolved path
+            summary["groups"][name].update(loglik=loglik, network={k: v for k, v in f.reward.network.items()
+                                                                   if k != "resolved_path"})
             print(f"{name}: deep MaxEnt, log-likelihood per demonstration {loglik:.4f} "
                   f"({len(f.curve)} evaluations); network in {f.reward.network['path']}")
             continue
@@ -181,6 +206,6 @@ def _fit(a) -> int:
         w = ", ".join(f"{k}={v:+.2f}" for k, v in f.reward.weight_dict().items())
         print(f"{name}: {w}{cos}")
     text = json.dumps(_jsonable(summary), indent=2)
-    atomic_write(out / "summary.json", lambda tmp: Path(tmp).write_text(text))
+    atomic_write(out / "summary.json", lambda tmp: Path(tmp).write_text(text), force=a.force)
     print(f"wrote {len(fits)} reward(s) to {out}/")
     return 0

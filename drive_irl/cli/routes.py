@@ -43,6 +43,12 @@ def _add_backend(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
 
 
+def _check_backend(args: argparse.Namespace) -> None:
+    from drive_irl.validate import positive_int
+
+    positive_int("--workers", args.workers)
+
+
 def _load_net(path: str, *, vclass: str | None, edge_csv: str | None, model: Any = None):
     """The network with the model's road classes; ``vclass`` None means the model's (else passenger)."""
     from drive_irl.mdp.roads import road_network
@@ -68,7 +74,18 @@ def _fit(args: argparse.Namespace) -> int:
 
     from drive_irl.irl.routes import fit_routes, fit_routes_deep, prepare_demos, save_deep
     from drive_irl.route_table import read_routes
+    from drive_irl.validate import check_output, finite_float, positive_int
 
+    # options first: a NaN --l2 used to surface as an error about the network, -1 as costs of ~1e20
+    finite_float("--l2", args.l2, min=0.0)
+    positive_int("--max-iter", args.max_iter)
+    positive_int("--batch-size", args.batch_size)
+    _check_backend(args)
+    check_output(args.out, force=args.force)
+    if args.deep:
+        check_output(Path(args.out).with_suffix(".pt"), force=args.force)
+    if args.curve:
+        check_output(args.curve, force=args.force, option="--curve")
     net = _load_net(args.net, vclass=args.vclass, edge_csv=args.edge_features)
     table = read_routes(args.routes)
     demos = prepare_demos(net, table, source=str(args.routes))
@@ -80,7 +97,7 @@ def _fit(args: argparse.Namespace) -> int:
                                                    batch_size=args.batch_size,
                                                    progress=lambda i, l: (bar.update(1), bar.set_postfix(loss=f"{l:.4f}")))
             bar.close()
-            save_deep(reward, model, args.out)
+            save_deep(reward, model, args.out, force=args.force)
         else:
             bar = tqdm(total=args.max_iter, desc="fit", unit="iter", disable=args.quiet, file=sys.stderr)
             fit = fit_routes(net, demos, horizon=args.horizon, l2=args.l2, max_iter=args.max_iter,
@@ -89,13 +106,13 @@ def _fit(args: argparse.Namespace) -> int:
             bar.close()
             reward, curve = fit.reward, fit.curve
             reward.provenance.update({"routes": str(args.routes), "net": str(args.net)})
-            reward.save(args.out)
+            reward.save(args.out, force=args.force)
     finally:
         close_client(client)
     if args.curve:
         from drive_irl.schema import atomic_write
 
-        atomic_write(args.curve, lambda tmp: curve.to_csv(tmp, index=False))
+        atomic_write(args.curve, lambda tmp: curve.to_csv(tmp, index=False), force=args.force)
     print(f"wrote {args.out}: {len(demos)} routes, final loss {float(curve['loss'].iloc[-1]):.4f} "
           f"(nats per trip{'' if args.horizon is None else f', RHIP H={args.horizon}'})")
     for k, v in reward.weight_dict().items():
@@ -137,11 +154,18 @@ def _predict(args: argparse.Namespace) -> int:
     from drive_irl.route_table import RouteFileError, coerce_routes, iter_chunks, read_routes, write_routes
     from drive_irl.schema import atomic_write
 
+    from drive_irl.validate import check_output, nonneg_int, positive_int
+
     out = Path(args.out)
     if out.suffix.lower() not in (".xml", ".csv", ".parquet"):
         raise RouteFileError(f"{out}: --out must end in .xml (.rou.xml), .csv or .parquet")
-    if out.exists() and not args.force and not args.resume:
-        raise FileExistsError(f"{out}: exists; pass --force to overwrite")
+    # every option before any output exists (a refused option used to leave PRED.parts/manifest.json behind)
+    positive_int("--chunk-size", args.chunk_size)
+    nonneg_int("--samples", args.samples)
+    nonneg_int("--seed", args.seed)
+    _check_backend(args)
+    check_output(out, force=args.force or args.resume)
+    check_output(out.with_name(out.name + ".errors.csv"), force=args.force or args.resume)
     model = load_reward(args.model)
     net = _load_net(args.net, vclass=args.vclass, edge_csv=args.edge_features, model=model)
     costs = network_costs(model, net)
@@ -213,15 +237,22 @@ def _evaluate(args: argparse.Namespace) -> int:
     )
     from drive_irl.irl.routes import network_costs, prepare_demos
     from drive_irl.reward import load_reward
-    from drive_irl.route_table import read_routes
+    from drive_irl.route_table import RouteFileError, read_routes
     from drive_irl.schema import atomic_write
+    from drive_irl.validate import check_output
 
+    if args.json:
+        check_output(args.json, force=args.force, option="--json")
     model = load_reward(args.model) if args.model else None
     net = _load_net(args.net, vclass=args.vclass, edge_csv=args.edge_features, model=model)
     obs_t = read_routes(args.observed)
     pred_t = read_routes(args.predicted)
     demos = prepare_demos(net, obs_t, source=str(args.observed))
     by_id = dict(zip(pred_t["id"], pred_t["edges"]))
+    shared = [vid for vid in demos.ids if vid in by_id]
+    if not shared:
+        raise RouteFileError(f"{args.predicted}: no trip id is shared with {args.observed} (e.g. predicted "
+                             f"{list(by_id)[:3]}, observed {list(demos.ids)[:3]}); predictions are matched by id")
     predicted = []
     for vid in demos.ids:
         e = by_id.get(vid)
@@ -245,7 +276,7 @@ def _evaluate(args: argparse.Namespace) -> int:
     if model is not None:
         print(f"model mean log-likelihood per trip: {res['model_mean_log_likelihood']:.4f}")
     if args.json:
-        atomic_write(args.json, lambda tmp: Path(tmp).write_text(text))
+        atomic_write(args.json, lambda tmp: Path(tmp).write_text(text), force=args.force)
     return 0
 
 
@@ -266,6 +297,7 @@ def register(reg: Any) -> None:
     p.add_argument("--edge-features", metavar="CSV", help="extra per-edge cost columns (id, col1, ...), >= 0")
     p.add_argument("--deep", action="store_true", help="deep variant: a torch MLP over turn features")
     p.add_argument("--curve", metavar="CSV", help="write the training curve")
+    p.add_argument("--force", action="store_true", help="overwrite existing outputs (model, its .pt, the curve)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_backend(p)
     p.set_defaults(func=_fit)
@@ -294,6 +326,7 @@ def register(reg: Any) -> None:
     p.add_argument("--predicted", required=True, help="predicted routes (matched by id)")
     p.add_argument("--model", help="model JSON: also report the mean log-likelihood of the observed routes")
     p.add_argument("--json", metavar="OUT", help="write the metrics as JSON")
+    p.add_argument("--force", action="store_true", help="overwrite an existing --json file")
     p.add_argument("--vclass", default=None, help="vehicle class (default: the model's, else passenger)")
     p.add_argument("--edge-features", metavar="CSV")
     p.set_defaults(func=_evaluate)

@@ -28,6 +28,19 @@ def _add_run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--episode", type=int, default=0, help="value of the episode column (default 0)")
 
 
+def _check_run_args(args: argparse.Namespace) -> None:
+    """Times and seeds before SUMO starts (it answers a bad interval with "Process Error" only)."""
+    from drive_irl.sources.sumo import SumoError
+    from drive_irl.validate import finite_float, nonneg_int, optional
+
+    optional(finite_float, "--begin", args.begin, min=0.0)
+    optional(finite_float, "--end", args.end, min=0.0)
+    if args.begin is not None and args.end is not None and args.end <= args.begin:
+        raise SumoError(f"--end {args.end} must be after --begin {args.begin} [s]")
+    optional(nonneg_int, "--seed", args.seed)
+    nonneg_int("--episode", args.episode)
+
+
 def _run(args: argparse.Namespace, *, heading: bool = True, actions: bool = True):
     from drive_irl.sources.sumo import SumoError, run_sumo
 
@@ -62,12 +75,15 @@ def _collect_ego(a: argparse.Namespace) -> int:
     from drive_irl.schema import coerce, set_meta, write_table
     from drive_irl.sources.highway import ExpertPolicy, load_style
     from drive_irl.sources.sumo_ego import collect_sumo, load_sumo_scenario, world_model_sumo
+    from drive_irl.validate import check_output, nonneg_int, optional, positive_int
 
     out = Path(a.out)
     if out.suffix not in (".parquet", ".csv"):
         raise DriveIRLError(f"{out}: output must end in .parquet or .csv")
-    if a.episodes < 1:
-        raise DriveIRLError(f"--episodes must be >= 1, got {a.episodes}")
+    positive_int("--episodes", a.episodes)
+    nonneg_int("--seed", a.seed)
+    optional(positive_int, "--explore-episodes", a.explore_episodes)
+    check_output(out, force=a.force)
     sc = load_sumo_scenario(a.scenario)
     styles = [load_style(s) for s in a.style.split(",") if s]
     with tqdm(desc="world model", total=(a.explore_episodes or sc.explore_episodes) + 8 * len(styles)) as bar:
@@ -82,7 +98,7 @@ def _collect_ego(a: argparse.Namespace) -> int:
     df = coerce(pd.concat(parts, ignore_index=True))
     df.attrs = {}
     set_meta(df, scenario=sc.to_dict(), true_weights={st.name: st.weights for st in styles}, seed=a.seed)
-    write_table(df, out)
+    write_table(df, out, force=a.force)
     crashed = {st.name: int(df[df["style"] == st.name].groupby("episode")["crashed"].any().sum()) for st in styles}
     print(f"wrote {len(df)} rows ({len(styles)} style(s), {a.episodes} episodes each; episodes with a collision: "
           f"{crashed}) to {out}")
@@ -91,20 +107,29 @@ def _collect_ego(a: argparse.Namespace) -> int:
 
 def _collect(args: argparse.Namespace) -> int:
     from drive_irl import schema
-    from drive_irl.sources.sumo import read_fcd
+    from drive_irl.sources.sumo import SumoError, read_fcd
+    from drive_irl.validate import check_output
 
+    out = Path(args.out)
+    if out.suffix not in (".parquet", ".csv"):
+        raise SumoError(f"{out}: --out must end in .parquet or .csv")
+    _check_run_args(args)
+    check_output(out, force=args.force)
+    err = None
+    if getattr(args, "skip_bad_routes", False):
+        err = Path(args.errors) if args.errors else out.with_name(out.name.split(".")[0] + ".errors.csv")
+        check_output(err, force=args.force, option="--errors")
     if args.fcd:
         df = read_fcd(args.fcd, net=args.net, episode=args.episode)
     else:
         df = _run(args)
-    schema.write_table(df, args.out)
+    schema.write_table(df, out, force=args.force)
     skipped = schema.get_meta(df).get("skipped") or []
-    if getattr(args, "skip_bad_routes", False):
+    if err is not None:
         import pandas as pd
 
-        err = Path(args.errors) if args.errors else Path(args.out).with_name(Path(args.out).name.split(".")[0] + ".errors.csv")
         frame = pd.DataFrame(skipped, columns=["vehicle", "file", "reason"])
-        schema.atomic_write(err, lambda tmp: frame.to_csv(tmp, index=False))
+        schema.atomic_write(err, lambda tmp: frame.to_csv(tmp, index=False), force=args.force)
         print(f"{len(skipped)} vehicle(s) with bad routes skipped, listed in {err}")
         for s in skipped[:3]:
             print(f"  skipped {s['vehicle']}: {s['reason']}", file=sys.stderr)
@@ -122,7 +147,15 @@ def _sample(args: argparse.Namespace) -> int:
     from drive_irl import schema
     from drive_irl.route_table import write_routes
     from drive_irl.sources.traces import TraceError, load_network, sample_traces, true_routes, write_traces
+    from drive_irl.validate import check_output, finite_float, nonneg_int, positive_float
 
+    positive_float("--every", args.every)
+    finite_float("--noise", args.noise, min=0.0)
+    nonneg_int("--seed-noise", args.seed_noise)
+    _check_run_args(args)
+    check_output(args.out, force=args.force)
+    if args.truth:
+        check_output(args.truth, force=args.force, option="--truth")
     if args.table:
         df = schema.read_table(args.table)
     else:
@@ -137,10 +170,10 @@ def _sample(args: argparse.Namespace) -> int:
     net = load_network(args.net) if args.net else None
     traces = sample_traces(df, every=args.every, noise=args.noise, seed=args.seed_noise, net=net,
                            coords=args.coords, include_end=not args.no_end)
-    write_traces(traces, args.out)
+    write_traces(traces, args.out, force=args.force)
     msg = f"wrote {args.out}: {traces['trace'].nunique()} traces, {len(traces)} points"
     if args.truth:
-        write_routes(true_routes(df), args.truth)
+        write_routes(true_routes(df), args.truth, force=args.force)
         msg += f"; true routes in {args.truth}"
     print(msg)
     return 0
@@ -151,21 +184,34 @@ def _match(args: argparse.Namespace) -> int:
 
     from drive_irl.route_table import write_routes
     from drive_irl.schema import atomic_write
-    from drive_irl.sources.traces import MapMatcher, read_traces
+    from drive_irl.sources.traces import MapMatcher, TraceError, read_traces
+    from drive_irl.validate import check_output, finite_float, optional, positive_float, positive_int
 
+    # options and all three outputs are checked before anything is read or written
+    optional(positive_float, "--sigma", args.sigma)
+    optional(positive_float, "--beta", args.beta)
+    optional(positive_float, "--radius", args.radius)
+    positive_int("--candidates", args.candidates)
+    finite_float("--max-dropped", args.max_dropped, min=0.0)
+    out = Path(args.out)
+    if out.suffix.lower() not in (".xml", ".csv", ".parquet"):
+        raise TraceError(f"{out}: --out must end in .xml (.rou.xml), .csv or .parquet")
+    side = out.with_name(out.name.removesuffix(".xml").removesuffix(".rou") + ".match.csv") \
+        if out.suffix.lower() == ".xml" else None
+    err_path = Path(args.errors) if args.errors else out.with_name(out.name.split(".")[0] + ".errors.csv")
+    for p, opt in ((out, "--out"), (side, "--out"), (err_path, "--errors")):
+        if p is not None:
+            check_output(p, force=args.force, option=opt)
     traces = read_traces(args.traces)
     matcher = MapMatcher(args.net, sigma=args.sigma, beta=args.beta, radius=args.radius,
                          max_candidates=args.candidates, max_dropped=args.max_dropped)
     routes, errors = matcher.match_many(traces, progress=args.progress)
-    out = Path(args.out)
-    write_routes(routes, out)
-    if out.suffix.lower() == ".xml":
+    write_routes(routes, out, force=args.force)
+    if side is not None:
         # SUMO's route files have no place for the match quality: it goes beside them.
-        side = out.with_name(out.name.removesuffix(".xml").removesuffix(".rou") + ".match.csv")
         cols = ["id", "score", "mean_distance", "points", "dropped"]
-        atomic_write(side, lambda tmp: routes[cols].to_csv(tmp, index=False))
-    err_path = Path(args.errors) if args.errors else out.with_name(out.name.split(".")[0] + ".errors.csv")
-    atomic_write(err_path, lambda tmp: pd.DataFrame(errors).to_csv(tmp, index=False))
+        atomic_write(side, lambda tmp: routes[cols].to_csv(tmp, index=False), force=args.force)
+    atomic_write(err_path, lambda tmp: pd.DataFrame(errors).to_csv(tmp, index=False), force=args.force)
     n = traces["trace"].nunique()
     print(f"wrote {out}: {len(routes)} of {n} traces matched; {len(errors)} unmatched, listed in {err_path}")
     for reason in errors["reason"].head(3):
@@ -190,6 +236,7 @@ def register(reg) -> None:
     p.add_argument("--errors", metavar="ERR.csv", help="with --skip-bad-routes: where to list them "
                                                         "(default <out>.errors.csv)")
     p.add_argument("--out", required=True, metavar="T.parquet", help="output table (.parquet or .csv)")
+    p.add_argument("--force", action="store_true", help="overwrite existing outputs (table, errors file)")
     p.set_defaults(func=_collect)
 
     p = reg.collect.add_parser(
@@ -204,6 +251,7 @@ def register(reg) -> None:
     p.add_argument("--no-dynamics", action="store_true",
                    help="do not add the exploratory rows (style 'explore') that `fit` uses for the dynamics")
     p.add_argument("--out", required=True, help="output table (.parquet or .csv)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing output table")
     p.set_defaults(func=_collect_ego)
 
     p = reg.traces.add_parser(
@@ -220,6 +268,7 @@ def register(reg) -> None:
     p.add_argument("--no-end", action="store_true", help="do not add each trip's final fix off the sampling grid")
     p.add_argument("--truth", metavar="ROUTES", help="also write the true driven routes (.rou.xml/.csv/.parquet)")
     p.add_argument("--out", required=True, metavar="traces.csv", help="output traces (.csv or .parquet)")
+    p.add_argument("--force", action="store_true", help="overwrite existing outputs (traces, --truth)")
     p.set_defaults(func=_sample)
 
     p = reg.traces.add_parser(
@@ -238,4 +287,5 @@ def register(reg) -> None:
     p.add_argument("--max-dropped", type=float, default=0.1,
                    help="outlier fixes a trace may lose to mend breaks: count (>=1) or share (default 0.1)")
     p.add_argument("--progress", action="store_true", help="show a progress bar")
+    p.add_argument("--force", action="store_true", help="overwrite existing outputs (routes, .match.csv, errors)")
     p.set_defaults(func=_match)

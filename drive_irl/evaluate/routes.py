@@ -375,7 +375,10 @@ def sample_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame, *, n:
     ``<routeDistribution>`` elements.
     """
     from drive_irl.route_table import coerce_routes
+    from drive_irl.validate import nonneg_int, positive_int
 
+    positive_int("n", n)
+    nonneg_int("seed", seed)
     best, errors = predict_table(net, costs, trips)  # reachability and unknown edges, reported the same way
     idx = net.index
     ok = best["id"].tolist()

@@ -191,6 +191,14 @@ def fit_deep_maxent(
     >>> res.r.shape
     (64, 5)
     """
+    from drive_irl.validate import finite_float, int_range, optional, positive_float, positive_int
+
+    positive_int("n_iter", n_iter)
+    positive_float("lr", lr)
+    finite_float("weight_decay", weight_decay, min=0.0)
+    optional(positive_int, "horizon", horizon)
+    for i, h in enumerate(hidden):
+        int_range(f"hidden[{i}]", h, min=1, max=4096)
     demos.check(mdp)
     if horizon is None and mdp.discount >= 1.0:
         raise DriveIRLError("fit_deep_maxent: an undiscounted MDP needs a finite horizon")

@@ -304,6 +304,13 @@ def fit_maxent(
     >>> res = fit_maxent(mdp, demos, l2=1e-2)  # doctest: +SKIP
     >>> res.reward.weight_dict()  # doctest: +SKIP
     """
+    from drive_irl.validate import finite_float, optional, positive_int
+
+    # a NaN or negative l2 would make soft value iteration diverge (NaN never converges) or the weights explode
+    finite_float("l2", l2, min=0.0)
+    positive_int("max_iter", max_iter)
+    finite_float("tol", tol, min=0.0, min_open=True)
+    optional(positive_int, "horizon", horizon)
     demos.check(mdp)
     if horizon is None and mdp.discount >= 1.0:
         raise DriveIRLError("fit_maxent: an undiscounted MDP needs a finite horizon")

@@ -183,6 +183,22 @@ def _initial_weights(net: RoadNetwork) -> np.ndarray:
     return w
 
 
+def _check_fit_options(**opts: Any) -> None:
+    """Numeric options of the route fits: finite, in range (a negative l2 rewards huge costs: ~1e20)."""
+    from drive_irl.validate import finite_float, positive_int
+
+    try:
+        for name, v in opts.items():
+            if name in ("l2", "weight_decay"):
+                finite_float(name, v, min=0.0)
+            elif name in ("tol", "lr"):
+                finite_float(name, v, min=0.0, min_open=True)
+            else:
+                positive_int(name, v)
+    except DriveIRLError as exc:
+        raise RouteFitError(str(exc)) from None
+
+
 def fit_routes(
     net: RoadNetwork,
     demos: RouteDemos | pd.DataFrame,
@@ -236,6 +252,7 @@ def fit_routes(
     """
     if horizon is not None and horizon < 1:
         raise RouteFitError("horizon 0 (max-margin planning without a margin) is minimised by zero costs; use H >= 1 or None")
+    _check_fit_options(l2=l2, max_iter=max_iter, batch_size=batch_size, tol=tol, soft_max_iter=soft_max_iter)
     if not isinstance(demos, RouteDemos):
         demos = prepare_demos(net, demos)
     X = net.features
@@ -401,6 +418,10 @@ def fit_routes_deep(
         costs (for reading, not for prediction).
     """
     import torch
+
+    if horizon is not None and horizon < 1:
+        raise RouteFitError("horizon must be >= 1 or None")
+    _check_fit_options(hidden=hidden, epochs=epochs, lr=lr, weight_decay=weight_decay, batch_size=batch_size)
 
     if not isinstance(demos, RouteDemos):
         demos = prepare_demos(net, demos)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+import math
 import os
 import tomllib
 import warnings
@@ -138,10 +139,18 @@ class Style:
 
 
 def _read_toml(path: Path) -> dict[str, Any]:
+    if path.is_dir():
+        raise ScenarioError(f"{path}: is a folder, expected a TOML file")
     try:
-        return tomllib.loads(path.read_text())
+        return tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"{path}: not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"{path}: not a text (TOML) file: {exc}") from None
+    except RecursionError:
+        raise ScenarioError(f"{path}: not valid TOML: nested too deeply") from None
+    except OSError as exc:
+        raise ScenarioError(f"{path}: cannot read: {exc.strerror or exc}") from None
 
 
 def list_scenarios() -> list[str]:
@@ -170,23 +179,57 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
     d = _read_toml(p)
     if "env_id" not in d:
         raise ScenarioError(f"{p}: missing key 'env_id' (a highway-env id such as 'highway-fast-v0')")
+    for key, typ, what in (("env_id", str, "a string"), ("name", str, "a string"), ("description", str, "a string"),
+                           ("discretisation", dict, "a table"), ("config", dict, "a table")):
+        if key in d and not isinstance(d[key], typ):
+            raise ScenarioError(f"{p}: key '{key}' is {d[key]!r}, expected {what}")
     disc_d = d.get("discretisation", {})
     bad = set(disc_d) - DISCRETISATION_KEYS
     if bad:
         raise ScenarioError(f"{p}: unknown key(s) {sorted(bad)} in [discretisation]; known: {sorted(DISCRETISATION_KEYS)}")
     config = dict(d.get("config", {}))
-    lanes = int(disc_d.get("lanes", config.get("lanes_count", 4 if d["env_id"].startswith("highway") else 2)))
+    _check_config_numbers(p, config)
+    explore = _toml_number(p, "explore_episodes", d.get("explore_episodes", 30), integer=True, low=1)
+    lanes = _toml_number(p, "discretisation.lanes" if "lanes" in disc_d else "config.lanes_count",
+                         disc_d.get("lanes", config.get("lanes_count", 4 if d["env_id"].startswith("highway") else 2)),
+                         integer=True, low=1)
     policy_freq = float(config.get("policy_frequency", 1))
     # highway-env rollouts record the side-lane gaps and the leader's speed, so its experts and learners see the
     # adjacent lanes and whether they close on their leader (a planner that only sees the time headway runs into
     # slower leaders)
-    disc = Discretisation.from_dict(disc_d, lanes=lanes, decision_period=1.0 / policy_freq, side_lanes=True,
-                                    closing=True)
+    try:
+        disc = Discretisation.from_dict(disc_d, lanes=lanes, decision_period=1.0 / policy_freq, side_lanes=True,
+                                        closing=True)
+    except DriveIRLError as exc:
+        raise ScenarioError(f"{p}: [discretisation]: {exc}") from None
+    except (TypeError, ValueError, KeyError) as exc:
+        raise ScenarioError(f"{p}: [discretisation]: bad value ({exc})") from None
     sc = Scenario(name=d.get("name", p.stem), env_id=d["env_id"], config=config, disc=disc,
-                  explore_episodes=int(d.get("explore_episodes", 30)), description=d.get("description", ""),
-                  path=str(p))
+                  explore_episodes=explore, description=d.get("description", ""), path=str(p))
     _check_config(sc)
     return sc
+
+
+#: Numeric highway-env config keys checked on load: (integer?, smallest allowed value, exclusive?).
+_CONFIG_NUMBERS = {"lanes_count": (True, 1, False), "vehicles_count": (True, 0, False),
+                   "controlled_vehicles": (True, 1, False), "duration": (False, 0, True),
+                   "policy_frequency": (False, 0, True), "simulation_frequency": (False, 0, True),
+                   "vehicles_density": (False, 0, True)}
+
+
+def _toml_number(p: Path, key: str, v: Any, *, integer: bool, low: float, exclusive: bool = False) -> Any:
+    ok = (isinstance(v, int) if integer else isinstance(v, (int, float))) and not isinstance(v, bool)
+    ok = ok and math.isfinite(v) and (v > low if exclusive else v >= low)
+    if not ok:
+        raise ScenarioError(f"{p}: key '{key}' is {v!r}, expected {'an integer' if integer else 'a number'} "
+                            f"{'>' if exclusive else '>='} {low}")
+    return v
+
+
+def _check_config_numbers(p: Path, config: dict[str, Any]) -> None:
+    for key, (integer, low, exclusive) in _CONFIG_NUMBERS.items():
+        if key in config:
+            _toml_number(p, f"config.{key}", config[key], integer=integer, low=low, exclusive=exclusive)
 
 
 def _check_config(sc: Scenario) -> None:
@@ -222,22 +265,29 @@ def load_style(name_or_path: str | os.PathLike) -> Style:
     elif not p.exists():
         raise ScenarioError(f"{p}: no such style file")
     if p.suffix == ".json":
-        try:
-            d = json.loads(p.read_text())
-        except json.JSONDecodeError as exc:
-            raise ScenarioError(f"{p}: not valid JSON: {exc}") from None
+        from drive_irl.safe_files import read_json
+
+        d = read_json(p, error=ScenarioError)
+        if not isinstance(d, dict):
+            raise ScenarioError(f"{p}: expected a JSON object with field 'weights', got {type(d).__name__}")
         if d.get("format") == "drive_irl.reward":
             r = load_reward(p)
             weights = r.weight_dict()
         else:
             weights = d.get("weights")
-        name = d.get("name") or d.get("provenance", {}).get("style") or p.stem
+        prov = d.get("provenance") if isinstance(d.get("provenance"), dict) else {}
+        name = d.get("name") or prov.get("style") or p.stem
         desc = d.get("description", "")
     else:
         d = _read_toml(p)
         weights, name, desc = d.get("weights"), d.get("name", p.stem), d.get("description", "")
     if not isinstance(weights, dict) or not weights:
         raise ScenarioError(f"{p}: field 'weights' must map feature names to numbers")
+    for k, v in weights.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ScenarioError(f"{p}: field 'weights.{k}' is {v!r}, expected a finite number")
+    if not isinstance(name, str) or not isinstance(desc, str):
+        raise ScenarioError(f"{p}: fields 'name' and 'description' must be strings")
     try:
         feature_specs(list(weights))
     except DriveIRLError as exc:

@@ -121,6 +121,10 @@ def _backend() -> Any:
         return traci
 
 
+#: Root element each kind of SUMO input has (a route file given as --net is caught before SUMO starts).
+_ROOTS = {"network": ("net",), "route file": ("routes",), "SUMO config": ("configuration", "sumoConfiguration")}
+
+
 def check_xml(path: str | os.PathLike, *, what: str = "file") -> Path:
     """Check that ``path`` exists and is well-formed XML; return it as a Path.
 
@@ -134,8 +138,12 @@ def check_xml(path: str | os.PathLike, *, what: str = "file") -> Path:
         raise SumoError(f"{p}: no such {what}")
     if p.is_dir():
         raise SumoError(f"{p}: is a folder, expected a {what}")
-    for _ in iterparse_xml(p, ("start",), error=SumoError):
-        pass
+    root = None
+    for _, el in iterparse_xml(p, ("start",), error=SumoError):
+        root = el.tag if root is None else root
+    expect = _ROOTS.get(what)
+    if expect and root not in expect:
+        raise SumoError(f"{p}: not a {what}: its root element is <{root}>, expected <{expect[0]}>")
     return p
 
 
@@ -216,6 +224,14 @@ def run_sumo(
         A file is missing or not well-formed XML (file and line named), or SUMO refuses to load the scenario
         (SUMO's own message), or nothing was given to run.
     """
+    from drive_irl.validate import finite_float, optional, positive_float
+
+    # times are checked here: SUMO itself only answers "Process Error" for a negative or reversed interval
+    optional(finite_float, "begin", begin, min=0.0)
+    optional(finite_float, "end", end, min=0.0)
+    if begin is not None and end is not None and end <= begin:
+        raise SumoError(f"end ({end} s) must be after begin ({begin} s)")
+    optional(positive_float, "step_length", step_length)
     sumo_home()
     cmd = [sumo_binary("sumo")]
     files: list[tuple[str, Path]] = []
@@ -285,6 +301,17 @@ def run_sumo(
             tmpdir.cleanup()
     df = _columns_to_table(cols, episode, accel_threshold if actions else None)
     df = schema.validate(schema.coerce(df, source="SUMO run"), source="SUMO run")
+    # a requested id or vType that never drove is an error, not an empty table
+    if keep_ids is not None or keep_types is not None:
+        seen_ids = set(df["vehicle"].astype(str))
+        seen_types = set(df["style"].astype(str))
+        gone = sorted((keep_ids or set()) - seen_ids)
+        gone_t = sorted((keep_types or set()) - seen_types)
+        if (keep_ids is not None and keep_types is None and gone) or \
+                (keep_types is not None and keep_ids is None and gone_t) or df.empty:
+            what = f"vehicle id(s) {gone[:5]}" if gone else f"vType(s) {gone_t[:5]}"
+            raise SumoError(f"--vehicles/--vtypes: {what} never drove in this run (the table would be empty "
+                            "or miss them); check the ids against the route files")
     schema.set_meta(
         df,
         source="sumo",
@@ -483,7 +510,8 @@ def _columns_to_table(rec: dict[str, Any], episode: int, accel_threshold: float 
     row_key = step_idx.astype(np.int64) * n_veh + code  # unique per row: (step, vehicle)
     if has_lead.any():
         li = np.flatnonzero(has_lead)
-        gap[li] = np.array([lead[i][1] for i in li], dtype=float) + min_gap[li]
+        # overlapping vehicles (a collision) have gap 0, not a negative one (the schema's gap is >= 0)
+        gap[li] = np.maximum(np.array([lead[i][1] for i in li], dtype=float) + min_gap[li], 0.0)
         if rec["subset"]:
             lspeed[li] = np.array([lead[i][2] for i in li], dtype=float)
         else:
@@ -703,7 +731,7 @@ def read_fcd(
     angle = num("angle")
     leader = rows["leader"] if "leader" in rows.columns else pd.Series([None] * len(rows))
     no_leader = leader.isna().to_numpy() | (leader.astype(str).to_numpy() == "")
-    gap = np.where(no_leader, np.nan, num("gap"))
+    gap = np.where(no_leader, np.nan, np.maximum(num("gap"), 0.0))  # overlap (collision): gap 0
     lspeed = np.where(no_leader, np.nan, num("leader_speed"))
     df = pd.DataFrame({
         "episode": np.full(len(rows), episode, dtype=np.int64),

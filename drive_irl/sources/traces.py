@@ -257,6 +257,8 @@ def sample_traces(
 ) -> pd.DataFrame:
     """Sample GPS-like fixes from a trajectory table: every ``every`` seconds per vehicle, Gaussian noise added.
 
+    ``every`` must be a finite number > 0 and ``noise`` finite and >= 0 (:class:`TraceError` otherwise).
+
     Parameters
     ----------
     df : pandas.DataFrame
@@ -280,10 +282,13 @@ def sample_traces(
     pandas.DataFrame
         Columns ``trace``, ``t`` and ``x``, ``y`` and/or ``lon``, ``lat``; sorted by trace then time.
     """
-    if every <= 0:
-        raise TraceError(f"--every must be > 0 s, got {every}")
-    if noise < 0:
-        raise TraceError(f"--noise must be >= 0 m, got {noise}")
+    from drive_irl.validate import finite_float, positive_float
+
+    try:  # NaN compares False with everything: check finiteness explicitly
+        positive_float("every", every)
+        finite_float("noise", noise, min=0.0)
+    except DriveIRLError as exc:
+        raise TraceError(str(exc)) from None
     ids = _trace_ids(df)
     t = df["t"].to_numpy(dtype=float)
     work = pd.DataFrame({"trace": ids.to_numpy(), "t": t, "x": df["x"].to_numpy(float), "y": df["y"].to_numpy(float)})
@@ -344,17 +349,17 @@ def true_routes(df: pd.DataFrame) -> pd.DataFrame:
     return coerce_routes(pd.DataFrame(rows, columns=["id", "edges", "depart", "type"]), source="true routes")
 
 
-def write_traces(traces: pd.DataFrame, path: str | os.PathLike) -> Path:
-    """Write a traces table atomically to ``.csv`` or ``.parquet``."""
+def write_traces(traces: pd.DataFrame, path: str | os.PathLike, *, force: bool = True) -> Path:
+    """Write a traces table atomically to ``.csv`` or ``.parquet`` (``force=False``: refuse an existing file)."""
     p = Path(path)
     if p.suffix == ".csv":
-        return atomic_write(p, lambda tmp: traces.to_csv(tmp, index=False, float_format="%.10g"))
+        return atomic_write(p, lambda tmp: traces.to_csv(tmp, index=False, float_format="%.10g"), force=force)
     if p.suffix == ".parquet":
         def _w(tmp: str) -> None:
             d = traces.copy()
             d.attrs = {}
             d.to_parquet(tmp, index=False)
-        return atomic_write(p, _w)
+        return atomic_write(p, _w, force=force)
     raise TraceError(f"{p}: unknown traces format '{p.suffix}', expected .csv or .parquet")
 
 
@@ -380,11 +385,12 @@ def read_traces(path: str | os.PathLike) -> pd.DataFrame:
     for c in ("t", "x", "y", "lon", "lat"):
         if c in df.columns:
             v = pd.to_numeric(df[c], errors="coerce")
-            bad = v.isna().to_numpy()
+            # one rule for NaN, infinity and text: a fix without a finite position or time is a hard error
+            bad = ~np.isfinite(v.to_numpy(dtype=float, na_value=np.nan))
             if bad.any():
                 row = int(np.flatnonzero(bad)[0])
                 raise TraceError(f"{p}: row {row} (trace {df['trace'].iloc[row]!r}): column '{c}' is "
-                                 f"{df[c].iloc[row]!r}, expected a number")
+                                 f"{df[c].iloc[row]!r}, expected a finite number")
             df[c] = v.astype(float)
     if df["trace"].isna().any():
         row = int(np.flatnonzero(df["trace"].isna().to_numpy())[0])
@@ -474,6 +480,18 @@ class MapMatcher:
         min_sigma: float = 3.0,
         max_dropped: float = 0.1,
     ) -> None:
+        from drive_irl.validate import finite_float, optional, positive_float, positive_int
+
+        try:  # options before the network is read: a NaN sigma used to give misleading per-trace reasons
+            optional(positive_float, "sigma", sigma)
+            optional(positive_float, "beta", beta)
+            optional(positive_float, "radius", radius)
+            positive_int("max_candidates", max_candidates)
+            positive_float("max_speed", max_speed)
+            positive_float("min_sigma", min_sigma)
+            finite_float("max_dropped", max_dropped, min=0.0)
+        except DriveIRLError as exc:
+            raise TraceError(str(exc)) from None
         self.net = load_network(net) if isinstance(net, (str, os.PathLike)) else net
         self.sigma, self.beta, self.radius, self.thin = sigma, beta, radius, thin
         self.max_candidates, self.max_speed, self.min_sigma = max_candidates, max_speed, min_sigma

@@ -194,6 +194,9 @@ def load_network_module(reward: Reward, *, trust_code: bool | None = None):
         state = load_state_dict(path, source="reward")
     except WeightsError as exc:
         raise ExportError(str(exc)) from None
+    bad = [k for k, v in state.items() if v.is_floating_point() and not bool(v.isfinite().all())]
+    if bad:  # a NaN network scores every row NaN: planners then fail far from the cause
+        raise ExportError(f"{path}: network weights {bad[:3]} hold NaN or infinite values")
     if fmt == "torch.state_dict":
         from drive_irl.irl.deep import RewardNet
 

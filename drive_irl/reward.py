@@ -261,7 +261,11 @@ class Reward:
         df = pd.DataFrame([row])
         for c in ("gap", "accel", "lane", "lanes"):
             df[c] = pd.to_numeric(df[c], errors="coerce").astype(float)
-        df["crashed"] = df["crashed"].astype(bool)
+        c = row["crashed"]
+        if not isinstance(c, (bool, np.bool_)) and c not in (0, 1):
+            # astype(bool) would make any non-empty word True, "no" included
+            raise RewardFormatError(f"score_state: key 'crashed' is {c!r}, expected True/False")
+        df["crashed"] = bool(c)
         return float(self.score_table(df).iloc[0])
 
     def route_cost(self, edges: Sequence[str], net: Any) -> float:

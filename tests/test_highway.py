@@ -105,8 +105,17 @@ def test_cli_collect_then_fit(tmp_path, capsys):
     summary = json.loads((tmp_path / "deep" / "summary.json").read_text())
     g = summary["groups"]["speedy"]
     assert g["weights"] is None and g["cosine"] is None and np.isfinite(g["loglik"]) and g["network"]["hidden"] == [4]
+    assert "resolved_path" not in g["network"] and str(tmp_path) not in json.dumps(summary["groups"])
     deep = load_reward(tmp_path / "deep" / "speedy.json")
     assert deep.is_deep and (tmp_path / "deep" / "speedy.pt").exists()
+    # the same fit, elsewhere: byte-identical network file (no temporary name inside the archive)
+    assert main(["fit", "--demos", str(out), "--method", "deep", "--hidden", "4", "--iterations", "5",
+                 "--out", str(tmp_path / "deep_again")]) == 0
+    assert (tmp_path / "deep_again" / "speedy.pt").read_bytes() == (tmp_path / "deep" / "speedy.pt").read_bytes()
+    # one overwrite policy: the folder now has outputs; a second fit is refused unless --force
+    assert main(["fit", "--demos", str(out), "--method", "deep", "--hidden", "4", "--iterations", "5",
+                 "--out", str(tmp_path / "deep")]) == 2
+    assert "--force" in capsys.readouterr().err
     from drive_irl.export import load_network_module
     from drive_irl.features.driving import step_features
 
@@ -125,7 +134,7 @@ def test_cli_collect_then_fit(tmp_path, capsys):
         assert info["n_leapfrog"] == int(np.ceil(1.0 / info["step_size"]))
     assert main(["fit", "--demos", str(out), "--method", "bayesian", "--target-accept", "1.5",
                  "--out", str(tmp_path / "b2")]) == 2
-    assert "target_accept must lie in (0, 1)" in capsys.readouterr().err
+    assert "--target-accept: expected a finite number > 0.0 and < 1.0" in capsys.readouterr().err
 
 
 def test_cli_bad_input_is_one_clear_line(tmp_path, capsys):

@@ -381,6 +381,8 @@ def _deep_costs(reward: Reward, net: RoadNetwork) -> np.ndarray:
         state = load_state_dict(path, source="model")
     except WeightsError as exc:
         raise RouteError(str(exc)) from None
+    if not all(bool(v.isfinite().all()) for v in state.values() if v.is_floating_point()):
+        raise RouteError(f"{path}: network weights hold NaN or infinite values")
     model = route_mlp(k, hidden)
     try:
         model.load_state_dict(state)

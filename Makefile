@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench venv clean
+.PHONY: demo test bench venv clean fuzz
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -20,6 +20,10 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+# the hypothesis fuzz tests with many examples (make test runs the CI-sized profile)
+fuzz: $(STAMP)
+	$(BIN)/python -m pytest -q -m slow tests/test_fuzz.py
 
 bench: $(STAMP)
 	$(BIN)/python bench/run_all.py

@@ -57,6 +57,20 @@ def register(reg) -> None:
 def _run(args: argparse.Namespace) -> int:
     import torch
 
+    from drive_irl.validate import finite_float, nonneg_int, optional, positive_float, positive_int
+
+    for opt in ("size", "seeds", "length", "deep_iter", "n_transfer", "threads"):
+        optional(positive_int, "--" + opt.replace("_", "-"), getattr(args, opt))
+    optional(nonneg_int, "--seed", args.seed)
+    for opt in ("deep_lr", "expert_scale", "epsilon"):
+        optional(positive_float, "--" + opt.replace("_", "-"), getattr(args, opt))
+    for opt in ("deep_weight_decay", "linear_l2"):
+        optional(finite_float, "--" + opt.replace("_", "-"), getattr(args, opt), min=0.0)
+    optional(finite_float, "--discount", args.discount, min=0.0, max=1.0, max_open=True)
+    for opt in ("ns", "deep_hidden"):
+        for v in getattr(args, opt) or ():
+            positive_int("--" + opt.replace("_", "-"), v)
+
     torch.set_num_threads(max(1, args.threads))
     overrides = {"size": args.size, "seeds": args.seeds, "seed": args.seed, "ns": args.ns, "length": args.length,
                  "deep_iter": args.deep_iter, "deep_hidden": args.deep_hidden, "deep_lr": args.deep_lr,

@@ -413,7 +413,7 @@ def format_routes_xml(df: pd.DataFrame, *, header: bool = True, footer: bool = T
             attrs.append(f"type={quoteattr(str(cols['type'][i]))}")
         extra = _s(cols["attributes"][i])
         if extra:
-            for k, v in json.loads(extra).items():
+            for k, v in _extra_attributes(extra, vid).items():
                 attrs.append(f"{k}={quoteattr(str(v))}")
         edges = _s(cols["edges"][i])
         if edges is None:
@@ -432,6 +432,22 @@ def format_routes_xml(df: pd.DataFrame, *, header: bool = True, footer: bool = T
     if footer:
         out.append("</routes>\n")
     return "".join(out)
+
+
+def _extra_attributes(text: str, vid: Any) -> dict[str, Any]:
+    """The ``attributes`` column of a row: a JSON object of XML attribute names (checked: a name is written into
+    the XML as is, so ``a="1"/><x`` would inject elements) to values (escaped)."""
+    import re
+
+    from drive_irl.safe_files import parse_json
+
+    d = parse_json(text, source=f"route table: id {vid!r}: column 'attributes'", error=RouteFileError)
+    if not isinstance(d, dict):
+        raise RouteFileError(f"route table: id {vid!r}: column 'attributes' must be a JSON object, got {text!r}")
+    for k in d:
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_.\-]*", k):
+            raise RouteFileError(f"route table: id {vid!r}: column 'attributes': {k!r} is not an XML attribute name")
+    return d
 
 
 def _s(v: Any) -> str | None:

@@ -394,7 +394,9 @@ def read_table(path: str | os.PathLike, *, check: bool = True) -> pd.DataFrame:
             df = pd.read_csv(path, dtype={k: v for k, v in dtypes.items() if k in head.columns}, keep_default_na=True)
             side = Path(str(path) + ".meta.json")
             if side.exists():
-                df.attrs[META_KEY] = json.loads(side.read_text())
+                from drive_irl.safe_files import parse_json
+
+                df.attrs[META_KEY] = parse_json(side.read_text(), source=str(side), error=TrajectoryError)
         else:
             raise TrajectoryError(f"{path}: unknown table format '{path.suffix}', expected .parquet or .csv")
     except TrajectoryError:

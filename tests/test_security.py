@@ -271,3 +271,22 @@ def test_weights_files_are_byte_identical_for_the_same_tensors(tmp_path):
     assert a == b and b"tmp" not in a
     state = load_state_dict(tmp_path / "a.pt")
     assert all(torch.equal(state[k], v) for k, v in net.state_dict().items())
+
+
+def _bomb(root: str, levels: int = 8) -> str:
+    ents = ['<!ENTITY e0 "aaaaaaaaaa">'] + [f'<!ENTITY e{i} "{("&e%d;" % (i - 1)) * 10}">' for i in range(1, levels)]
+    return f'<?xml version="1.0"?>\n<!DOCTYPE x [{"".join(ents)}]>\n<{root}><edge id="&e{levels - 1};"/></{root}>\n'
+
+
+def test_entity_expansion_is_capped_in_network_and_route_readers(tmp_path):
+    """sumolib's SAX reader (expat >= 2.4 caps amplification) and the route reader (entity declarations refused)
+    end a 'billion laughs' file with the standard error, quickly."""
+    from drive_irl.features.roads import NetworkError, read_net
+    from drive_irl.route_table import RouteFileError, read_routes
+
+    (tmp_path / "b.net.xml").write_text(_bomb("net"))
+    with pytest.raises(NetworkError, match="b.net.xml"):
+        read_net(tmp_path / "b.net.xml")
+    (tmp_path / "b.rou.xml").write_text(_bomb("routes"))
+    with pytest.raises(RouteFileError, match="b.rou.xml.*forbidden XML construct"):
+        read_routes(tmp_path / "b.rou.xml")

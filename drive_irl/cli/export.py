@@ -97,7 +97,7 @@ def _drive(a) -> int:
 
     positive_int("--episodes", a.episodes)
     nonneg_int("--seed", a.seed)
-    optional(nonneg_int, "--explore-episodes", a.explore_episodes)
+    optional(positive_int, "--explore-episodes", a.explore_episodes)
     nonneg_int("--refine-episodes", a.refine_episodes)
     if a.json:
         check_output(a.json, force=a.force, option="--json")

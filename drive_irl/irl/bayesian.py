@@ -1258,15 +1258,6 @@ def fit_bayesian(
         Demonstrations that do not fit the MDP.
     """
     # ---- everything is checked before the first MDP solve
-    from drive_irl.validate import finite_float, optional, positive_float
-
-    try:
-        finite_float("target_accept", target_accept, min=0.0, max=1.0, min_open=True, max_open=True)
-        optional(positive_float, "trajectory_length", trajectory_length)
-        optional(positive_float, "step_size", step_size)
-        optional(positive_float, "alpha", alpha)
-    except DriveIRLError as exc:
-        raise BayesianError(str(exc)) from None
     pr = parse_prior(prior)
     chains = _check_int("chains", chains, 1)
     samples = _check_int("samples", samples, 1)

@@ -366,8 +366,10 @@ def write_table(df: pd.DataFrame, path: str | os.PathLike, *, check: bool = True
             out.to_parquet(tmp, index=False)
         return atomic_write(path, _w, force=force)
     if path.suffix == ".csv":
-        atomic_write(path, lambda tmp: df.to_csv(tmp, index=False, float_format="%.17g"), force=force)
         side = Path(str(path) + ".meta.json")
+        if not force and meta is not None and side.exists():  # both outputs checked before either is written
+            raise FileExistsError(f"{side}: exists; pass --force to overwrite")
+        atomic_write(path, lambda tmp: df.to_csv(tmp, index=False, float_format="%.17g"), force=force)
         if meta is not None:
             atomic_write(side, lambda tmp: Path(tmp).write_text(json.dumps(meta, indent=1)))
         return path

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -18,8 +19,9 @@ def jsonable(o: Any) -> Any:
         return [jsonable(v) for v in o]
     if isinstance(o, np.ndarray):
         return jsonable(o.tolist())
-    if isinstance(o, (np.floating,)):
-        return float(o)
+    if isinstance(o, (float, np.floating)):
+        # JSON has no NaN / infinity (drive_irl's readers refuse them): an undefined number is written as null
+        return float(o) if math.isfinite(o) else None
     if isinstance(o, (np.integer,)):
         return int(o)
     if isinstance(o, (np.bool_,)):

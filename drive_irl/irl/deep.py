@@ -113,11 +113,15 @@ class DeepMaxEntResult:
     diagnostics: dict[str, Any] = field(default_factory=dict)
 
     def save_network(self, path: str) -> None:
-        """Write the network's state dict (torch format) atomically and record it in ``reward.network``."""
-        from drive_irl.schema import atomic_write
+        """Write the network's state dict (weights only, byte-identical for the same network) atomically and
+        record it in ``reward.network`` (a reward JSON saved in the same folder finds it by its file name)."""
+        from pathlib import Path
 
-        atomic_write(path, lambda tmp: torch.save(self.net.state_dict(), tmp))
-        self.reward.network = dict(self.reward.network or {}, path=str(path), format="torch.state_dict")
+        from drive_irl.weights import save_state_dict
+
+        save_state_dict(self.net.state_dict(), path)
+        self.reward.network = dict(self.reward.network or {}, path=Path(path).name, resolved_path=str(path),
+                                   format="torch.state_dict")
 
 
 def fit_deep_maxent(
@@ -187,6 +191,14 @@ def fit_deep_maxent(
     >>> res.r.shape
     (64, 5)
     """
+    from drive_irl.validate import finite_float, int_range, optional, positive_float, positive_int
+
+    positive_int("n_iter", n_iter)
+    positive_float("lr", lr)
+    finite_float("weight_decay", weight_decay, min=0.0)
+    optional(positive_int, "horizon", horizon)
+    for i, h in enumerate(hidden):
+        int_range(f"hidden[{i}]", h, min=1, max=4096)
     demos.check(mdp)
     if horizon is None and mdp.discount >= 1.0:
         raise DriveIRLError("fit_deep_maxent: an undiscounted MDP needs a finite horizon")

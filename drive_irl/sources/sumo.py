@@ -48,6 +48,7 @@ import pandas as pd
 
 from drive_irl import schema
 from drive_irl.errors import DriveIRLError
+from drive_irl.safe_files import iterparse_xml, parse_xml
 
 __all__ = [
     "ACCEL_THRESHOLD",
@@ -120,6 +121,10 @@ def _backend() -> Any:
         return traci
 
 
+#: Root element each kind of SUMO input has (a route file given as --net is caught before SUMO starts).
+_ROOTS = {"network": ("net",), "route file": ("routes",), "SUMO config": ("configuration", "sumoConfiguration")}
+
+
 def check_xml(path: str | os.PathLike, *, what: str = "file") -> Path:
     """Check that ``path`` exists and is well-formed XML; return it as a Path.
 
@@ -131,18 +136,20 @@ def check_xml(path: str | os.PathLike, *, what: str = "file") -> Path:
     p = Path(path)
     if not p.exists():
         raise SumoError(f"{p}: no such {what}")
-    try:
-        for _ in ET.iterparse(p, events=("start",)):
-            pass
-    except ET.ParseError as exc:
-        line, col = exc.position
-        raise SumoError(f"{p}: invalid XML at line {line}, column {col}: {exc.msg if hasattr(exc, 'msg') else exc}") from None
+    if p.is_dir():
+        raise SumoError(f"{p}: is a folder, expected a {what}")
+    root = None
+    for _, el in iterparse_xml(p, ("start",), error=SumoError):
+        root = el.tag if root is None else root
+    expect = _ROOTS.get(what)
+    if expect and root not in expect:
+        raise SumoError(f"{p}: not a {what}: its root element is <{root}>, expected <{expect[0]}>")
     return p
 
 
 def _config_files(cfg: Path) -> list[tuple[str, Path]]:
     """(kind, path) of the net, route and additional files named in a ``.sumocfg``, resolved against it."""
-    root = ET.parse(cfg).getroot()
+    root = parse_xml(cfg, error=SumoError)
     out = []
     for tag, kind in (("net-file", "network"), ("route-files", "route file"), ("additional-files", "additional file")):
         for el in root.iter(tag):
@@ -217,6 +224,14 @@ def run_sumo(
         A file is missing or not well-formed XML (file and line named), or SUMO refuses to load the scenario
         (SUMO's own message), or nothing was given to run.
     """
+    from drive_irl.validate import finite_float, optional, positive_float
+
+    # times are checked here: SUMO itself only answers "Process Error" for a negative or reversed interval
+    optional(finite_float, "begin", begin, min=0.0)
+    optional(finite_float, "end", end, min=0.0)
+    if begin is not None and end is not None and end <= begin:
+        raise SumoError(f"end ({end} s) must be after begin ({begin} s)")
+    optional(positive_float, "step_length", step_length)
     sumo_home()
     cmd = [sumo_binary("sumo")]
     files: list[tuple[str, Path]] = []
@@ -286,6 +301,17 @@ def run_sumo(
             tmpdir.cleanup()
     df = _columns_to_table(cols, episode, accel_threshold if actions else None)
     df = schema.validate(schema.coerce(df, source="SUMO run"), source="SUMO run")
+    # a requested id or vType that never drove is an error, not an empty table
+    if keep_ids is not None or keep_types is not None:
+        seen_ids = set(df["vehicle"].astype(str))
+        seen_types = set(df["style"].astype(str))
+        gone = sorted((keep_ids or set()) - seen_ids)
+        gone_t = sorted((keep_types or set()) - seen_types)
+        if (keep_ids is not None and keep_types is None and gone) or \
+                (keep_types is not None and keep_ids is None and gone_t) or df.empty:
+            what = f"vehicle id(s) {gone[:5]}" if gone else f"vType(s) {gone_t[:5]}"
+            raise SumoError(f"--vehicles/--vtypes: {what} never drove in this run (the table would be empty "
+                            "or miss them); check the ids against the route files")
     schema.set_meta(
         df,
         source="sumo",
@@ -340,8 +366,8 @@ def _filter_routes(route_files: list[Path], net: Path, out_dir: Path) -> tuple[l
         return None
 
     for k, path in enumerate(route_files):
-        tree = ET.parse(path)
-        root = tree.getroot()
+        root = parse_xml(path, error=SumoError)
+        tree = ET.ElementTree(root)
         named: dict[str, list[list[str]]] = {}
         for el in root:
             if el.tag == "route" and el.get("id"):
@@ -484,7 +510,8 @@ def _columns_to_table(rec: dict[str, Any], episode: int, accel_threshold: float 
     row_key = step_idx.astype(np.int64) * n_veh + code  # unique per row: (step, vehicle)
     if has_lead.any():
         li = np.flatnonzero(has_lead)
-        gap[li] = np.array([lead[i][1] for i in li], dtype=float) + min_gap[li]
+        # overlapping vehicles (a collision) have gap 0, not a negative one (the schema's gap is >= 0)
+        gap[li] = np.maximum(np.array([lead[i][1] for i in li], dtype=float) + min_gap[li], 0.0)
         if rec["subset"]:
             lspeed[li] = np.array([lead[i][2] for i in li], dtype=float)
         else:
@@ -663,23 +690,29 @@ def read_fcd(
         rows = raw.rename(columns={k: v for k, v in _FCD_XML.items()} | {"time": "t"})
     else:
         recs: dict[str, list] = {k: [] for k in ["t", *_FCD_XML.values()]}
-        try:
-            t = math.nan
-            opener = _open_maybe_gz(p)
-            with opener as fh:
-                for ev, el in ET.iterparse(fh, events=("start", "end")):
-                    if ev == "start" and el.tag == "timestep":
-                        t = float(el.get("time"))
-                    elif ev == "end" and el.tag == "vehicle":
-                        a = el.attrib
-                        recs["t"].append(t)
-                        for k, col in _FCD_XML.items():
-                            recs[col].append(a.get(k))
-                        el.clear()
-                    elif ev == "end" and el.tag == "timestep":
-                        el.clear()
-        except ET.ParseError as exc:
-            raise SumoError(f"{p}: invalid XML at line {exc.position[0]}, column {exc.position[1]}") from None
+        n_steps = 0
+        t = math.nan
+        opener = _open_maybe_gz(p)
+        with opener as fh:
+            for ev, el in iterparse_xml(fh, ("start", "end"), error=SumoError, source=str(p)):
+                if ev == "start" and el.tag == "timestep":
+                    raw_t = el.get("time")
+                    try:
+                        t = float(raw_t)
+                    except (TypeError, ValueError):
+                        t = math.nan
+                    if not math.isfinite(t):
+                        raise SumoError(f"{p}: <timestep> number {n_steps + 1}: field 'time' is {raw_t!r}, "
+                                        "expected a finite number [s]")
+                    n_steps += 1
+                elif ev == "end" and el.tag == "vehicle":
+                    a = el.attrib
+                    recs["t"].append(t)
+                    for k, col in _FCD_XML.items():
+                        recs[col].append(a.get(k))
+                    el.clear()
+                elif ev == "end" and el.tag == "timestep":
+                    el.clear()
         rows = pd.DataFrame(recs)
     for need in ("vehicle", "x", "y", "speed", "lane_id"):
         if need not in rows.columns or (len(rows) and rows[need].isna().all()):
@@ -698,7 +731,7 @@ def read_fcd(
     angle = num("angle")
     leader = rows["leader"] if "leader" in rows.columns else pd.Series([None] * len(rows))
     no_leader = leader.isna().to_numpy() | (leader.astype(str).to_numpy() == "")
-    gap = np.where(no_leader, np.nan, num("gap"))
+    gap = np.where(no_leader, np.nan, np.maximum(num("gap"), 0.0))  # overlap (collision): gap 0
     lspeed = np.where(no_leader, np.nan, num("leader_speed"))
     df = pd.DataFrame({
         "episode": np.full(len(rows), episode, dtype=np.int64),
@@ -738,7 +771,7 @@ def _lane_counts(net: str | os.PathLike) -> dict[str, int]:
     """Lane count per edge id (internal edges included) from a .net.xml, without sumolib's full net build."""
     p = check_xml(net, what="network")
     counts: dict[str, int] = {}
-    for _, el in ET.iterparse(p, events=("end",)):
+    for _, el in iterparse_xml(p, ("end",), error=SumoError):
         if el.tag == "edge":
             counts[el.get("id")] = sum(1 for c in el if c.tag == "lane")
             el.clear()

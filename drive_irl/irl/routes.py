@@ -34,10 +34,15 @@ import pandas as pd
 from scipy.optimize import minimize
 
 from drive_irl.errors import DriveIRLError
+from drive_irl.mdp import recursive_logit as rl
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError, rhip_backward, rhip_forward
 from drive_irl.reward import Reward
 
+#: MaxEnt solvers of :func:`route_objective` / :func:`fit_routes` (``horizon=None``).
+SOLVERS = ("linear", "value-iteration")
+
 __all__ = [
+    "SOLVERS",
     "RouteDemos",
     "RouteFit",
     "check_model_network",
@@ -111,16 +116,21 @@ def _batches(demos: RouteDemos, batch_size: int) -> list[tuple[np.ndarray, np.nd
 
 
 def batch_terms(net: RoadNetwork, costs: np.ndarray, batch: tuple, horizon: int | None,
-                max_iter: int = 500) -> tuple[float, np.ndarray, bool]:
+                max_iter: int = 500, tol: float = 1e-6, solver: str = "linear") -> tuple[float, np.ndarray, bool]:
     """For one destination batch: ``sum_i V^(H)(o_i)``, the expected turn visits (T,), and convergence.
 
-    A plain function of arrays (no closures) so that dask can ship it to a worker.
+    A plain function of arrays (no closures) so that dask can ship it to a worker. With ``horizon=None`` and
+    ``solver="linear"`` the batch factorises its own ``I - M`` (:mod:`drive_irl.mdp.recursive_logit`);
+    :func:`route_objective` shares one factor between the batches instead when it runs locally.
     """
     dests, orig, col = batch
-    back = rhip_backward(net, costs, dests, horizon=horizon, max_iter=max_iter, origins=orig, origin_cols=col)
+    if horizon is None and solver == "linear":
+        vsum, D = rl.batch_gradient_terms(rl.factorize(net, costs), dests, orig, col)
+        return vsum, D, True
+    back = rhip_backward(net, costs, dests, horizon=horizon, max_iter=max_iter, origins=orig, origin_cols=col, tol=tol)
     p0 = np.zeros((net.n_states, len(dests)))
     np.add.at(p0, (orig, col), 1.0)
-    D = rhip_forward(net, costs, back, p0, max_iter=max_iter)
+    D = rhip_forward(net, costs, back, p0, max_iter=max_iter, tol=min(1e-9, tol * 1e-3))
     v = back.soft_at(orig, col)
     if not np.isfinite(v).all():
         raise RouteError("a demonstrated destination is unreachable under the model (network changed?)")
@@ -137,8 +147,17 @@ def route_objective(
     client: Any = None,
     net_future: Any = None,
     max_iter: int = 500,
+    tol: float = 1e-6,
+    solver: str = "linear",
 ) -> tuple[float, np.ndarray, bool]:
     """Mean RHIP loss over the demonstrations and its gradient with respect to the turn costs.
+
+    Parameters
+    ----------
+    solver : {"linear", "value-iteration"}
+        MaxEnt (``horizon=None``) only: ``"linear"`` solves the recursive logit's sparse linear system with one
+        LU factor shared by every destination (:mod:`drive_irl.mdp.recursive_logit`); ``"value-iteration"``
+        iterates soft backups to a sup-change below ``tol`` (at most ``max_iter`` sweeps), the former method.
 
     Returns
     -------
@@ -149,12 +168,18 @@ def route_objective(
     converged : bool
         Whether every MaxEnt backward pass converged (always True for finite H).
     """
+    if solver not in SOLVERS:
+        raise RouteFitError(f"solver: expected one of {list(SOLVERS)}, got {solver!r}")
     batches = _batches(demos, batch_size)
-    if client is None:
-        parts = [batch_terms(net, costs, b, horizon, max_iter) for b in batches]
+    if client is None and horizon is None and solver == "linear":
+        fac = rl.factorize(net, costs)  # one factor for every destination batch of this cost vector
+        parts = [(*rl.batch_gradient_terms(fac, *b), True) for b in batches]
+    elif client is None:
+        parts = [batch_terms(net, costs, b, horizon, max_iter, tol, solver) for b in batches]
     else:
         futs = client.map(batch_terms, [net_future] * len(batches), [costs] * len(batches), batches,
-                          [horizon] * len(batches), [max_iter] * len(batches), pure=False)
+                          [horizon] * len(batches), [max_iter] * len(batches), [tol] * len(batches),
+                          [solver] * len(batches), pure=False)
         parts = client.gather(futs)
     vsum = sum(p[0] for p in parts)
     D = sum(p[1] for p in parts)
@@ -196,6 +221,7 @@ def fit_routes(
     client: Any = None,
     progress: Callable[[int, float], None] | None = None,
     soft_max_iter: int = 500,
+    solver: str = "linear",
 ) -> RouteFit:
     """Learn route-cost weights from observed routes (MaxEnt for ``horizon=None``, RHIP for a finite H).
 
@@ -216,6 +242,11 @@ def fit_routes(
         Solve destination batches on a cluster.
     progress : callable, optional
         ``progress(iteration, loss)`` after each iteration (the CLI's progress bar).
+    solver : {"linear", "value-iteration"}
+        How MaxEnt (``horizon=None``) computes the partition function and expected visits: ``"linear"`` (default)
+        solves the recursive logit's sparse linear system, one LU factor per iteration for every destination
+        (Fosgerau et al. 2013); ``"value-iteration"`` iterates soft backups (at most ``soft_max_iter``), the
+        baseline. Ignored for a finite horizon.
 
     Returns
     -------
@@ -236,20 +267,32 @@ def fit_routes(
     """
     if horizon is not None and horizon < 1:
         raise RouteFitError("horizon 0 (max-margin planning without a margin) is minimised by zero costs; use H >= 1 or None")
+    if solver not in SOLVERS:
+        raise RouteFitError(f"solver: expected one of {list(SOLVERS)}, got {solver!r}")
     if not isinstance(demos, RouteDemos):
         demos = prepare_demos(net, demos)
     X = net.features
     w = _initial_weights(net) if w0 is None else np.asarray(w0, dtype=float).copy()
     net_future = client.scatter(net, broadcast=True) if client is not None else None
     rows: list[dict[str, Any]] = []
-    state = {"evals": 0, "converged": True, "eval_seconds": 0.0, "last": None}
+    state = {"evals": 0, "converged": True, "eval_seconds": 0.0, "last": None, "diverged": 0}
     t0 = time.perf_counter()
 
     def fun(wv: np.ndarray) -> tuple[float, np.ndarray]:
         t = time.perf_counter()
         costs = np.maximum(X @ wv, COST_FLOOR)
-        loss, gc, conv = route_objective(net, demos, costs, horizon=horizon, batch_size=batch_size, client=client,
-                                         net_future=net_future, max_iter=soft_max_iter)
+        try:
+            loss, gc, conv = route_objective(net, demos, costs, horizon=horizon, batch_size=batch_size,
+                                             client=client, net_future=net_future, max_iter=soft_max_iter,
+                                             solver=solver)
+        except rl.PathSumDivergence:
+            if state["evals"] == 0:
+                raise
+            # a line-search trial beyond the region of finite path sums: the negative log-likelihood there is
+            # +inf (the partition function diverges), which L-BFGS-B answers by shortening the step
+            state["evals"] += 1
+            state["diverged"] += 1
+            return float("inf"), np.zeros_like(wv)
         state["evals"] += 1
         state["converged"] &= conv
         state["eval_seconds"] += time.perf_counter() - t
@@ -278,7 +321,9 @@ def fit_routes(
         "evaluations": state["evals"], "seconds_per_evaluation": state["eval_seconds"] / max(state["evals"], 1),
         "final_loss": state["last"][0], "final_objective": final_obj,
         "projected_grad_norm": float(np.linalg.norm(np.where((w <= 0) & (final_g > 0), 0.0, final_g))),
-        "maxent_converged": bool(state["last"][1]), "n_trips": len(demos), "n_destinations": len(np.unique(demos.dest)),
+        "maxent_converged": bool(state["last"][1]), "solver": solver if horizon is None else "rhip",
+        "diverged_evaluations": state["diverged"],
+        "n_trips": len(demos), "n_destinations": len(np.unique(demos.dest)),
     }
     reward = make_reward(net, w, method="rhip" if horizon is not None else "maxent", horizon=horizon, l2=l2,
                          diagnostics=diag, curve=curve)

@@ -1,0 +1,218 @@
+"""Exact MaxEnt route choice on a road network as a sparse linear system: the recursive logit.
+
+Paper: Fosgerau, Frejinger & Karlstrom (2013), "A link based network route choice model with unrestricted
+choice set", Transportation Research Part B 56, 70-80 (https://doi.org/10.1016/j.trb.2013.07.012).
+
+Infinite-horizon MaxEnt (Ziebart et al. 2008) on a deterministic road network is the recursive logit: with
+``z_d(s) = exp(-V(s; d))`` the Bellman equation ``V(s) = -log sum_t exp(-c_t - V(to_t))`` becomes *linear*,
+
+    z_d = M_d z_d + e_d,        M[s, b] = exp(-c(s -> b)),
+
+where ``M_d`` is ``M`` with the row of the destination ``d`` removed (a trip ends when it enters ``d``). One
+matrix per destination would need one factorisation per destination; it does not, because ``I - M_d`` is a
+rank-one change of ``A = I - M``. With ``y_d = A^{-1} e_d`` (Sherman-Morrison, using ``(M y_d)(d) = y_d(d) - 1``)
+
+    z_d = y_d / y_d(d),
+
+so one sparse LU of ``A`` (``scipy.sparse.linalg.splu``, SuperLU with a COLAMD ordering) per cost vector
+serves every destination: the right-hand sides are columns of the identity, solved in batches. ``y_d(s)`` sums
+the weights of all paths from ``s`` to ``d``; dividing by ``y_d(d)`` (the loops through ``d``) keeps only the
+paths that stop at their first arrival.
+
+Gradient (adjoint): for the trips to ``d`` from origins ``o_i``, the expected number of times turn
+``t = (s -> b)`` (``s != d``) is taken is ``w_d(s) exp(-c_t) z_d(b)``, where ``w_d = (I - M_d)^{-T} q_d`` and
+``q_d = sum_i e_{o_i} / z_d(o_i)``. Again by Sherman-Morrison, ``w_d = A^{-T} q_d - n_d A^{-T} e_d`` off
+``d`` (``n_d`` trips), so the adjoint is two more columns per destination, solved with the same factor
+(``trans="T"``). Per iteration: one factorisation and ``3 M`` triangular solves for ``M`` destinations.
+
+Why not the soft value iteration of :mod:`drive_irl.mdp.roads` (kept as ``solver="value-iteration"``): its
+number of sweeps grows with the network's diameter in turns divided by how fast the soft values contract, which on
+city networks with small costs per turn is hundreds of dense (S, M) sweeps; the linear system is solved exactly
+in one factorisation whatever the costs.
+
+Divergence: the path sums are finite only if the spectral radius of ``M_d`` is below 1 (costs large enough for
+the network's cycles). Otherwise the linear solution is not a path sum: it has negative or non-finite entries,
+and :class:`PathSumDivergence` is raised (checked on every solution, so nothing wrong is returned silently).
+
+Index conventions as in :mod:`drive_irl.mdp.roads`: ``s`` edge (state), ``t`` turn, ``m`` column of a
+destination batch; ``Z[s, m] = z_{dests[m]}(s)`` (0 where ``dests[m]`` cannot be reached from ``s``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import splu
+
+from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError
+
+__all__ = [
+    "PathSumDivergence",
+    "RecursiveLogit",
+    "batch_gradient_terms",
+    "factorize",
+    "log_partition",
+]
+
+#: Relative tolerance below zero for an entry of ``z`` before the solution is declared divergent.
+NEGATIVE_TOL = 1e-9
+
+
+class PathSumDivergence(RouteError):
+    """The MaxEnt path sums diverge (spectral radius of ``M`` >= 1): the costs are too small for the cycles."""
+
+
+@dataclass
+class RecursiveLogit:
+    """A factorised ``A = I - M`` for one cost vector.
+
+    Attributes
+    ----------
+    net : RoadNetwork
+    costs : numpy.ndarray, shape (T,)
+        Turn costs (>= :data:`~drive_irl.mdp.roads.COST_FLOOR`).
+    expc : numpy.ndarray, shape (T,)
+        ``exp(-costs)``, the non-zeros of ``M``.
+    lu : scipy.sparse.linalg.SuperLU
+        The LU factor of ``A`` (CSC).
+    """
+
+    net: RoadNetwork
+    costs: np.ndarray
+    expc: np.ndarray
+    lu: object
+
+    @property
+    def factor_nnz(self) -> int:
+        """Non-zeros of L + U (the memory of the factor is about 12 bytes each)."""
+        return int(self.lu.L.nnz + self.lu.U.nnz)
+
+    def solve_z(self, dests: np.ndarray) -> np.ndarray:
+        """``Z[s, m] = z_{dests[m]}(s)``, shape (S, M): the path sums to each destination.
+
+        Raises
+        ------
+        PathSumDivergence
+            If a solution has a negative or non-finite entry (spectral radius >= 1).
+        """
+        dests = np.asarray(dests, dtype=np.int64)
+        S, M = self.net.n_states, len(dests)
+        E = np.zeros((S, M))
+        E[dests, np.arange(M)] = 1.0
+        with np.errstate(all="ignore"):
+            Y = self.lu.solve(E)
+            Z = Y / Y[dests, np.arange(M)][None, :]
+        _check(Z, dests, self.net)
+        np.maximum(Z, 0.0, out=Z)  # round-off below zero on edges that cannot reach the destination
+        return Z
+
+
+def _check(Z: np.ndarray, dests: np.ndarray, net: RoadNetwork) -> None:
+    ok_finite = np.isfinite(Z).all(axis=0)
+    scale = np.where(ok_finite, np.abs(np.where(np.isfinite(Z), Z, 0.0)).max(axis=0, initial=1.0), 1.0)
+    ok_sign = (np.where(np.isfinite(Z), Z, 0.0) >= -NEGATIVE_TOL * scale[None, :]).all(axis=0)
+    bad = ~(ok_finite & ok_sign)
+    if bad.any():
+        m = int(np.flatnonzero(bad)[0])
+        raise PathSumDivergence(
+            f"MaxEnt path sums to destination edge {net.edge_ids[int(dests[m])]!r} diverge (the spectral radius of "
+            f"exp(-cost) over the turns is >= 1: route costs are too small for the network's cycles); raise the "
+            f"weights / start from larger ones, or use a finite RHIP horizon"
+        )
+
+
+def factorize(net: RoadNetwork, costs: np.ndarray) -> RecursiveLogit:
+    """Build ``A = I - M`` with ``M[s, b] = exp(-c(s -> b))`` and factorise it once (sparse LU).
+
+    Parameters
+    ----------
+    costs : numpy.ndarray, shape (T,)
+        Turn costs; floored at :data:`~drive_irl.mdp.roads.COST_FLOOR`.
+
+    Raises
+    ------
+    PathSumDivergence
+        If ``A`` is singular (spectral radius exactly 1).
+    """
+    costs = np.maximum(np.asarray(costs, dtype=float), COST_FLOOR)
+    S = net.n_states
+    expc = np.exp(-costs)
+    Mm = sp.csr_matrix((expc, net.turn_to, net.out_ptr), shape=(S, S))
+    A = (sp.identity(S, format="csr") - Mm).tocsc()
+    try:
+        lu = splu(A)
+    except RuntimeError as exc:  # "Factor is exactly singular"
+        raise PathSumDivergence(f"I - exp(-cost) is singular ({exc}): route costs are too small for the network's "
+                                "cycles; raise the weights or use a finite RHIP horizon") from None
+    return RecursiveLogit(net, costs, expc, lu)
+
+
+def log_partition(net: RoadNetwork, costs: np.ndarray, dests: np.ndarray, *, batch_size: int = 256,
+                  rl: RecursiveLogit | None = None) -> np.ndarray:
+    """MaxEnt soft cost-to-go ``V[s, m] = -log z_{dests[m]}(s)``, shape (S, M) (inf where unreachable).
+
+    The same values as ``rhip_backward(net, costs, dests, horizon=None).V_soft``, without iterating.
+    """
+    rl = rl or factorize(net, costs)
+    dests = np.asarray(dests, dtype=np.int64)
+    out = np.empty((net.n_states, len(dests)))
+    for b0 in range(0, len(dests), batch_size):
+        with np.errstate(divide="ignore"):
+            out[:, b0:b0 + batch_size] = -np.log(rl.solve_z(dests[b0:b0 + batch_size]))
+    return out
+
+
+def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndarray, cols: np.ndarray
+                         ) -> tuple[float, np.ndarray]:
+    """For one batch of destinations: ``sum_i V(o_i; d_i)`` and the expected turn visits (T,) of its trips.
+
+    Parameters
+    ----------
+    rl : RecursiveLogit
+        The factor of this iteration's costs.
+    dests : numpy.ndarray of int, shape (M,)
+        Distinct destination edges of the batch.
+    origins, cols : numpy.ndarray of int, shape (N,)
+        Origin edge of each trip and the column of its destination in ``dests``.
+
+    Raises
+    ------
+    RouteError
+        If a trip's destination cannot be reached from its origin (or its path sum underflows to 0).
+    PathSumDivergence
+        If the path sums diverge.
+    """
+    net = rl.net
+    dests = np.asarray(dests, dtype=np.int64)
+    origins = np.asarray(origins, dtype=np.int64)
+    cols = np.asarray(cols, dtype=np.int64)
+    S, M = net.n_states, len(dests)
+    ar = np.arange(M)
+    Z = rl.solve_z(dests)
+    zo = Z[origins, cols]
+    if not (zo > 0).all():
+        i = int(np.flatnonzero(~(zo > 0))[0])
+        raise RouteError(f"destination edge {net.edge_ids[int(dests[cols[i]])]!r} is unreachable from origin edge "
+                         f"{net.edge_ids[int(origins[i])]!r} under the model (or its path sum exp(-cost) underflows: "
+                         "costs of thousands of nats; rescale the features)")
+    vsum = float(-np.log(zo).sum())
+    # adjoint right-hand sides: q_d (one per destination) and e_d, solved together with the transposed factor
+    Q = np.zeros((S, 2 * M))
+    np.add.at(Q, (origins, cols), 1.0 / zo)
+    Q[dests, M + ar] = 1.0
+    n_d = np.bincount(cols, minlength=M).astype(float)
+    with np.errstate(all="ignore"):
+        R = rl.lu.solve(Q, trans="T")
+        W = R[:, :M] - n_d[None, :] * R[:, M:]
+    W[dests, ar] = 0.0  # a trip at its destination takes no further turn
+    if not np.isfinite(W).all():
+        raise PathSumDivergence("MaxEnt adjoint solution is not finite: route costs are too small for the cycles")
+    # expected visits of turn t = (s -> b): exp(-c_t) * sum_m W[s, m] Z[b, m]; row blocks bound the memory
+    D = np.empty(net.n_turns)
+    step = max(1, 4_000_000 // max(M, 1))
+    for t0 in range(0, net.n_turns, step):
+        sl = slice(t0, t0 + step)
+        D[sl] = rl.expc[sl] * np.einsum("tm,tm->t", W[net.turn_from[sl]], Z[net.turn_to[sl]])
+    return vsum, D

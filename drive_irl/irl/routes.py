@@ -202,9 +202,15 @@ class RouteFit:
 def _initial_weights(net: RoadNetwork) -> np.ndarray:
     """Fastest-path costs scaled to about 2 per turn: high enough that MaxEnt's partition function is finite."""
     w = np.zeros(len(net.feature_specs))
-    k = net.feature_names.index("free_flow_time") if "free_flow_time" in net.feature_names else 0
+    names = net.feature_names
+    k = next((names.index(n) for n in ("free_flow_time", "travel_time", "length") if n in names), 0)
     mean = float(net.features[:, k].mean()) or 1.0
-    w[k] = 2.0 / mean
+    if "link_constant" in names and names[k] != "link_constant":
+        # table networks: half of the 2 per turn from the link constant, so that short links still cost >= 1
+        w[k] = 1.0 / mean
+        w[names.index("link_constant")] = 1.0
+    else:
+        w[k] = 2.0 / mean
     return w
 
 
@@ -308,7 +314,18 @@ def fit_routes(
         if progress is not None:
             progress(len(rows), loss)
 
-    obj0, g0 = fun(w)
+    for doubling in range(31):
+        try:
+            obj0, g0 = fun(w)
+            break
+        except rl.PathSumDivergence:
+            # the starting costs are too small for the network's cycles (short links, dense junctions): the
+            # MaxEnt path sums diverge, so scale the start up until they are finite
+            if doubling == 30 or w0 is not None:
+                raise
+            w = 2.0 * w
+            state["evals"] = 0
+    state["initial_doublings"] = doubling
     rows.append({"iteration": 0, "loss": state["last"][0], "objective": obj0, "grad_norm": float(np.linalg.norm(g0)),
                  "seconds": time.perf_counter() - t0})
     res = minimize(fun, w, jac=True, method="L-BFGS-B", bounds=[(0.0, None)] * len(w), callback=callback,
@@ -322,7 +339,7 @@ def fit_routes(
         "final_loss": state["last"][0], "final_objective": final_obj,
         "projected_grad_norm": float(np.linalg.norm(np.where((w <= 0) & (final_g > 0), 0.0, final_g))),
         "maxent_converged": bool(state["last"][1]), "solver": solver if horizon is None else "rhip",
-        "diverged_evaluations": state["diverged"],
+        "diverged_evaluations": state["diverged"], "initial_weight_doublings": state["initial_doublings"],
         "n_trips": len(demos), "n_destinations": len(np.unique(demos.dest)),
     }
     reward = make_reward(net, w, method="rhip" if horizon is not None else "maxent", horizon=horizon, l2=l2,

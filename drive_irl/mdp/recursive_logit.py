@@ -15,15 +15,16 @@ rank-one change of ``A = I - M``. With ``y_d = A^{-1} e_d`` (Sherman-Morrison, u
     z_d = y_d / y_d(d),
 
 so one sparse LU of ``A`` (``scipy.sparse.linalg.splu``, SuperLU with a COLAMD ordering) per cost vector
-serves every destination: the right-hand sides are columns of the identity, solved in batches. ``y_d(s)`` sums
+serves every destination: the right-hand sides are columns of the identity, solved in batches (by a
+level-scheduled triangular solve over all columns at once, see :class:`_LevelTriangular`). ``y_d(s)`` sums
 the weights of all paths from ``s`` to ``d``; dividing by ``y_d(d)`` (the loops through ``d``) keeps only the
 paths that stop at their first arrival.
 
 Gradient (adjoint): for the trips to ``d`` from origins ``o_i``, the expected number of times turn
 ``t = (s -> b)`` (``s != d``) is taken is ``w_d(s) exp(-c_t) z_d(b)``, where ``w_d = (I - M_d)^{-T} q_d`` and
 ``q_d = sum_i e_{o_i} / z_d(o_i)``. Again by Sherman-Morrison, ``w_d = A^{-T} q_d - n_d A^{-T} e_d`` off
-``d`` (``n_d`` trips), so the adjoint is two more columns per destination, solved with the same factor
-(``trans="T"``). Per iteration: one factorisation and ``3 M`` triangular solves for ``M`` destinations.
+``d`` (``n_d`` trips), i.e. ``w_d = A^{-T} (q_d - n_d e_d)``: one more column per destination, solved with the
+same factor transposed. Per iteration: one factorisation and ``2 M`` solves for ``M`` destinations.
 
 Why not the soft value iteration of :mod:`drive_irl.mdp.roads` (kept as ``solver="value-iteration"``): its
 number of sweeps grows with the network's diameter in turns divided by how fast the soft values contract, which on
@@ -64,6 +65,89 @@ class PathSumDivergence(RouteError):
     """The MaxEnt path sums diverge (spectral radius of ``M`` >= 1): the costs are too small for the cycles."""
 
 
+class _LevelTriangular:
+    """Solve ``T X = B`` for a sparse triangular ``T`` (CSR) and a dense (S, M) block ``B``, level by level.
+
+    Why not ``SuperLU.solve``: on road networks its supernodes are single columns and its triangular solves run
+    at a few tens of Mflop/s, one right-hand side at a time (about 50 ms per column on a 70,000-link city), while
+    a fit needs thousands of columns per iteration. Rows are grouped into levels (a row depends only on rows of
+    earlier levels: Kahn's topological sort, vectorised); each level is one scipy CSR x dense product over all M
+    columns, so the work is ``nnz(T) * M`` in C and the Python overhead is per level (hundreds), not per row.
+    """
+
+    def __init__(self, T: sp.csr_matrix, levels: list[np.ndarray] | None = None):
+        T = T.tocsr()
+        self.n = T.shape[0]
+        diag = T.diagonal()
+        off = (T - sp.diags(diag)).tocsr()
+        off.eliminate_zeros()
+        self.levels = levels if levels is not None else _levels(off)
+        # rows and columns in level order: each level is then a contiguous block that depends on the rows
+        # before it only, so a solve is slices and products, no fancy indexing per level
+        self.order = np.concatenate(self.levels)
+        bounds = np.cumsum([0] + [len(r) for r in self.levels])
+        Tp = off[self.order][:, self.order].tocsr()
+        self.blocks = [(int(a), int(b), Tp[a:b, :a] if a else None) for a, b in zip(bounds[:-1], bounds[1:])]
+        self.inv_diag = (1.0 / diag[self.order])[:, None]
+
+    def solve(self, B: np.ndarray) -> np.ndarray:
+        X = B[self.order]
+        for a, b, blk in self.blocks:
+            if blk is not None and blk.nnz:
+                X[a:b] -= blk @ X[:a]
+            X[a:b] *= self.inv_diag[a:b]
+        out = np.empty_like(X)
+        out[self.order] = X
+        return out
+
+
+def _levels(off: sp.csr_matrix) -> list[np.ndarray]:
+    """Rows of a triangular matrix's off-diagonal pattern grouped into dependency levels (Kahn's algorithm)."""
+    n = off.shape[0]
+    cnt = np.diff(off.indptr).astype(np.int64)
+    dep = off.tocsc()  # column j lists the rows that depend on row j
+    ready = np.flatnonzero(cnt == 0)
+    out = []
+    done = 0
+    while len(ready):
+        out.append(ready)
+        done += len(ready)
+        starts, ends = dep.indptr[ready], dep.indptr[ready + 1]
+        total = int((ends - starts).sum())
+        if total == 0:
+            break
+        idx = np.repeat(starts - np.concatenate([[0], np.cumsum(ends - starts)[:-1]]), ends - starts) + np.arange(total)
+        rows, dec = np.unique(dep.indices[idx], return_counts=True)  # O(work of this level), not O(n)
+        cnt[rows] -= dec
+        ready = rows[cnt[rows] == 0]
+    if done != n:
+        raise RouteError("internal error: the LU factor is not triangular")
+    return out
+
+
+class _Factor:
+    """``A = Pr^T L U Pc^T`` from SuperLU, with level-scheduled solves of ``A X = B`` and ``A^T X = B``."""
+
+    def __init__(self, lu):
+        self.perm_r, self.perm_c = lu.perm_r, lu.perm_c
+        L, U = lu.L.tocsr(), lu.U.tocsr()
+        self.L = _LevelTriangular(L)
+        self.U = _LevelTriangular(U)
+        self.Ut = _LevelTriangular(U.T.tocsr())
+        self.Lt = _LevelTriangular(L.T.tocsr())
+        self.nnz = int(L.nnz + U.nnz)
+
+    def solve(self, B: np.ndarray, trans: str = "N") -> np.ndarray:
+        B = np.asarray(B, dtype=float)
+        if trans == "N":  # L U (Pc^T x) = Pr b
+            pb = np.empty_like(B)
+            pb[self.perm_r] = B
+            return self.U.solve(self.L.solve(pb))[self.perm_c]
+        v = np.empty_like(B)  # U^T L^T (Pr x) = Pc^T b
+        v[self.perm_c] = B
+        return self.Lt.solve(self.Ut.solve(v))[self.perm_r]
+
+
 @dataclass
 class RecursiveLogit:
     """A factorised ``A = I - M`` for one cost vector.
@@ -75,8 +159,8 @@ class RecursiveLogit:
         Turn costs (>= :data:`~drive_irl.mdp.roads.COST_FLOOR`).
     expc : numpy.ndarray, shape (T,)
         ``exp(-costs)``, the non-zeros of ``M``.
-    lu : scipy.sparse.linalg.SuperLU
-        The LU factor of ``A`` (CSC).
+    lu : _Factor
+        The LU factor of ``A`` (SuperLU), with ``solve(B, trans="N" | "T")`` for dense (S, M) blocks.
     """
 
     net: RoadNetwork
@@ -87,7 +171,7 @@ class RecursiveLogit:
     @property
     def factor_nnz(self) -> int:
         """Non-zeros of L + U (the memory of the factor is about 12 bytes each)."""
-        return int(self.lu.L.nnz + self.lu.U.nnz)
+        return self.lu.nnz
 
     def solve_z(self, dests: np.ndarray) -> np.ndarray:
         """``Z[s, m] = z_{dests[m]}(s)``, shape (S, M): the path sums to each destination.
@@ -142,11 +226,13 @@ def factorize(net: RoadNetwork, costs: np.ndarray) -> RecursiveLogit:
     Mm = sp.csr_matrix((expc, net.turn_to, net.out_ptr), shape=(S, S))
     A = (sp.identity(S, format="csr") - Mm).tocsc()
     try:
-        lu = splu(A)
+        # diagonal pivots: I - M is a non-singular M-matrix wherever the path sums converge, whose LU needs no
+        # pivoting (and keeps the factor as sparse as the ordering makes it)
+        lu = splu(A, diag_pivot_thresh=0.0)
     except RuntimeError as exc:  # "Factor is exactly singular"
         raise PathSumDivergence(f"I - exp(-cost) is singular ({exc}): route costs are too small for the network's "
                                 "cycles; raise the weights or use a finite RHIP horizon") from None
-    return RecursiveLogit(net, costs, expc, lu)
+    return RecursiveLogit(net, costs, expc, _Factor(lu))
 
 
 def log_partition(net: RoadNetwork, costs: np.ndarray, dests: np.ndarray, *, batch_size: int = 256,
@@ -198,14 +284,12 @@ def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndar
                          f"{net.edge_ids[int(origins[i])]!r} under the model (or its path sum exp(-cost) underflows: "
                          "costs of thousands of nats; rescale the features)")
     vsum = float(-np.log(zo).sum())
-    # adjoint right-hand sides: q_d (one per destination) and e_d, solved together with the transposed factor
-    Q = np.zeros((S, 2 * M))
+    # adjoint: w_d = A^{-T} q_d - n_d A^{-T} e_d = A^{-T} (q_d - n_d e_d), one column per destination
+    Q = np.zeros((S, M))
     np.add.at(Q, (origins, cols), 1.0 / zo)
-    Q[dests, M + ar] = 1.0
-    n_d = np.bincount(cols, minlength=M).astype(float)
+    Q[dests, ar] -= np.bincount(cols, minlength=M).astype(float)
     with np.errstate(all="ignore"):
-        R = rl.lu.solve(Q, trans="T")
-        W = R[:, :M] - n_d[None, :] * R[:, M:]
+        W = rl.lu.solve(Q, trans="T")
     W[dests, ar] = 0.0  # a trip at its destination takes no further turn
     if not np.isfinite(W).all():
         raise PathSumDivergence("MaxEnt adjoint solution is not finite: route costs are too small for the cycles")

@@ -48,6 +48,7 @@ __all__ = [
     "rhip_backward",
     "rhip_forward",
     "road_network",
+    "road_network_from_tables",
     "shortest_to",
     "soft_backup",
     "to_tabular",
@@ -221,13 +222,15 @@ class RoadNetwork:
         try:
             s = np.fromiter((idx[e] for e in edges), dtype=np.int64, count=len(edges))
         except KeyError as exc:
-            raise RouteError(
-                f"{source}: vehicle {vehicle!r}: edge {exc.args[0]!r} is not in the network "
-                f"(or not usable by vehicle class {self.meta.get('vclass')!r})"
-            ) from None
+            where = (f"the link table ({self.meta.get('links')})" if self.meta.get("source") == "tables" else
+                     f"the network (or not usable by vehicle class {self.meta.get('vclass')!r})")
+            raise RouteError(f"{source}: vehicle {vehicle!r}: edge {exc.args[0]!r} is not in {where}") from None
         t = self.turn_index(s[:-1], s[1:])
         if (t < 0).any():
             k = int(np.flatnonzero(t < 0)[0])
+            if self.meta.get("source") == "tables":
+                raise RouteError(f"{source}: route {vehicle!r} uses the turn {edges[k]!r} -> {edges[k + 1]!r}, "
+                                 f"which is not listed in the turn table ({self.meta.get('turns')})")
             raise RouteError(f"{source}: vehicle {vehicle!r}: route has a gap: edge {edges[k]!r} is not connected to edge {edges[k + 1]!r}")
         return s, t
 
@@ -268,6 +271,7 @@ def road_network(
 
 
 def _from_tables(edges: pd.DataFrame, turns: pd.DataFrame, *, classes, junction_types, meta) -> RoadNetwork:
+    """The SUMO front door: SUMO-style edge / turn tables -> road-class cost features -> :func:`_build`."""
     from drive_irl.features.roads import _road_class, cost_features
 
     if classes is None:
@@ -275,23 +279,80 @@ def _from_tables(edges: pd.DataFrame, turns: pd.DataFrame, *, classes, junction_
     if junction_types is None:
         junction_types = sorted(set(turns["junction_type"]) - {"priority", "traffic_light", "dead_end", ""})
     cf = cost_features(edges, turns, classes=classes, junction_types=junction_types)
-    idx = pd.Index(edges["id"])
-    tf = idx.get_indexer(turns["from"])
-    tt = idx.get_indexer(turns["to"])
     meta = dict(meta, classes=list(classes), junction_types=list(junction_types),
                 user_columns=list(edges.attrs.get("user_columns", [])))
+    return _build(edges["id"].tolist(), turns["from"], turns["to"], cf, edges["length"].to_numpy(float),
+                  edges["free_flow_time"].to_numpy(float), meta)
+
+
+def _build(edge_ids: list[str], turn_from: Any, turn_to: Any, cf: Any, length: np.ndarray,
+           free_flow_time: np.ndarray, meta: dict[str, Any]) -> RoadNetwork:
+    """The one builder behind both front doors: ids and turn lists (edge ids) + cost features -> arrays."""
+    idx = pd.Index(edge_ids)
+    tf = idx.get_indexer(pd.Index(turn_from))
+    tt = idx.get_indexer(pd.Index(turn_to))
     return RoadNetwork(
-        edge_ids=edges["id"].tolist(),
+        edge_ids=list(edge_ids),
         turn_from=tf,
         turn_to=tt,
         features=cf.on_turns(tt),
         feature_specs=cf.specs,
         n_edge_features=len(cf.edge_specs),
         edge_features=cf.edge_values,
-        length=edges["length"].to_numpy(float),
-        free_flow_time=edges["free_flow_time"].to_numpy(float),
+        length=np.asarray(length, dtype=float),
+        free_flow_time=np.asarray(free_flow_time, dtype=float),
         meta=meta,
     )
+
+
+def road_network_from_tables(
+    links: str | os.PathLike | pd.DataFrame,
+    turns: str | os.PathLike | pd.DataFrame | None = None,
+    nodes: str | os.PathLike | pd.DataFrame | None = None,
+    *,
+    features: list[str] | None = None,
+) -> RoadNetwork:
+    """Build a :class:`RoadNetwork` from link, turn and node tables (CSV, Parquet or DataFrames).
+
+    The table front door to the builder the SUMO reader uses (:func:`road_network`). Table formats, units in
+    headers (``travel_time[min]``) and the default features are described in :mod:`drive_irl.features.road_tables`.
+    ``net.meta["feature_sources"]`` records each feature's name, table, column and unit (the fit copies it into
+    the reward JSON); ``net.meta["geometry"]`` holds the (S, 2, 2) link end points [m] when ``nodes`` are given.
+
+    Parameters
+    ----------
+    links : path or DataFrame
+        ``id`` and attributes of each directed link.
+    turns : path or DataFrame, optional
+        ``from``, ``to`` link ids of each allowed turn and its attributes; default: every pair of links that
+        meet at a node.
+    nodes : path or DataFrame, optional
+        ``id``, ``x``, ``y`` [m] (or ``lon``, ``lat``).
+    features : list of str, optional
+        Cost features (column names); default every numeric column but ``speed``.
+
+    Raises
+    ------
+    drive_irl.features.road_tables.NetworkTableError
+        For an unknown link in a turn, duplicate ids, negative or non-finite attributes (table, row, column).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> links = pd.DataFrame({"id": ["a", "b", "c"], "length": [100.0, 250.0, 80.0], "travel_time[s]": [9, 20, 8]})
+    >>> turns = pd.DataFrame({"from": ["a", "a"], "to": ["b", "c"], "left": [0.0, 1.0]})
+    >>> net = road_network_from_tables(links, turns)
+    >>> net.feature_names, net.n_states, net.n_turns
+    (['length', 'travel_time', 'link_constant', 'left'], 3, 2)
+    """
+    from drive_irl.features.road_tables import road_tables
+
+    rt = road_tables(links, turns, nodes, features=features)
+    meta = dict(rt.meta, net=None, source="tables", vclass=None, feature_sources=rt.sources,
+                features=[s["name"] for s in rt.sources])
+    if rt.geometry is not None:
+        meta["geometry"] = rt.geometry
+    return _build(rt.link_ids, rt.turn_from, rt.turn_to, rt.features, rt.length, rt.free_flow_time, meta)
 
 
 def grid_network(n: int, *, block: float = 100.0, seed: int = 0) -> RoadNetwork:

@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from drive_irl.cli.netargs import add_network_options, check_network_options, load_network, network_label
 from drive_irl.parallel import close_client, dask_client
 
 __all__ = ["dask_client", "register"]
@@ -43,17 +44,9 @@ def _add_backend(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
 
 
-def _load_net(path: str, *, vclass: str | None, edge_csv: str | None, model: Any = None):
-    """The network with the model's road classes; ``vclass`` None means the model's (else passenger)."""
-    from drive_irl.mdp.roads import road_network
-
-    kw: dict[str, Any] = {}
-    vc: str | None = "passenger" if vclass is None else _vclass(vclass)
-    if model is not None and model.mdp:
-        kw = {"classes": model.mdp.get("classes"), "junction_types": model.mdp.get("junction_types")}
-        if vclass is None:
-            vc = model.mdp.get("vclass")
-    return road_network(path, vclass=vc, edge_csv=edge_csv, **kw)
+def _load_net(args: argparse.Namespace, *, model: Any = None):
+    """The network of ``--net`` or ``--links/--turns/--nodes`` with the model's road classes / features."""
+    return load_network(args, model=model)
 
 
 def _vclass(s: str) -> str | None:
@@ -69,7 +62,12 @@ def _fit(args: argparse.Namespace) -> int:
     from drive_irl.irl.routes import fit_routes, fit_routes_deep, prepare_demos, save_deep
     from drive_irl.route_table import read_routes
 
-    net = _load_net(args.net, vclass=args.vclass, edge_csv=args.edge_features)
+    check_network_options(args)
+    if args.link_size and (args.deep or args.horizon is not None):
+        from drive_irl.errors import DriveIRLError
+
+        raise DriveIRLError("--link-size needs the linear MaxEnt fit (no --deep, --horizon inf)")
+    net = _load_net(args)
     table = read_routes(args.routes)
     demos = prepare_demos(net, table, source=str(args.routes))
     client = dask_client(args.scheduler, workers=args.workers) if args.backend == "dask" else None
@@ -84,11 +82,12 @@ def _fit(args: argparse.Namespace) -> int:
         else:
             bar = tqdm(total=args.max_iter, desc="fit", unit="iter", disable=args.quiet, file=sys.stderr)
             fit = fit_routes(net, demos, horizon=args.horizon, l2=args.l2, max_iter=args.max_iter,
-                             batch_size=args.batch_size, client=client,
+                             batch_size=args.batch_size, client=client, solver=args.solver,
+                             link_size=args.link_size,
                              progress=lambda i, l: (bar.update(1), bar.set_postfix(loss=f"{l:.4f}")))
             bar.close()
             reward, curve = fit.reward, fit.curve
-            reward.provenance.update({"routes": str(args.routes), "net": str(args.net)})
+            reward.provenance.update({"routes": str(args.routes), "net": str(args.net) if args.net else None})
             reward.save(args.out)
     finally:
         close_client(client)
@@ -123,7 +122,8 @@ def _job_key(args: argparse.Namespace, n_rows: int) -> dict[str, Any]:
                 h.update(block)
         return h.hexdigest()[:16]
 
-    return {"net": digest(args.net), "model": digest(args.model), "trips": digest(args.trips),
+    net = {k: digest(getattr(args, k)) for k in ("net", "links", "turns", "nodes") if getattr(args, k)}
+    return {"net": net, "features": args.features, "model": digest(args.model), "trips": digest(args.trips),
             "chunk_size": args.chunk_size, "rows": n_rows, "vclass": args.vclass,
             "samples": getattr(args, "samples", 0), "seed": getattr(args, "seed", 0)}
 
@@ -142,8 +142,9 @@ def _predict(args: argparse.Namespace) -> int:
         raise RouteFileError(f"{out}: --out must end in .xml (.rou.xml), .csv or .parquet")
     if out.exists() and not args.force and not args.resume:
         raise FileExistsError(f"{out}: exists; pass --force to overwrite")
+    check_network_options(args)
     model = load_reward(args.model)
-    net = _load_net(args.net, vclass=args.vclass, edge_csv=args.edge_features, model=model)
+    net = _load_net(args, model=model)
     costs = network_costs(model, net)
     horizon = model.mdp.get("horizon") if model.mdp else None
     trips = read_routes(args.trips)
@@ -203,49 +204,47 @@ def _predict(args: argparse.Namespace) -> int:
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from drive_irl.evaluate.routes import (
-        baseline_costs,
-        most_likely_routes,
-        route_log_likelihood,
-        route_metrics,
-    )
-    from drive_irl.irl.routes import network_costs, prepare_demos
+    from drive_irl.errors import DriveIRLError
+    from drive_irl.evaluate.routes import evaluate_routes
+    from drive_irl.irl.routes import prepare_demos
     from drive_irl.reward import load_reward
     from drive_irl.route_table import read_routes
     from drive_irl.schema import atomic_write
 
+    check_network_options(args)
+    if not args.predicted and not args.model:
+        raise DriveIRLError("give --predicted ROUTES and/or --model MODEL.json to evaluate")
+    if args.json and Path(args.json).exists() and not args.force:
+        raise FileExistsError(f"{args.json}: exists; pass --force to overwrite")
     model = load_reward(args.model) if args.model else None
-    net = _load_net(args.net, vclass=args.vclass, edge_csv=args.edge_features, model=model)
+    net = _load_net(args, model=model)
     obs_t = read_routes(args.observed)
-    pred_t = read_routes(args.predicted)
     demos = prepare_demos(net, obs_t, source=str(args.observed))
-    by_id = dict(zip(pred_t["id"], pred_t["edges"]))
-    predicted = []
-    for vid in demos.ids:
-        e = by_id.get(vid)
-        if e is None or (not isinstance(e, str)):
-            predicted.append(None)
-            continue
-        predicted.append(net.encode_route(e.split(), vehicle=vid, source=str(args.predicted))[0])
-    res: dict[str, Any] = {"predicted": route_metrics(net, demos.routes, predicted)}
-    res["predicted"]["n_ids_without_prediction"] = int(sum(p is None for p in predicted))
-    for kind in ("fastest", "shortest"):
-        res[f"baseline_{kind}"] = route_metrics(net, demos.routes, most_likely_routes(net, baseline_costs(net, kind), demos.origin, demos.dest))
-    if model is not None:
-        horizon = model.mdp.get("horizon") if model.mdp else None
-        ll = route_log_likelihood(net, network_costs(model, net), demos.routes, horizon=horizon)
-        res["model_mean_log_likelihood"] = float(np.mean(ll))
+    predicted = None
+    if args.predicted:
+        pred_t = read_routes(args.predicted)
+        by_id = dict(zip(pred_t["id"], pred_t["edges"]))
+        predicted = []
+        for vid in demos.ids:
+            e = by_id.get(vid)
+            if e is None or (not isinstance(e, str)):
+                predicted.append(None)
+                continue
+            predicted.append(net.encode_route(e.split(), vehicle=vid, source=str(args.predicted))[0])
+    res = evaluate_routes(net, demos.routes, model=model, predicted=predicted)
+    if "model" in res:  # the former top-level key, kept for scripts that read it
+        res["model_mean_log_likelihood"] = res["model"]["mean_log_likelihood"]
     text = json.dumps(res, indent=2)
-    print(f"{'':18s} {'exact':>7s} {'IoU':>7s} {'dist%':>7s} {'>=90%':>7s}  (n={len(demos)})")
+    print(f"{'':18s} {'LL/route':>9s} {'LL/turn':>8s} {'exact':>7s} {'IoU':>7s} {'dist%':>7s} {'>=90%':>7s}  (n={len(demos)})")
     for name, m in res.items():
-        if isinstance(m, dict):
-            print(f"{name:18s} {m['exact_match']:7.3f} {m['mean_iou']:7.3f} {m['distance_matched']:7.3f} {m['trips_90pct']:7.3f}")
-    if model is not None:
-        print(f"model mean log-likelihood per trip: {res['model_mean_log_likelihood']:.4f}")
+        if isinstance(m, dict) and "exact_match" in m:
+            ll = m.get("mean_log_likelihood")
+            lt = m.get("log_likelihood_per_decision")
+            lls = f"{ll:9.3f} {lt:8.4f}" if ll is not None else f"{'-':>9s} {'-':>8s}"
+            print(f"{name:18s} {lls} {m['exact_match']:7.3f} {m['mean_iou']:7.3f} {m['distance_matched']:7.3f} "
+                  f"{m['trips_90pct']:7.3f}")
     if args.json:
-        atomic_write(args.json, lambda tmp: Path(tmp).write_text(text))
+        atomic_write(args.json, lambda tmp: Path(tmp).write_text(text), force=args.force)
     return 0
 
 
@@ -254,7 +253,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 def register(reg: Any) -> None:
     p = reg.routes.add_parser("fit", help="learn route costs from observed routes (MaxEnt / RHIP)")
-    p.add_argument("--net", required=True, help="SUMO network .net.xml")
+    add_network_options(p)
     p.add_argument("--routes", required=True, help="observed routes: SUMO route file, CSV or Parquet (id, edges)")
     p.add_argument("--out", required=True, help="model JSON (a drive_irl Reward, kind 'route')")
     p.add_argument("--horizon", type=_horizon, default=None, metavar="H",
@@ -265,13 +264,19 @@ def register(reg: Any) -> None:
     p.add_argument("--vclass", default="passenger", help="SUMO vehicle class whose edges are usable ('all': any)")
     p.add_argument("--edge-features", metavar="CSV", help="extra per-edge cost columns (id, col1, ...), >= 0")
     p.add_argument("--deep", action="store_true", help="deep variant: a torch MLP over turn features")
+    p.add_argument("--solver", choices=["linear", "value-iteration"], default="linear",
+                   help="MaxEnt solver: 'linear' = recursive logit, sparse LU (default); 'value-iteration' = "
+                        "soft backups (the former method)")
+    p.add_argument("--link-size", action="store_true",
+                   help="add the link-size attribute (Fosgerau et al. 2013): a per-destination correction for "
+                        "overlapping paths (linear MaxEnt only; one factorisation per destination)")
     p.add_argument("--curve", metavar="CSV", help="write the training curve")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_backend(p)
     p.set_defaults(func=_fit)
 
     p = reg.routes.add_parser("predict", help="most likely route of each trip under a learned model")
-    p.add_argument("--net", required=True)
+    add_network_options(p)
     p.add_argument("--model", required=True, help="model JSON from 'routes fit'")
     p.add_argument("--trips", required=True, help="SUMO <trip>/<vehicle> file, or CSV/Parquet with id,from,to")
     p.add_argument("--out", required=True, help="predicted routes: .rou.xml, .csv or .parquet")
@@ -289,11 +294,13 @@ def register(reg: Any) -> None:
     p.set_defaults(func=_predict)
 
     p = reg.routes.add_parser("evaluate", help="route-accuracy metrics of predictions against observed routes")
-    p.add_argument("--net", required=True)
-    p.add_argument("--observed", required=True, help="observed routes")
-    p.add_argument("--predicted", required=True, help="predicted routes (matched by id)")
-    p.add_argument("--model", help="model JSON: also report the mean log-likelihood of the observed routes")
+    add_network_options(p)
+    p.add_argument("--observed", required=True, help="observed (held-out) routes")
+    p.add_argument("--predicted", help="predicted routes (matched by id)")
+    p.add_argument("--model", help="model JSON: its held-out log-likelihood (per route and per decision) and the "
+                   "accuracy of its most likely routes, beside the fastest and shortest paths")
     p.add_argument("--json", metavar="OUT", help="write the metrics as JSON")
+    p.add_argument("--force", action="store_true", help="overwrite an existing --json file")
     p.add_argument("--vclass", default=None, help="vehicle class (default: the model's, else passenger)")
     p.add_argument("--edge-features", metavar="CSV")
     p.set_defaults(func=_evaluate)

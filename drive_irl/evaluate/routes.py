@@ -26,6 +26,7 @@ __all__ = [
     "baseline_costs",
     "destination_posterior",
     "encode_trips",
+    "evaluate_routes",
     "most_likely_routes",
     "next_turn_probabilities",
     "route_log_likelihood",
@@ -163,13 +164,28 @@ def sample_routes(net: RoadNetwork, costs: np.ndarray, origins: np.ndarray, dest
 
 
 def route_log_likelihood(net: RoadNetwork, costs: np.ndarray, routes: list[np.ndarray], *,
-                         horizon: int | None = None, batch_size: int = 64) -> np.ndarray:
-    """``-loss_i`` of each route (its MaxEnt log-probability when ``horizon`` is None), shape (N,)."""
+                         horizon: int | None = None, batch_size: int = 64, solver: str = "linear") -> np.ndarray:
+    """``-loss_i`` of each route (its MaxEnt log-probability when ``horizon`` is None), shape (N,).
+
+    MaxEnt's partition function comes from the recursive logit's linear system (``solver="linear"``, one sparse
+    LU for all destinations, :mod:`drive_irl.mdp.recursive_logit`) or from soft value iteration
+    (``"value-iteration"``).
+    """
     o = np.array([r[0] for r in routes])
     d = np.array([r[-1] for r in routes])
     cost = np.array([costs[net.turn_index(r[:-1], r[1:])].sum() for r in routes])
     ud, col = np.unique(d, return_inverse=True)
     V = np.empty(len(routes))
+    if horizon is None and solver == "linear":
+        from drive_irl.mdp import recursive_logit as rl
+
+        fac = rl.factorize(net, costs, many_columns=len(ud) > 4)
+        for b0 in range(0, len(ud), batch_size):
+            sel = np.flatnonzero((col >= b0) & (col < b0 + batch_size))
+            Z = fac.solve_z(ud[b0:b0 + batch_size])
+            with np.errstate(divide="ignore"):
+                V[sel] = -np.log(Z[o[sel], col[sel] - b0])
+        return V - cost
     for b0 in range(0, len(ud), batch_size):
         sel = np.flatnonzero((col >= b0) & (col < b0 + batch_size))
         back = rhip_backward(net, costs, ud[b0:b0 + batch_size], horizon=horizon, origins=o[sel])
@@ -395,3 +411,58 @@ def sample_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame, *, n:
             row.update(edges=uniq[j], alternative=a, probability=counts[j] / n)
             rows.append(row)
     return coerce_routes(pd.DataFrame(rows)), errors
+
+
+def evaluate_routes(net: RoadNetwork, observed: list[np.ndarray], *, model: Any = None,
+                    predicted: list[np.ndarray | None] | None = None) -> dict[str, Any]:
+    """Held-out route metrics of a model, of given predictions and of the fastest / shortest paths, in one table.
+
+    Parameters
+    ----------
+    observed : list of numpy.ndarray
+        Held-out routes (edge indices, origin first, destination last).
+    model : drive_irl.reward.Reward, optional
+        A route reward (linear, deep, RHIP or link-size): reported as ``model`` with the mean log-likelihood
+        of the observed routes per route and per decision (turn) and the accuracy of its most likely routes.
+    predicted : list, optional
+        Routes predicted elsewhere (None where missing), reported as ``predicted``.
+
+    Returns
+    -------
+    dict
+        ``{name: metrics}`` with the keys of :func:`route_metrics`, plus ``mean_log_likelihood`` [nats per
+        route] and ``log_likelihood_per_decision`` [nats per turn taken] for the model. The fastest / shortest
+        paths are deterministic (log-likelihood -inf off their path), so they have accuracy only.
+    """
+    from drive_irl.irl.routes import link_size_costs, network_costs
+
+    o = np.array([r[0] for r in observed], dtype=np.int64)
+    d = np.array([r[-1] for r in observed], dtype=np.int64)
+    res: dict[str, Any] = {}
+    if model is not None:
+        horizon = model.mdp.get("horizon") if model.mdp else None
+        if (model.mdp or {}).get("link_size"):
+            ud, C = link_size_costs(model, net, o, d)
+            col = np.searchsorted(ud, d)
+            ll = np.empty(len(observed))
+            ml: list[np.ndarray | None] = [None] * len(observed)
+            for m in range(len(ud)):
+                sel = np.flatnonzero(col == m)
+                ll[sel] = route_log_likelihood(net, C[:, m], [observed[i] for i in sel], horizon=None)
+                for i, r in zip(sel, most_likely_routes(net, C[:, m], o[sel], d[sel])):
+                    ml[i] = r
+        else:
+            costs = network_costs(model, net)
+            ll = route_log_likelihood(net, costs, observed, horizon=horizon)
+            ml = most_likely_routes(net, costs, o, d)
+        m = route_metrics(net, observed, ml)
+        turns = sum(len(r) - 1 for r in observed)
+        m["mean_log_likelihood"] = float(np.mean(ll))
+        m["log_likelihood_per_decision"] = float(ll.sum() / max(turns, 1))
+        res["model"] = m
+    if predicted is not None:
+        res["predicted"] = route_metrics(net, observed, predicted)
+        res["predicted"]["n_ids_without_prediction"] = int(sum(p is None for p in predicted))
+    for kind in ("fastest", "shortest"):
+        res[f"baseline_{kind}"] = route_metrics(net, observed, most_likely_routes(net, baseline_costs(net, kind), o, d))
+    return res

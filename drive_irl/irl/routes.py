@@ -36,7 +36,7 @@ from scipy.optimize import minimize
 from drive_irl.errors import DriveIRLError
 from drive_irl.mdp import recursive_logit as rl
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError, rhip_backward, rhip_forward
-from drive_irl.reward import Reward
+from drive_irl.reward import FeatureSpec, Reward
 
 #: MaxEnt solvers of :func:`route_objective` / :func:`fit_routes` (``horizon=None``).
 SOLVERS = ("linear", "value-iteration")
@@ -48,6 +48,8 @@ __all__ = [
     "check_model_network",
     "fit_routes",
     "fit_routes_deep",
+    "link_size_attribute",
+    "link_size_costs",
     "network_costs",
     "prepare_demos",
     "route_objective",
@@ -228,6 +230,7 @@ def fit_routes(
     progress: Callable[[int, float], None] | None = None,
     soft_max_iter: int = 500,
     solver: str = "linear",
+    link_size: bool = False,
 ) -> RouteFit:
     """Learn route-cost weights from observed routes (MaxEnt for ``horizon=None``, RHIP for a finite H).
 
@@ -253,6 +256,12 @@ def fit_routes(
         solves the recursive logit's sparse linear system, one LU factor per iteration for every destination
         (Fosgerau et al. 2013); ``"value-iteration"`` iterates soft backups (at most ``soft_max_iter``), the
         baseline. Ignored for a finite horizon.
+    link_size : bool
+        Add the link-size attribute of Fosgerau et al. (2013) as a cost feature ``link_size``: for each
+        destination, the expected number of entries of each link by that destination's trips under the base
+        (starting-weight, fastest-path-like) logit -- large on links that many overlapping paths share. Its
+        weight is >= 0 like the others. Costs then depend on the destination, so each destination gets its own
+        factorisation (MaxEnt, linear solver only). See :func:`link_size_attribute`.
 
     Returns
     -------
@@ -277,6 +286,10 @@ def fit_routes(
         raise RouteFitError(f"solver: expected one of {list(SOLVERS)}, got {solver!r}")
     if not isinstance(demos, RouteDemos):
         demos = prepare_demos(net, demos)
+    if link_size:
+        if horizon is not None or solver != "linear":
+            raise RouteFitError("link_size needs MaxEnt with the linear solver (horizon=None, solver='linear')")
+        return _fit_link_size(net, demos, l2=l2, max_iter=max_iter, tol=tol, w0=w0, progress=progress)
     X = net.features
     w = _initial_weights(net) if w0 is None else np.asarray(w0, dtype=float).copy()
     net_future = client.scatter(net, broadcast=True) if client is not None else None
@@ -348,28 +361,169 @@ def fit_routes(
 
 
 def make_reward(net: RoadNetwork, w: np.ndarray, *, method: str, horizon: int | None, l2: float,
-                diagnostics: dict | None = None, curve: pd.DataFrame | None = None, network: dict | None = None) -> Reward:
-    """Wrap route-cost weights as a :class:`Reward` (``kind="route"``) that records how to rebuild the features."""
+                diagnostics: dict | None = None, curve: pd.DataFrame | None = None, network: dict | None = None,
+                link_size: dict | None = None) -> Reward:
+    """Wrap route-cost weights as a :class:`Reward` (``kind="route"``) that records how to rebuild the features.
+
+    A table network's reward also records, per feature, its name, table, column and unit
+    (``mdp.feature_sources``) and the tables it came from (``provenance``).
+    """
+    specs = list(net.feature_specs)
+    if link_size is not None:
+        specs.append(LINK_SIZE_SPEC)
+    prov = {"method": method, "paper": "Ziebart et al. 2008; Barnes et al. 2023 (RHIP)"
+            + ("; Fosgerau, Frejinger & Karlstrom 2013 (recursive logit, link size)" if link_size else ""),
+            "horizon": horizon, "l2": l2, "net": net.meta.get("net")}
+    mdp = {"type": "road", "vclass": net.meta.get("vclass"), "classes": net.meta.get("classes"),
+           "junction_types": net.meta.get("junction_types"), "user_columns": net.meta.get("user_columns", []),
+           "n_edge_features": net.n_edge_features, "cost_floor": COST_FLOOR, "horizon": horizon,
+           "sign": "weights are costs per feature unit (reward = -cost)"}
+    if net.meta.get("source") == "tables":
+        prov.update({k: net.meta.get(k) for k in ("links", "turns", "nodes")})
+        mdp.update({"network": "tables", "features": list(net.meta.get("features", net.feature_names)),
+                    "feature_sources": net.meta.get("feature_sources"), "derived": net.meta.get("derived")})
+    if link_size is not None:
+        mdp["link_size"] = link_size
     return Reward(
         kind="route",
-        features=list(net.feature_specs),
+        features=specs,
         weights=np.asarray(w, dtype=float),
-        provenance={"method": method, "paper": "Ziebart et al. 2008; Barnes et al. 2023 (RHIP)",
-                    "horizon": horizon, "l2": l2, "net": net.meta.get("net")},
-        mdp={"type": "road", "vclass": net.meta.get("vclass"), "classes": net.meta.get("classes"),
-             "junction_types": net.meta.get("junction_types"), "user_columns": net.meta.get("user_columns", []),
-             "n_edge_features": net.n_edge_features, "cost_floor": COST_FLOOR, "horizon": horizon,
-             "sign": "weights are costs per feature unit (reward = -cost)"},
+        provenance=prov,
+        mdp=mdp,
         network=network,
         extra={"diagnostics": diagnostics or {}, "training_curve": [] if curve is None else curve.to_dict("records")},
     )
+
+
+# ------------------------------------------------------------------------------------------ link-size attribute
+
+#: The link-size feature of :func:`fit_routes` with ``link_size=True``.
+LINK_SIZE_SPEC = FeatureSpec("link_size", "entries per trip",
+                             "expected entries of the link by a trip to the same destination under the base logit",
+                             "link-size attribute (Fosgerau et al. 2013): overlap of the paths to the destination")
+
+
+def link_size_attribute(net: RoadNetwork, base_costs: np.ndarray, origins: np.ndarray, dests: np.ndarray,
+                        *, batch_size: int = 64) -> tuple[np.ndarray, np.ndarray]:
+    """The link-size attribute per destination: ``LS[a, m]``, shape (S, M), with the destinations (M,).
+
+    ``LS[a, m]`` is the expected number of times a trip to ``dests[m]`` (from that destination's origins, mean
+    over its trips) enters link ``a`` under MaxEnt with ``base_costs`` -- the recursive logit of Fosgerau,
+    Frejinger & Karlstrom (2013), Section 4, computes the attribute from link flows of a base model in the same
+    way. Links shared by many of the paths to a destination get values near 1, links of one path among many
+    near 0.
+    """
+    origins = np.asarray(origins, dtype=np.int64)
+    ud, col = np.unique(np.asarray(dests, dtype=np.int64), return_inverse=True)
+    fac = rl.factorize(net, base_costs)
+    LS = np.zeros((net.n_states, len(ud)))
+    for b0 in range(0, len(ud), batch_size):
+        sel = (col >= b0) & (col < b0 + batch_size)
+        db = ud[b0:b0 + batch_size]
+        _, Dt = rl.batch_gradient_terms(fac, db, origins[sel], col[sel] - b0, per_destination=True)
+        n = np.bincount(col[sel] - b0, minlength=len(db)).astype(float)
+        LS[:, b0:b0 + len(db)] = (net.incidence_to @ Dt) / n[None, :]
+    return ud, LS
+
+
+def link_size_costs(reward: Reward, net: RoadNetwork, origins: np.ndarray, dests: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Per-destination turn costs (T, M) of a link-size model, for the distinct ``dests`` (M,) it returns."""
+    info = (reward.mdp or {}).get("link_size")
+    if not info:
+        raise RouteError("reward has no link-size attribute (field 'mdp.link_size')")
+    k = len(net.feature_specs)
+    base = net.turn_costs(np.asarray(info["base_weights"], dtype=float))
+    ud, LS = link_size_attribute(net, base, origins, dests)
+    w = np.asarray(reward.weights, dtype=float)
+    c = np.maximum(net.features @ w[:k], COST_FLOOR)[:, None] + w[k] * LS[net.turn_to]
+    return ud, c
+
+
+def _fit_link_size(net: RoadNetwork, demos: RouteDemos, *, l2: float, max_iter: int, tol: float,
+                   w0: np.ndarray | None, progress: Callable[[int, float], None] | None) -> RouteFit:
+    """MaxEnt with the link-size attribute: one factorisation per destination (costs depend on it)."""
+    X = net.features
+    K = X.shape[1]
+    base_w = _initial_weights(net)
+    base = net.turn_costs(base_w)
+    for _ in range(30):  # the base model itself needs finite path sums (as in fit_routes' start)
+        try:
+            ud, LS = link_size_attribute(net, base, demos.origin, demos.dest)
+            break
+        except rl.PathSumDivergence:
+            base_w, base = 2.0 * base_w, 2.0 * base
+    col = np.searchsorted(ud, demos.dest)
+    groups = [np.flatnonzero(col == m) for m in range(len(ud))]
+    counts = np.zeros((net.n_turns, len(ud)))
+    for i, r in enumerate(demos.routes):
+        if len(r) > 1:
+            np.add.at(counts[:, col[i]], net.turn_index(r[:-1], r[1:]), 1.0)
+    LS_t = LS[net.turn_to]  # (T, M): the link-size feature of each turn, per destination
+    N = len(demos)
+    state = {"evals": 0, "last": None, "diverged": 0}
+    rows: list[dict[str, Any]] = []
+    t0 = time.perf_counter()
+
+    def fun(wv: np.ndarray) -> tuple[float, np.ndarray]:
+        base_c = np.maximum(X @ wv[:K], COST_FLOOR)
+        loss, g_c, g_ls = 0.0, np.zeros(net.n_turns), 0.0
+        try:
+            for m, sel in enumerate(groups):
+                c = base_c + wv[K] * LS_t[:, m]
+                fac = rl.factorize(net, c, many_columns=False)
+                vsum, D = rl.batch_gradient_terms(fac, ud[m:m + 1], demos.origin[sel], np.zeros(len(sel), np.int64))
+                diff = counts[:, m] - D
+                loss += float(counts[:, m] @ c) - vsum
+                g_c += diff
+                g_ls += float(LS_t[:, m] @ diff)
+        except rl.PathSumDivergence:
+            if state["evals"] == 0:
+                raise
+            state["diverged"] += 1
+            return float("inf"), np.zeros_like(wv)
+        state["evals"] += 1
+        state["last"] = loss / N
+        g = np.concatenate([X.T @ g_c, [g_ls]]) / N + l2 * wv
+        return loss / N + 0.5 * l2 * float(wv @ wv), g
+
+    w = np.concatenate([base_w if w0 is None else np.asarray(w0, dtype=float)[:K], [0.0]])
+    if w0 is not None and len(w0) == K + 1:
+        w[K] = float(w0[K])
+    obj0, g0 = fun(w)
+    rows.append({"iteration": 0, "loss": state["last"], "objective": obj0, "grad_norm": float(np.linalg.norm(g0)),
+                 "seconds": time.perf_counter() - t0})
+
+    def callback(wv: np.ndarray) -> None:
+        rows.append({"iteration": len(rows), "loss": state["last"], "objective": state["last"] + 0.5 * l2 * float(wv @ wv),
+                     "grad_norm": float("nan"), "seconds": time.perf_counter() - t0})
+        if progress is not None:
+            progress(len(rows) - 1, state["last"])
+
+    res = minimize(fun, w, jac=True, method="L-BFGS-B", bounds=[(0.0, None)] * len(w), callback=callback,
+                   options={"maxiter": max_iter, "ftol": tol, "gtol": 1e-6})
+    final_obj, _ = fun(res.x)
+    curve = pd.DataFrame(rows)
+    diag = {"optimizer": "L-BFGS-B", "message": str(res.message), "success": bool(res.success),
+            "iterations": int(res.nit), "evaluations": state["evals"], "final_loss": state["last"],
+            "final_objective": final_obj, "solver": "linear, one factorisation per destination",
+            "diverged_evaluations": state["diverged"], "n_trips": N, "n_destinations": len(ud),
+            "seconds": time.perf_counter() - t0}
+    reward = make_reward(net, res.x, method="maxent_link_size", horizon=None, l2=l2, diagnostics=diag, curve=curve,
+                         link_size={"base_weights": base_w.tolist(),
+                                    "definition": "expected entries per trip to the destination under the base "
+                                                  "weights (MaxEnt), from the trips' own origins"})
+    return RouteFit(reward, curve, diag)
 
 
 def check_model_network(reward: Reward, net: RoadNetwork, *, source: str = "model") -> None:
     """Raise :class:`RouteError` unless the network's features are the model's (same names, same order)."""
     if reward.kind != "route":
         raise RouteError(f"{source}: reward kind is {reward.kind!r}, expected 'route'")
-    if reward.feature_names != net.feature_names:
+    names = reward.feature_names
+    if (reward.mdp or {}).get("link_size") and names and names[-1] == LINK_SIZE_SPEC.name:
+        names = names[:-1]  # computed per destination, not a column of the network
+    if names != net.feature_names:
         missing = [n for n in reward.feature_names if n not in net.feature_names]
         raise RouteError(f"{source}: model features {reward.feature_names} do not match the network's "
                          f"{net.feature_names} (missing here: {missing}); build the network with the model's road classes")
@@ -378,6 +532,9 @@ def check_model_network(reward: Reward, net: RoadNetwork, *, source: str = "mode
 def network_costs(reward: Reward, net: RoadNetwork) -> np.ndarray:
     """Turn costs (T,) of a route reward on a network (linear, or the torch network of a deep reward)."""
     check_model_network(reward, net)
+    if (reward.mdp or {}).get("link_size"):
+        raise RouteError("a link-size model's costs depend on the destination and its trips' origins; use "
+                         "drive_irl.irl.routes.link_size_costs (routes evaluate does)")
     if reward.network and reward.network.get("format") == "torch_state_dict":
         return _deep_costs(reward, net)
     return net.turn_costs(reward.weights)

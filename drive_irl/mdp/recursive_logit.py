@@ -128,17 +128,22 @@ def _levels(off: sp.csr_matrix) -> list[np.ndarray]:
 class _Factor:
     """``A = Pr^T L U Pc^T`` from SuperLU, with level-scheduled solves of ``A X = B`` and ``A^T X = B``."""
 
-    def __init__(self, lu):
+    def __init__(self, lu, *, levels: bool = True):
         self.perm_r, self.perm_c = lu.perm_r, lu.perm_c
+        self.superlu = None if levels else lu
         L, U = lu.L.tocsr(), lu.U.tocsr()
+        self.nnz = int(L.nnz + U.nnz)
+        if not levels:  # a few columns only (one destination): SuperLU's own solve, no level structure to build
+            return
         self.L = _LevelTriangular(L)
         self.U = _LevelTriangular(U)
         self.Ut = _LevelTriangular(U.T.tocsr())
         self.Lt = _LevelTriangular(L.T.tocsr())
-        self.nnz = int(L.nnz + U.nnz)
 
     def solve(self, B: np.ndarray, trans: str = "N") -> np.ndarray:
         B = np.asarray(B, dtype=float)
+        if self.superlu is not None:
+            return self.superlu.solve(B, trans=trans)
         if trans == "N":  # L U (Pc^T x) = Pr b
             pb = np.empty_like(B)
             pb[self.perm_r] = B
@@ -207,13 +212,15 @@ def _check(Z: np.ndarray, dests: np.ndarray, net: RoadNetwork) -> None:
         )
 
 
-def factorize(net: RoadNetwork, costs: np.ndarray) -> RecursiveLogit:
+def factorize(net: RoadNetwork, costs: np.ndarray, *, many_columns: bool = True) -> RecursiveLogit:
     """Build ``A = I - M`` with ``M[s, b] = exp(-c(s -> b))`` and factorise it once (sparse LU).
 
     Parameters
     ----------
     costs : numpy.ndarray, shape (T,)
         Turn costs; floored at :data:`~drive_irl.mdp.roads.COST_FLOOR`.
+    many_columns : bool
+        Build the level structure for block solves (many destinations); False for one or two columns.
 
     Raises
     ------
@@ -232,7 +239,7 @@ def factorize(net: RoadNetwork, costs: np.ndarray) -> RecursiveLogit:
     except RuntimeError as exc:  # "Factor is exactly singular"
         raise PathSumDivergence(f"I - exp(-cost) is singular ({exc}): route costs are too small for the network's "
                                 "cycles; raise the weights or use a finite RHIP horizon") from None
-    return RecursiveLogit(net, costs, expc, _Factor(lu))
+    return RecursiveLogit(net, costs, expc, _Factor(lu, levels=many_columns))
 
 
 def log_partition(net: RoadNetwork, costs: np.ndarray, dests: np.ndarray, *, batch_size: int = 256,
@@ -250,8 +257,8 @@ def log_partition(net: RoadNetwork, costs: np.ndarray, dests: np.ndarray, *, bat
     return out
 
 
-def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndarray, cols: np.ndarray
-                         ) -> tuple[float, np.ndarray]:
+def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndarray, cols: np.ndarray, *,
+                         per_destination: bool = False) -> tuple[float, np.ndarray]:
     """For one batch of destinations: ``sum_i V(o_i; d_i)`` and the expected turn visits (T,) of its trips.
 
     Parameters
@@ -262,6 +269,8 @@ def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndar
         Distinct destination edges of the batch.
     origins, cols : numpy.ndarray of int, shape (N,)
         Origin edge of each trip and the column of its destination in ``dests``.
+    per_destination : bool
+        Return the visits as (T, M), per destination, instead of their sum (T,).
 
     Raises
     ------
@@ -294,6 +303,8 @@ def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndar
     if not np.isfinite(W).all():
         raise PathSumDivergence("MaxEnt adjoint solution is not finite: route costs are too small for the cycles")
     # expected visits of turn t = (s -> b): exp(-c_t) * sum_m W[s, m] Z[b, m]; row blocks bound the memory
+    if per_destination:
+        return vsum, rl.expc[:, None] * W[net.turn_from] * Z[net.turn_to]
     D = np.empty(net.n_turns)
     step = max(1, 4_000_000 // max(M, 1))
     for t0 in range(0, net.n_turns, step):

@@ -122,8 +122,8 @@ def _job_key(args: argparse.Namespace, n_rows: int) -> dict[str, Any]:
                 h.update(block)
         return h.hexdigest()[:16]
 
-    net = {k: digest(getattr(args, k)) for k in ("net", "links", "turns", "nodes") if getattr(args, k)}
-    return {"net": net, "features": args.features, "model": digest(args.model), "trips": digest(args.trips),
+    net = {k: digest(getattr(args, k)) for k in ("net", "links", "turns", "nodes") if getattr(args, k, None)}
+    return {"net": net, "features": getattr(args, "features", None), "model": digest(args.model), "trips": digest(args.trips),
             "chunk_size": args.chunk_size, "rows": n_rows, "vclass": args.vclass,
             "samples": getattr(args, "samples", 0), "seed": getattr(args, "seed", 0)}
 

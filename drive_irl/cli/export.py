@@ -12,8 +12,15 @@ from drive_irl.errors import DriveIRLError
 def register(reg) -> None:
     p = reg.top.add_parser("export", help="export a reward file for planners: json, sumo-weights, torchscript")
     p.add_argument("--reward", required=True, help="reward JSON (drive_irl format, any version up to this one's)")
-    p.add_argument("--format", required=True, choices=["json", "sumo-weights", "torchscript"])
-    p.add_argument("--net", default=None, help="sumo-weights: SUMO .net.xml (default: the network the reward was fitted on)")
+    p.add_argument("--format", required=True, choices=["json", "sumo-weights", "torchscript", "cost-table"],
+                   help="json: the reward file; sumo-weights: SUMO edge-data file (needs a SUMO network); "
+                        "torchscript: a scripted module; cost-table: CSV of the learned cost of every turn "
+                        "(from, to, cost) of a route reward on --net or --links/--turns")
+    p.add_argument("--net", default=None, help="sumo-weights / cost-table: SUMO .net.xml (default: the network the reward was fitted on)")
+    p.add_argument("--links", default=None, help="cost-table: link table of a table network (CSV or Parquet)")
+    p.add_argument("--turns", default=None, help="cost-table: turn table of a table network")
+    p.add_argument("--nodes", default=None, help="cost-table: node table of a table network")
+    p.add_argument("--features", default=None, help="cost-table: feature columns (default: the reward's)")
     p.add_argument("--edge-csv", default=None, help="sumo-weights: user edge-feature CSV, when the reward uses user columns")
     p.add_argument("--begin", type=float, default=0.0, help="sumo-weights: interval begin [s]")
     p.add_argument("--end", type=float, default=1e9, help="sumo-weights: interval end [s]")
@@ -41,6 +48,12 @@ def _export(a) -> int:
     from drive_irl import export as ex
     from drive_irl.reward import load_reward
 
+    if a.links and a.format != "cost-table":
+        raise DriveIRLError(f"--links: a table network has no SUMO edges; --format {a.format} "
+                            + ("needs a SUMO network (--net NET.net.xml)" if a.format == "sumo-weights"
+                               else "does not take a network") + "; use --format cost-table")
+    if a.format == "cost-table":
+        return _cost_table(a)
     r = load_reward(a.reward)
     out = Path(a.out)
     if a.format == "json":
@@ -60,6 +73,36 @@ def _export(a) -> int:
               f"duarouter -n {net} --weight-files {out} {' '.join(ex.DUAROUTER_OPTIONS)}")
         for n in vals.notes:
             print(f"note: {n}", file=sys.stderr)
+    return 0
+
+
+def _cost_table(a) -> int:
+    """The learned cost of every turn of the network (a route reward), as CSV ``from, to, cost``."""
+    import pandas as pd
+
+    from drive_irl.cli.netargs import load_network
+    from drive_irl.irl.routes import network_costs
+    from drive_irl.reward import load_reward
+    from drive_irl.schema import atomic_write
+
+    out = Path(a.out)
+    if out.exists() and not a.force:
+        raise FileExistsError(f"{out}: exists; pass --force to overwrite")
+    r = load_reward(a.reward)
+    if r.kind != "route":
+        raise DriveIRLError(f"{a.reward}: field 'kind' is {r.kind!r}; a cost table needs a 'route' reward")
+    if not a.net and not a.links:
+        a.net = r.provenance.get("net")
+        if not a.net:
+            raise DriveIRLError(f"{a.reward}: field 'provenance.net' does not name a SUMO network; pass --net or "
+                                "--links/--turns")
+    a.vclass, a.edge_features = None, a.edge_csv
+    net = load_network(a, model=r)
+    c = network_costs(r, net)
+    ids = net.edge_ids
+    df = pd.DataFrame({"from": [ids[i] for i in net.turn_from], "to": [ids[i] for i in net.turn_to], "cost": c})
+    atomic_write(out, lambda tmp: df.to_csv(tmp, index=False), force=a.force)
+    print(f"wrote {out}: {len(df)} turns, cost per turn (entering 'to' plus the turn itself)")
     return 0
 
 

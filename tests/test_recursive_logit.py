@@ -1,0 +1,99 @@
+"""Exact MaxEnt as the recursive logit (drive_irl.mdp.recursive_logit) against soft value iteration."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+
+from drive_irl.evaluate.routes import evaluate_routes, route_log_likelihood, routes_to_table, simulate_population
+from drive_irl.irl.routes import fit_routes, link_size_attribute, prepare_demos, route_objective
+from drive_irl.mdp import recursive_logit as rl
+from drive_irl.mdp.roads import grid_network, rhip_backward, road_network
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ROOT / "scenarios" / "routes" / "tiny.net.xml"
+
+
+def _population(net, n, seed):
+    rng = np.random.default_rng(seed)
+    w = rng.uniform(0.5, 2.0, size=len(net.feature_names))
+    o, d, R = simulate_population(net, w, n, seed=seed, min_hops=3)
+    return w, prepare_demos(net, routes_to_table(net, R))
+
+
+@pytest.mark.parametrize("which", ["grid", "tiny"])
+def test_objective_and_gradient_match_value_iteration_to_1e8(which):
+    net = grid_network(4, seed=1) if which == "grid" else road_network(TINY)
+    w, demos = _population(net, 15, 3)
+    c = net.turn_costs(w) * 0.8 + np.random.default_rng(4).uniform(0.0, 0.3, net.n_turns)
+    l_lin, g_lin, conv = route_objective(net, demos, c, horizon=None, batch_size=4)
+    l_vi, g_vi, conv_vi = route_objective(net, demos, c, horizon=None, batch_size=4, solver="value-iteration",
+                                          tol=1e-14, max_iter=200_000)
+    assert conv and conv_vi
+    assert abs(l_lin - l_vi) < 1e-8
+    np.testing.assert_allclose(g_lin, g_vi, atol=1e-8, rtol=0)
+    assert np.abs(g_lin).max() > 1e-3  # a gradient that is not trivially zero
+
+
+def test_log_partition_equals_converged_soft_values():
+    net = grid_network(5, seed=2)
+    c = net.turn_costs(np.random.default_rng(0).uniform(0.5, 2.0, len(net.feature_names)))
+    dests = np.array([0, 11, 37, 60])
+    V = rl.log_partition(net, c, dests, batch_size=3)
+    back = rhip_backward(net, c, dests, horizon=None, tol=1e-13, max_iter=100_000)
+    fin = np.isfinite(back.V_soft)
+    np.testing.assert_array_equal(np.isfinite(V), fin)
+    np.testing.assert_allclose(V[fin], back.V_soft[fin], atol=1e-9)
+    assert (V[dests, np.arange(4)] == 0).all()
+
+
+def test_level_scheduled_solves_match_the_matrix():
+    net = grid_network(6, seed=0)
+    c = net.turn_costs(np.ones(len(net.feature_names)))
+    fac = rl.factorize(net, c)
+    S = net.n_states
+    A = sp.identity(S) - sp.csr_matrix((np.exp(-c), net.turn_to, net.out_ptr), shape=(S, S))
+    B = np.random.default_rng(1).random((S, 7))
+    np.testing.assert_allclose(A @ fac.lu.solve(B), B, atol=1e-12)
+    np.testing.assert_allclose(A.T @ fac.lu.solve(B, trans="T"), B, atol=1e-12)
+
+
+def test_divergent_path_sums_are_a_clear_error():
+    net = grid_network(4, seed=1)
+    c = np.full(net.n_turns, 0.05)  # exp(-0.05) ~ 0.95 per turn, three out-turns per junction: sums diverge
+    with pytest.raises(rl.PathSumDivergence, match="diverge"):
+        rl.log_partition(net, c, np.array([3]))
+    # value iteration does not converge there either: the error is not an artefact of the solver
+    assert not rhip_backward(net, c, np.array([3]), horizon=None, max_iter=300).converged
+
+
+def test_fit_linear_equals_value_iteration_fit():
+    net = grid_network(4, seed=1)
+    _, demos = _population(net, 30, 5)
+    a = fit_routes(net, demos, max_iter=15)
+    b = fit_routes(net, demos, max_iter=15, solver="value-iteration", soft_max_iter=5000)
+    assert a.diagnostics["solver"] == "linear"
+    np.testing.assert_allclose(a.reward.weights, b.reward.weights, atol=1e-3)
+    ll = route_log_likelihood(net, net.turn_costs(a.reward.weights), demos.routes)
+    ll_vi = route_log_likelihood(net, net.turn_costs(a.reward.weights), demos.routes, solver="value-iteration")
+    np.testing.assert_allclose(ll, ll_vi, atol=1e-5)
+    assert np.mean(ll) == pytest.approx(-a.diagnostics["final_loss"], abs=1e-9)
+
+
+def test_link_size_attribute_and_nested_fit():
+    net = grid_network(4, seed=1)
+    _, demos = _population(net, 20, 6)
+    base = net.turn_costs(np.ones(len(net.feature_names)))
+    ud, LS = link_size_attribute(net, base, demos.origin, demos.dest)
+    # every trip enters its destination exactly once; flows are expected entries, so in [0, 1]-ish and >= 0
+    np.testing.assert_allclose(LS[ud, np.arange(len(ud))], 1.0, atol=1e-9)
+    assert (LS >= -1e-12).all()
+    lin = fit_routes(net, demos, max_iter=20)
+    ls = fit_routes(net, demos, max_iter=20, link_size=True)
+    assert ls.reward.feature_names[-1] == "link_size" and ls.reward.mdp["link_size"]["base_weights"]
+    # the link-size model nests the logit (weight 0): its training loss is no worse
+    assert ls.diagnostics["final_loss"] <= lin.diagnostics["final_loss"] + 1e-6
+    res = evaluate_routes(net, demos.routes, model=ls.reward)
+    assert res["model"]["mean_log_likelihood"] == pytest.approx(-ls.diagnostics["final_loss"], abs=1e-6)
+    assert res["model"]["log_likelihood_per_decision"] < 0

@@ -468,6 +468,17 @@ def route_feature_specs(classes: Sequence[str], junction_types: Sequence[str],
 
 def _route_specs(names: Sequence[str], mdp: dict[str, Any] | None) -> dict[str, FeatureSpec]:
     mdp = mdp or {}
+    extra: dict[str, FeatureSpec] = {}
+    if mdp.get("link_size"):
+        from drive_irl.features.road_tables import LINK_SIZE_SPEC
+
+        extra[LINK_SIZE_SPEC.name] = LINK_SIZE_SPEC
+    if mdp.get("network") == "tables":  # a network from tables: its features are the columns it records
+        from drive_irl.features.road_tables import table_feature_spec
+
+        src = mdp.get("feature_sources") or []
+        return {s["name"]: table_feature_spec(s["name"], s.get("unit", ""), s["table"], s["column"])
+                for s in src if isinstance(s, dict) and {"name", "table", "column"} <= set(s)} | extra
     if mdp.get("classes") is not None:
         classes, jts, user = mdp.get("classes") or [], mdp.get("junction_types") or [], mdp.get("user_columns") or []
     else:
@@ -476,7 +487,7 @@ def _route_specs(names: Sequence[str], mdp: dict[str, Any] | None) -> dict[str, 
         classes = [n[len("length_"):] for n in names if n.startswith("length_") and n not in fixed]
         jts = [n[len("junction_"):] for n in names if n.startswith("junction_")]
         user = []
-    return {s.name: s for s in route_feature_specs(classes, jts, user)}
+    return {s.name: s for s in route_feature_specs(classes, jts, user)} | extra
 
 
 def _infer_kind(names: Sequence[str]) -> str | None:

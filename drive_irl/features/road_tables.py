@@ -40,6 +40,8 @@ from drive_irl.reward import FeatureSpec
 
 __all__ = [
     "DEFAULT_UNITS",
+    "LINK_SIZE_SPEC",
+    "table_feature_spec",
     "NetworkTableError",
     "RoadTables",
     "read_road_table",
@@ -61,6 +63,18 @@ _SPEED_UNITS = {"m/s": 1.0, "km/h": 1 / 3.6, "kmh": 1 / 3.6, "mph": 0.44704}
 
 class NetworkTableError(DriveIRLError):
     """A link, turn or node table is unreadable or inconsistent; the message names the table, row and column."""
+
+
+#: The link-size cost feature (Fosgerau et al. 2013) of ``fit_routes(..., link_size=True)``: per destination.
+LINK_SIZE_SPEC = FeatureSpec("link_size", "entries per trip",
+                             "expected entries of the link by a trip to the same destination under the base logit",
+                             "link-size attribute (Fosgerau et al. 2013): overlap of the paths to the destination")
+
+
+def table_feature_spec(name: str, unit: str, table: str, header: str) -> FeatureSpec:
+    """The :class:`FeatureSpec` of a table column (the same one the reward loader checks a file against)."""
+    return FeatureSpec(name, unit, f"column {header!r} of the {table} table, as given",
+                       f"{'per link entered' if table == 'links' else 'per turn'}: {header}")
 
 
 def split_unit(header: str) -> tuple[str, str]:
@@ -149,9 +163,14 @@ def _numeric(df: pd.DataFrame, col: str, source: str, what: str) -> np.ndarray:
     bad = ~np.isfinite(v) | (v < 0)
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
-        raise NetworkTableError(f"{source}: {_row(source, i)}: {what} column {col!r} is {df[col].iloc[i]!r}; "
+        raise NetworkTableError(f"{source}: {_row(source, i)}: {what} column {col!r} is {_show(df[col].iloc[i])}; "
                                 "cost attributes must be finite numbers >= 0")
     return v
+
+
+def _show(v: Any) -> str:
+    """A cell as the user wrote it (``-1.0``, ``'abc'``), not numpy's repr."""
+    return repr(v.item()) if isinstance(v, np.generic) else repr(v)
 
 
 def _is_numeric(s: pd.Series) -> bool:
@@ -299,8 +318,7 @@ def road_tables(
         if not _is_numeric(df[header]) and pd.to_numeric(df[header], errors="coerce").isna().any():
             raise NetworkTableError(f"{src}: column {header!r} is not numeric; it cannot be a cost feature")
         vals = _numeric(df, header, src, table[:-1])
-        spec = FeatureSpec(name, unit, f"column {header!r} of the {table} table, as given",
-                           f"{'per link entered' if table == 'links' else 'per turn'}: {header}")
+        spec = table_feature_spec(name, unit, table, header)
         (especs if table == "links" else tspecs).append(spec)
         (ecols if table == "links" else tcols).append(vals)
         sources.append({"name": name, "table": table, "column": header, "unit": unit,
@@ -359,6 +377,6 @@ def _standard(L: pd.DataFrame, src: str, name: str, units: dict[str, float], *, 
         v = _numeric(L, h, src, "link")
         if positive and (v <= 0).any():
             i = int(np.flatnonzero(v <= 0)[0])
-            raise NetworkTableError(f"{src}: {_row(src, i)}: link column {h!r} is {L[h].iloc[i]!r}; expected > 0")
+            raise NetworkTableError(f"{src}: {_row(src, i)}: link column {h!r} is {_show(L[h].iloc[i])}; expected > 0")
         return v * units[unit]
     return None

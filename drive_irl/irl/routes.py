@@ -36,7 +36,8 @@ from scipy.optimize import minimize
 from drive_irl.errors import DriveIRLError
 from drive_irl.mdp import recursive_logit as rl
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError, rhip_backward, rhip_forward
-from drive_irl.reward import FeatureSpec, Reward
+from drive_irl.features.road_tables import LINK_SIZE_SPEC
+from drive_irl.reward import Reward
 
 #: MaxEnt solvers of :func:`route_objective` / :func:`fit_routes` (``horizon=None``).
 SOLVERS = ("linear", "value-iteration")
@@ -397,10 +398,6 @@ def make_reward(net: RoadNetwork, w: np.ndarray, *, method: str, horizon: int | 
 
 # ------------------------------------------------------------------------------------------ link-size attribute
 
-#: The link-size feature of :func:`fit_routes` with ``link_size=True``.
-LINK_SIZE_SPEC = FeatureSpec("link_size", "entries per trip",
-                             "expected entries of the link by a trip to the same destination under the base logit",
-                             "link-size attribute (Fosgerau et al. 2013): overlap of the paths to the destination")
 
 
 def link_size_attribute(net: RoadNetwork, base_costs: np.ndarray, origins: np.ndarray, dests: np.ndarray,

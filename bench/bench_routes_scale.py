@@ -1,0 +1,394 @@
+"""City-scale MaxEnt route fits: the recursive logit's linear system against soft value iteration, same run.
+
+Run: ``python bench/bench_routes_scale.py [--quick] [--parts a,b,c,growth,models]``. Writes
+``bench/results/routes_scale.{json,md}`` (``routes_scale_quick.*`` with ``--quick``).
+
+Parts:
+
+* (a) the shipped grid (``scenarios/routes/grid.net.xml``, 224 edges, ``train.rou.xml``): a full MaxEnt fit
+  with ``solver="linear"`` (new) and ``solver="value-iteration"`` (the former fit), same start, same run;
+* (b) a SUMO network built with ``netgenerate --rand`` (about 7,600 edges) and 3,000 routes from
+  ``randomTrips.py`` + ``duarouter --weights.random-factor 2`` (about 2,500 destinations), generated once and
+  cached under ``bench/.cache`` (not in git): the full linear fit end to end (network reading included), and
+  one objective + gradient evaluation of the former fit (its full fit did not finish in 400 s);
+* (c) Beijing (``../shared/data/real/beijing-taxi``, 70,310 links, read as tables), the matched paths of
+  ``beijing_set60`` and ``beijing_sparse``: the full linear fit, one evaluation of the former fit;
+* growth: per-iteration cost (one factorisation + the solves of 64 destinations) on synthetic grids of 1k to
+  1M links (:func:`drive_irl.mdp.roads.grid_network`), and on (b)'s network with 100 .. all destinations;
+* models: held-out log-likelihood and accuracy of linear MaxEnt, MaxEnt + link size, RHIP horizons and the deep
+  model on the shipped SUMO population (``train`` / ``test.rou.xml``) and on Beijing (alternate paths held out).
+
+Peak memory: ``tracemalloc`` peak of the numpy arrays of each step (SuperLU's factor lives in C and is
+reported separately as its non-zeros x 12 bytes) and the process's max RSS.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import resource
+import subprocess
+import sys
+import time
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+RESULTS = ROOT / "bench" / "results"
+CACHE = ROOT / "bench" / ".cache"
+SCEN = ROOT / "scenarios" / "routes"
+BEIJING = ROOT.parent / "shared" / "data" / "real" / "beijing-taxi"
+if not BEIJING.exists():
+    BEIJING = Path("/work/shared/data/real/beijing-taxi")
+
+
+def sumo_tool(name: str, tool: bool = False) -> str:
+    import sumo
+
+    return str(Path(sumo.SUMO_HOME) / ("tools" if tool else "bin") / name)
+
+
+def rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def measured(fn):
+    """``(seconds, numpy peak [MB], result)`` of ``fn()``."""
+    tracemalloc.start()
+    t = time.perf_counter()
+    out = fn()
+    s = time.perf_counter() - t
+    peak = tracemalloc.get_traced_memory()[1] / 2**20
+    tracemalloc.stop()
+    return s, peak, out
+
+
+def fit_row(name, net, demos, solver, **kw):
+    from drive_irl.irl.routes import fit_routes
+
+    s, peak, fit = measured(lambda: fit_routes(net, demos, solver=solver, **kw))
+    d = fit.diagnostics
+    return {"case": name, "solver": solver, "seconds": s, "iterations": d["iterations"], "evaluations": d["evaluations"],
+            "seconds_per_evaluation": d["seconds_per_evaluation"], "final_loss": d["final_loss"],
+            "numpy_peak_mb": peak, "weights": fit.reward.weights.tolist()}
+
+
+def eval_row(name, net, demos, solver, costs, **kw):
+    from drive_irl.irl.routes import route_objective
+
+    s, peak, (loss, g, conv) = measured(lambda: route_objective(net, demos, costs, horizon=None, solver=solver, **kw))
+    return {"case": name, "solver": solver, "seconds_per_evaluation": s, "loss": loss, "converged": conv,
+            "numpy_peak_mb": peak, "grad": g}
+
+
+# ------------------------------------------------------------------------------------------------ (b) network
+
+
+def sumo_city(quick: bool) -> tuple[Path, Path]:
+    """The netgenerate random network and its duarouter routes (generated once, cached)."""
+    CACHE.mkdir(parents=True, exist_ok=True)
+    net, trips, routes = CACHE / "rand.net.xml", CACHE / "rand.trips.xml", CACHE / "rand.rou.xml"
+    if not net.exists():
+        subprocess.run([sumo_tool("netgenerate"), "--rand", "--rand.iterations", "2500", "--seed", "1",
+                        "-o", str(net)], check=True, capture_output=True)
+    if not trips.exists():
+        subprocess.run([sys.executable, sumo_tool("randomTrips.py", tool=True), "-n", str(net), "-b", "0", "-e",
+                        "3000", "-p", "1", "--seed", "2", "--min-distance", "300", "-o", str(trips), "--validate"],
+                       check=True, capture_output=True)
+    if not routes.exists():
+        subprocess.run([sumo_tool("duarouter"), "-n", str(net), "-r", str(trips), "--weights.random-factor", "2",
+                        "--seed", "3", "--ignore-errors", "-o", str(routes), "--no-step-log"],
+                       check=True, capture_output=True)
+    return net, routes
+
+
+def beijing_data():
+    from drive_irl.sources.beijing import read_beijing_network, read_beijing_paths, read_beijing_trajectories
+    import warnings
+
+    bn = read_beijing_network(BEIJING)
+    tabs = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # announced point counts that differ by one (see sources.beijing)
+        for s in ("set60", "sparse"):
+            tr = read_beijing_trajectories(BEIJING / "manual_matched" / f"beijing_{s}.coor.txt")
+            r, _ = read_beijing_paths(BEIJING / "manual_matched" / f"beijing_{s}.txt", bn, trajectories=tr)
+            tabs.append(r)
+    links = bn.links.copy()
+    # user-level features from the tables: length on major / minor roads [m] (the README's recipe)
+    links["length_major[m]"] = links["length"] * links["major"]
+    links["length_minor[m]"] = links["length"] * links["minor"]
+    return links, bn.turns(), bn.nodes, pd.concat(tabs, ignore_index=True)
+
+
+BEIJING_FEATURES = ["travel_time", "length_major", "length_minor", "link_constant", "uturn"]
+
+
+# ------------------------------------------------------------------------------------------------ parts
+
+
+def part_a(quick):
+    from drive_irl.irl.routes import prepare_demos
+    from drive_irl.mdp.roads import road_network
+    from drive_irl.route_table import read_routes
+
+    net = road_network(SCEN / "grid.net.xml")
+    demos = prepare_demos(net, read_routes(SCEN / "train.rou.xml"))
+    rows = [fit_row("a: shipped grid", net, demos, "linear"),
+            fit_row("a: shipped grid", net, demos, "value-iteration")]
+    rows[0]["weights_max_abs_diff"] = float(np.max(np.abs(np.array(rows[0]["weights"]) - np.array(rows[1]["weights"]))))
+    return {"network": {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
+                        "destinations": int(len(np.unique(demos.dest)))}, "rows": rows}
+
+
+def part_b(quick):
+    from drive_irl.irl.routes import _initial_weights, prepare_demos
+    from drive_irl.mdp.roads import road_network
+    from drive_irl.route_table import read_routes
+
+    t0 = time.perf_counter()
+    netf, routesf = sumo_city(quick)
+    gen = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    net = road_network(netf)
+    demos = prepare_demos(net, read_routes(routesf))
+    load = time.perf_counter() - t0
+    info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
+            "destinations": int(len(np.unique(demos.dest))), "generate_seconds_once": gen, "load_seconds": load}
+    rows = []
+    r = fit_row("b: SUMO random city", net, demos, "linear", batch_size=256)
+    r["end_to_end_seconds"] = r["seconds"] + load
+    rows.append(r)
+    c = net.turn_costs(_initial_weights(net))
+    sub = demos
+    if quick:  # the former fit on a tenth of the trips (its evaluation costs grow with the destinations)
+        from drive_irl.irl.routes import RouteDemos
+
+        k = np.arange(0, len(demos), 10)
+        sub = RouteDemos([demos.ids[i] for i in k], demos.origin[k], demos.dest[k],
+                         np.zeros(net.n_turns), [demos.routes[i] for i in k])
+        for i in k:
+            rr = demos.routes[i]
+            np.add.at(sub.turn_counts, net.turn_index(rr[:-1], rr[1:]), 1.0)
+    lin = eval_row("b: one evaluation", net, sub, "linear", c, batch_size=256)
+    vi = eval_row("b: one evaluation", net, sub, "value-iteration", c, batch_size=256)
+    lin["grad_max_abs_diff"] = float(np.abs(lin["grad"] - vi["grad"]).max())
+    lin["loss_abs_diff"] = abs(lin["loss"] - vi["loss"])
+    info["evaluation_trips"] = len(sub)
+    for e in (lin, vi):
+        e.pop("grad")
+    return {"network": info, "rows": rows, "evaluations": [lin, vi]}
+
+
+def part_c(quick):
+    from drive_irl.irl.routes import _initial_weights, prepare_demos
+    from drive_irl.mdp.roads import road_network_from_tables
+
+    t0 = time.perf_counter()
+    links, turns, nodes, routes = beijing_data()
+    net = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
+    demos = prepare_demos(net, routes)
+    load = time.perf_counter() - t0
+    info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
+            "destinations": int(len(np.unique(demos.dest))), "load_seconds": load}
+    r = fit_row("c: Beijing (tables)", net, demos, "linear")
+    r["end_to_end_seconds"] = r["seconds"] + load
+    c = net.turn_costs(_initial_weights(net))
+    lin = eval_row("c: one evaluation", net, demos, "linear", c)
+    vi = eval_row("c: one evaluation", net, demos, "value-iteration", c)
+    lin["grad_max_abs_diff"] = float(np.abs(lin["grad"] - vi["grad"]).max())
+    lin["loss_abs_diff"] = abs(lin["loss"] - vi["loss"])
+    for e in (lin, vi):
+        e.pop("grad")
+    return {"network": info, "rows": [r], "evaluations": [lin, vi]}
+
+
+def part_growth(quick):
+    from drive_irl.irl.routes import _initial_weights
+    from drive_irl.mdp import recursive_logit as rl
+    from drive_irl.mdp.roads import grid_network, road_network
+
+    out = {"links": [], "destinations": []}
+    sizes = [16, 50, 100] if quick else [16, 50, 158, 500]
+    rng = np.random.default_rng(0)
+    for n in sizes:
+        net = grid_network(n, seed=0)
+        c = net.turn_costs(_initial_weights(net))
+        sf, pf, fac = measured(lambda: rl.factorize(net, c))
+        dests = rng.choice(net.n_states, 64, replace=False)
+        origins = rng.choice(net.n_states, 64)
+        ss, ps, _ = measured(lambda: rl.batch_gradient_terms(fac, dests, origins, np.arange(64)))
+        out["links"].append({"grid": n, "links": net.n_states, "turns": net.n_turns, "factor_seconds": sf,
+                             "factor_nnz": fac.factor_nnz, "factor_mb": fac.factor_nnz * 12 / 2**20,
+                             "solve_64_destinations_seconds": ss, "numpy_peak_mb": max(pf, ps), "rss_mb": rss_mb()})
+        print("growth", out["links"][-1], flush=True)
+        del fac, net
+    netf, _ = sumo_city(quick)
+    net = road_network(netf)
+    c = net.turn_costs(_initial_weights(net))
+    fac = rl.factorize(net, c)
+    for M in ([100, 400] if quick else [100, 300, 1000, 2500]):
+        dests = rng.choice(net.n_states, M, replace=False)
+        s, p, _ = measured(lambda: [rl.batch_gradient_terms(fac, dests[b:b + 256], dests[b:b + 256] * 0 + 1,
+                                                            np.arange(len(dests[b:b + 256])))
+                                    for b in range(0, M, 256)])
+        out["destinations"].append({"links": net.n_states, "destinations": M, "seconds": s, "numpy_peak_mb": p})
+        print("dests", out["destinations"][-1], flush=True)
+    return out
+
+
+def part_models(quick):
+    """Held-out log-likelihood and accuracy: linear MaxEnt vs link size, RHIP horizons, deep; same run."""
+    from drive_irl.evaluate.routes import evaluate_routes
+    from drive_irl.irl.routes import fit_routes, fit_routes_deep, prepare_demos
+    from drive_irl.mdp.roads import road_network, road_network_from_tables
+    from drive_irl.route_table import read_routes
+
+    cases = []
+    net = road_network(SCEN / "grid.net.xml")
+    cases.append(("shipped SUMO population (grid, train/test)", net,
+                  prepare_demos(net, read_routes(SCEN / "train.rou.xml")),
+                  prepare_demos(net, read_routes(SCEN / "test.rou.xml"))))
+    links, turns, nodes, routes = beijing_data()
+    bnet = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
+    tr, te = routes.iloc[0::2], routes.iloc[1::2]
+    cases.append(("Beijing matched paths (even rows train, odd rows test)", bnet, prepare_demos(bnet, tr),
+                  prepare_demos(bnet, te)))
+    out = []
+    for name, n, train, test in cases:
+        big = n.n_states > 10_000
+        models = [("MaxEnt (linear)", lambda: fit_routes(n, train, max_iter=30).reward)]
+        models.append(("MaxEnt + link size", lambda: fit_routes(n, train, max_iter=30 if not big else 10,
+                                                                link_size=True).reward))
+        for H in ([3, 10] if quick or big else [3, 10, 30]):
+            models.append((f"RHIP H={H}", lambda H=H: fit_routes(n, train, horizon=H, max_iter=30).reward))
+        if not big:
+            models.append(("deep MaxEnt (MLP)", lambda: fit_routes_deep(n, train, epochs=20 if quick else 60)))
+        rows = []
+        for label, make in models:
+            t = time.perf_counter()
+            try:
+                rew = make()
+            except Exception as exc:  # report, don't hide: a model that cannot fit gets its error in the table
+                rows.append({"model": label, "error": f"{type(exc).__name__}: {exc}"})
+                continue
+            fit_s = time.perf_counter() - t
+            if label.startswith("deep"):
+                rows.append({"model": label, "fit_seconds": fit_s, **_deep_metrics(n, *rew, test)})
+                print(name, rows[-1], flush=True)
+                continue
+            res = evaluate_routes(n, test.routes, model=rew)
+            rows.append({"model": label, "fit_seconds": fit_s, **res["model"]})
+            base = res["baseline_fastest"]
+            print(name, rows[-1], flush=True)
+        rows.append({"model": "fastest path", **base})
+        out.append({"case": name, "train": len(train), "test": len(test), "rows": rows})
+    return out
+
+
+def _deep_metrics(net, reward, curve, model, test):
+    """Held-out metrics of the deep model, its costs computed by the torch MLP it returned (not the linear
+    summary in ``reward.weights``)."""
+    import torch
+
+    from drive_irl.evaluate.routes import most_likely_routes, route_log_likelihood, route_metrics
+    from drive_irl.mdp.roads import COST_FLOOR
+
+    info = reward.network
+    with torch.no_grad():
+        X = torch.as_tensor(net.features / np.asarray(info["feature_scale"]), dtype=torch.float32)
+        c = model(X).squeeze(1).double().numpy() * float(info["cost_scale"])
+    c = np.maximum(c, COST_FLOOR)
+    ll = route_log_likelihood(net, c, test.routes)
+    m = route_metrics(net, test.routes, most_likely_routes(net, c, test.origin, test.dest))
+    m["mean_log_likelihood"] = float(np.mean(ll))
+    m["log_likelihood_per_decision"] = float(ll.sum() / sum(len(r) - 1 for r in test.routes))
+    return m
+
+
+def write(res, quick):
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    stem = "routes_scale_quick" if quick else "routes_scale"
+    (RESULTS / f"{stem}.json").write_text(json.dumps(res, indent=2, default=float))
+    lines = [f"# Route fits at city scale ({'--quick' if quick else 'full'})", "",
+             f"Machine: {platform.processor() or platform.machine()}, {res['cpus']} CPUs visible; "
+             f"command: `python bench/bench_routes_scale.py{' --quick' if quick else ''}`", ""]
+    for key in ("a", "b", "c"):
+        if key not in res:
+            continue
+        p = res[key]
+        lines += [f"## ({key}) {p['rows'][0]['case']}", "", f"network: {p['network']}", "",
+                  "| solver | fit s | end-to-end s | iterations | evaluations | s / evaluation | final loss | numpy peak MB |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for r in p["rows"]:
+            lines.append(f"| {r['solver']} | {r['seconds']:.1f} | {r.get('end_to_end_seconds', float('nan')):.1f} | "
+                         f"{r['iterations']} | {r['evaluations']} | {r['seconds_per_evaluation']:.2f} | "
+                         f"{r['final_loss']:.6f} | {r['numpy_peak_mb']:.0f} |")
+        if "weights_max_abs_diff" in p["rows"][0]:
+            lines.append(f"\nmax |w_linear - w_value_iteration| = {p['rows'][0]['weights_max_abs_diff']:.2e}")
+        if "evaluations" in p:
+            lines += ["", "| one objective + gradient | s | loss | numpy peak MB |", "|---|---|---|---|"]
+            for e in p["evaluations"]:
+                lines.append(f"| {e['solver']} | {e['seconds_per_evaluation']:.2f} | {e['loss']:.8f} | {e['numpy_peak_mb']:.0f} |")
+            e = p["evaluations"][0]
+            lines.append(f"\nsame point: |loss difference| = {e['loss_abs_diff']:.1e}, "
+                         f"max |gradient difference| = {e['grad_max_abs_diff']:.1e}")
+        lines.append("")
+    if "growth" in res:
+        g = res["growth"]
+        lines += ["## Growth with links (synthetic grids): one factorisation + solves for 64 destinations", "",
+                  "| links | turns | factor s | factor nnz | factor MB | 64-destination solve s | numpy peak MB | max RSS MB |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for r in g["links"]:
+            lines.append(f"| {r['links']} | {r['turns']} | {r['factor_seconds']:.2f} | {r['factor_nnz']} | "
+                         f"{r['factor_mb']:.0f} | {r['solve_64_destinations_seconds']:.2f} | {r['numpy_peak_mb']:.0f} | {r['rss_mb']:.0f} |")
+        lines += ["", "## Growth with destinations ((b)'s network, one factor)", "",
+                  "| destinations | solve s | numpy peak MB |", "|---|---|---|"]
+        for r in g["destinations"]:
+            lines.append(f"| {r['destinations']} | {r['seconds']:.2f} | {r['numpy_peak_mb']:.0f} |")
+        lines.append("")
+    if "models" in res:
+        for case in res["models"]:
+            lines += [f"## Models: {case['case']} ({case['train']} train, {case['test']} test routes)", "",
+                      "| model | LL / route | LL / decision | exact | IoU | distance matched | fit s |",
+                      "|---|---|---|---|---|---|---|"]
+            for r in case["rows"]:
+                if "error" in r:
+                    lines.append(f"| {r['model']} | error: {r['error'][:80]} | | | | | |")
+                    continue
+                if "exact_match" not in r:
+                    continue
+                ll = r.get("mean_log_likelihood")
+                lt = r.get("log_likelihood_per_decision")
+                lls = f"{ll:.3f} | {lt:.4f}" if ll is not None else "- | -"
+                lines.append(f"| {r['model']} | {lls} | {r['exact_match']:.3f} | {r['mean_iou']:.3f} | "
+                             f"{r['distance_matched']:.3f} | {r.get('fit_seconds', float('nan')):.1f} |")
+            lines.append("")
+    (RESULTS / f"{stem}.md").write_text("\n".join(lines))
+    print("\n".join(lines))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="smaller growth sizes; the former fit on a tenth of (b)")
+    ap.add_argument("--parts", default="a,b,c,growth,models", help="comma-separated: a, b, c, growth, models")
+    args = ap.parse_args()
+    import os
+
+    res = {"cpus": os.cpu_count(), "quick": args.quick}
+    prev = RESULTS / ("routes_scale_quick.json" if args.quick else "routes_scale.json")
+    if prev.exists():  # parts run separately accumulate in one results file
+        res = {**json.loads(prev.read_text()), **res}
+    for part in args.parts.split(","):
+        fn = {"a": part_a, "b": part_b, "c": part_c, "growth": part_growth, "models": part_models}[part.strip()]
+        res[part.strip()] = fn(args.quick)
+        write(res, args.quick)
+
+
+if __name__ == "__main__":
+    main()

@@ -108,8 +108,9 @@ def sumo_city(quick: bool) -> tuple[Path, Path]:
 
 
 def beijing_data():
-    from drive_irl.sources.beijing import read_beijing_network, read_beijing_paths, read_beijing_trajectories
     import warnings
+
+    from drive_irl.sources.beijing import read_beijing_network, read_beijing_paths, read_beijing_trajectories
 
     bn = read_beijing_network(BEIJING)
     tabs = []
@@ -143,7 +144,7 @@ def part_a(quick):
             fit_row("a: shipped grid", net, demos, "value-iteration")]
     rows[0]["weights_max_abs_diff"] = float(np.max(np.abs(np.array(rows[0]["weights"]) - np.array(rows[1]["weights"]))))
     return {"network": {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
-                        "destinations": int(len(np.unique(demos.dest)))}, "rows": rows}
+                        "destinations": len(np.unique(demos.dest))}, "rows": rows}
 
 
 def part_b(quick):
@@ -159,7 +160,7 @@ def part_b(quick):
     demos = prepare_demos(net, read_routes(routesf))
     load = time.perf_counter() - t0
     info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
-            "destinations": int(len(np.unique(demos.dest))), "generate_seconds_once": gen, "load_seconds": load}
+            "destinations": len(np.unique(demos.dest)), "generate_seconds_once": gen, "load_seconds": load}
     rows = []
     r = fit_row("b: SUMO random city", net, demos, "linear", batch_size=256)
     r["end_to_end_seconds"] = r["seconds"] + load
@@ -195,7 +196,7 @@ def part_c(quick):
     demos = prepare_demos(net, routes)
     load = time.perf_counter() - t0
     info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
-            "destinations": int(len(np.unique(demos.dest))), "load_seconds": load}
+            "destinations": len(np.unique(demos.dest)), "load_seconds": load}
     r = fit_row("c: Beijing (tables)", net, demos, "linear")
     r["end_to_end_seconds"] = r["seconds"] + load
     c = net.turn_costs(_initial_weights(net))
@@ -316,8 +317,8 @@ def write(res, quick):
     stem = "routes_scale_quick" if quick else "routes_scale"
     (RESULTS / f"{stem}.json").write_text(json.dumps(res, indent=2, default=float))
     lines = [f"# Route fits at city scale ({'--quick' if quick else 'full'})", "",
-             f"Machine: {platform.processor() or platform.machine()}, {res['cpus']} CPUs visible; "
-             f"command: `python bench/bench_routes_scale.py{' --quick' if quick else ''}`", ""]
+             (f"Machine: {platform.processor() or platform.machine()}, {res['cpus']} CPUs visible; "
+             f"command: `python bench/bench_routes_scale.py{' --quick' if quick else ''}`"), ""]
     for key in ("a", "b", "c"):
         if key not in res:
             continue

@@ -6,7 +6,12 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from drive_irl.evaluate.routes import evaluate_routes, route_log_likelihood, routes_to_table, simulate_population
+from drive_irl.evaluate.routes import (
+    evaluate_routes,
+    route_log_likelihood,
+    routes_to_table,
+    simulate_population,
+)
 from drive_irl.irl.routes import fit_routes, link_size_attribute, prepare_demos, route_objective
 from drive_irl.mdp import recursive_logit as rl
 from drive_irl.mdp.roads import grid_network, rhip_backward, road_network
@@ -18,7 +23,7 @@ TINY = ROOT / "scenarios" / "routes" / "tiny.net.xml"
 def _population(net, n, seed):
     rng = np.random.default_rng(seed)
     w = rng.uniform(0.5, 2.0, size=len(net.feature_names))
-    o, d, R = simulate_population(net, w, n, seed=seed, min_hops=3)
+    _o, _d, R = simulate_population(net, w, n, seed=seed, min_hops=3)
     return w, prepare_demos(net, routes_to_table(net, R))
 
 

@@ -78,7 +78,7 @@ def test_turns_derived_from_nodes_and_lengths_from_coordinates():
 
 
 def test_csv_and_parquet_give_the_same_network(tmp_path):
-    links, turns, nodes = _tables()
+    links, turns, _nodes = _tables()
     links.to_csv(tmp_path / "l.csv", index=False)
     turns.to_csv(tmp_path / "t.csv", index=False)
     links.to_parquet(tmp_path / "l.parquet")
@@ -130,7 +130,7 @@ def test_fit_on_tables_records_feature_sources_in_the_reward(tmp_path):
     links, turns, nodes = _tables()
     net = road_network_from_tables(links, turns, nodes)
     w = np.array([0.0, 1.5, 0.0, 0.8, 1.0])
-    o, d, R = simulate_population(net, w, 60, seed=1, min_hops=3)
+    _o, _d, R = simulate_population(net, w, 60, seed=1, min_hops=3)
     fit = fit_routes(net, routes_to_table(net, R), max_iter=20)
     fit.reward.save(tmp_path / "m.json")
     js = json.loads((tmp_path / "m.json").read_text())
@@ -147,7 +147,7 @@ def test_cli_tables_fit_predict_evaluate_export(tmp_path, capsys):
         df.to_csv(tmp_path / f"{name}.csv", index=False)
     net = road_network_from_tables(links, turns, nodes)
     w = np.array([0.0, 1.5, 0.0, 0.8, 1.0])
-    o, d, R = simulate_population(net, w, 80, seed=2, min_hops=3)
+    _o, _d, R = simulate_population(net, w, 80, seed=2, min_hops=3)
     routes_to_table(net, R[:60]).to_csv(tmp_path / "train.csv", index=False)
     routes_to_table(net, R[60:]).to_csv(tmp_path / "test.csv", index=False)
     netopts = ["--links", str(tmp_path / "links.csv"), "--turns", str(tmp_path / "turns.csv"),
@@ -206,6 +206,6 @@ def test_openstreetmap_through_netconvert(tmp_path):
     g = np.zeros(len(net.feature_names))
     g[net.feature_names.index("free_flow_time")] = 2.0
     g[net.feature_names.index("turn_left")] = 0.5
-    o, d, R = simulate_population(net, g, 30, seed=0, min_hops=2)
+    _o, _d, R = simulate_population(net, g, 30, seed=0, min_hops=2)
     fit = fit_routes(net, routes_to_table(net, R), max_iter=10)
     assert fit.diagnostics["final_loss"] < fit.curve["loss"].iloc[0]

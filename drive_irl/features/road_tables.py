@@ -41,12 +41,12 @@ from drive_irl.reward import FeatureSpec
 __all__ = [
     "DEFAULT_UNITS",
     "LINK_SIZE_SPEC",
-    "table_feature_spec",
     "NetworkTableError",
     "RoadTables",
     "read_road_table",
     "road_tables",
     "split_unit",
+    "table_feature_spec",
 ]
 
 #: Units of the standard columns when the header gives none.

@@ -41,6 +41,7 @@ destination batch; ``Z[s, m] = z_{dests[m]}(s)`` (0 where ``dests[m]`` cannot be
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -87,7 +88,7 @@ class _LevelTriangular:
         self.order = np.concatenate(self.levels)
         bounds = np.cumsum([0] + [len(r) for r in self.levels])
         Tp = off[self.order][:, self.order].tocsr()
-        self.blocks = [(int(a), int(b), Tp[a:b, :a] if a else None) for a, b in zip(bounds[:-1], bounds[1:])]
+        self.blocks = [(int(a), int(b), Tp[a:b, :a] if a else None) for a, b in itertools.pairwise(bounds)]
         self.inv_diag = (1.0 / diag[self.order])[:, None]
 
     def solve(self, B: np.ndarray) -> np.ndarray:

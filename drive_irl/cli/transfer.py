@@ -58,7 +58,6 @@ def _transfer(a) -> int:
     from drive_irl.reward import load_reward
     from drive_irl.schema import get_meta, read_table
     from drive_irl.sources.highway import Style, load_style
-
     from drive_irl.validate import check_output_dir, nonneg_int, optional, positive_int
 
     positive_int("--episodes", a.episodes)

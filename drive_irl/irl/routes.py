@@ -34,15 +34,23 @@ import pandas as pd
 from scipy.optimize import minimize
 
 from drive_irl.errors import DriveIRLError
+from drive_irl.features.road_tables import LINK_SIZE_SPEC
+from drive_irl.mdp import recursive_logit as rl
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError, rhip_backward, rhip_forward
 from drive_irl.reward import Reward
 
+#: MaxEnt solvers of :func:`route_objective` / :func:`fit_routes` (``horizon=None``).
+SOLVERS = ("linear", "value-iteration")
+
 __all__ = [
+    "SOLVERS",
     "RouteDemos",
     "RouteFit",
     "check_model_network",
     "fit_routes",
     "fit_routes_deep",
+    "link_size_attribute",
+    "link_size_costs",
     "network_costs",
     "prepare_demos",
     "route_objective",
@@ -111,16 +119,21 @@ def _batches(demos: RouteDemos, batch_size: int) -> list[tuple[np.ndarray, np.nd
 
 
 def batch_terms(net: RoadNetwork, costs: np.ndarray, batch: tuple, horizon: int | None,
-                max_iter: int = 500) -> tuple[float, np.ndarray, bool]:
+                max_iter: int = 500, tol: float = 1e-6, solver: str = "linear") -> tuple[float, np.ndarray, bool]:
     """For one destination batch: ``sum_i V^(H)(o_i)``, the expected turn visits (T,), and convergence.
 
-    A plain function of arrays (no closures) so that dask can ship it to a worker.
+    A plain function of arrays (no closures) so that dask can ship it to a worker. With ``horizon=None`` and
+    ``solver="linear"`` the batch factorises its own ``I - M`` (:mod:`drive_irl.mdp.recursive_logit`);
+    :func:`route_objective` shares one factor between the batches instead when it runs locally.
     """
     dests, orig, col = batch
-    back = rhip_backward(net, costs, dests, horizon=horizon, max_iter=max_iter, origins=orig, origin_cols=col)
+    if horizon is None and solver == "linear":
+        vsum, D = rl.batch_gradient_terms(rl.factorize(net, costs), dests, orig, col)
+        return vsum, D, True
+    back = rhip_backward(net, costs, dests, horizon=horizon, max_iter=max_iter, origins=orig, origin_cols=col, tol=tol)
     p0 = np.zeros((net.n_states, len(dests)))
     np.add.at(p0, (orig, col), 1.0)
-    D = rhip_forward(net, costs, back, p0, max_iter=max_iter)
+    D = rhip_forward(net, costs, back, p0, max_iter=max_iter, tol=min(1e-9, tol * 1e-3))
     v = back.soft_at(orig, col)
     if not np.isfinite(v).all():
         raise RouteError("a demonstrated destination is unreachable under the model (network changed?)")
@@ -137,8 +150,17 @@ def route_objective(
     client: Any = None,
     net_future: Any = None,
     max_iter: int = 500,
+    tol: float = 1e-6,
+    solver: str = "linear",
 ) -> tuple[float, np.ndarray, bool]:
     """Mean RHIP loss over the demonstrations and its gradient with respect to the turn costs.
+
+    Parameters
+    ----------
+    solver : {"linear", "value-iteration"}
+        MaxEnt (``horizon=None``) only: ``"linear"`` solves the recursive logit's sparse linear system with one
+        LU factor shared by every destination (:mod:`drive_irl.mdp.recursive_logit`); ``"value-iteration"``
+        iterates soft backups to a sup-change below ``tol`` (at most ``max_iter`` sweeps), the former method.
 
     Returns
     -------
@@ -149,12 +171,18 @@ def route_objective(
     converged : bool
         Whether every MaxEnt backward pass converged (always True for finite H).
     """
+    if solver not in SOLVERS:
+        raise RouteFitError(f"solver: expected one of {list(SOLVERS)}, got {solver!r}")
     batches = _batches(demos, batch_size)
-    if client is None:
-        parts = [batch_terms(net, costs, b, horizon, max_iter) for b in batches]
+    if client is None and horizon is None and solver == "linear":
+        fac = rl.factorize(net, costs)  # one factor for every destination batch of this cost vector
+        parts = [(*rl.batch_gradient_terms(fac, *b), True) for b in batches]
+    elif client is None:
+        parts = [batch_terms(net, costs, b, horizon, max_iter, tol, solver) for b in batches]
     else:
         futs = client.map(batch_terms, [net_future] * len(batches), [costs] * len(batches), batches,
-                          [horizon] * len(batches), [max_iter] * len(batches), pure=False)
+                          [horizon] * len(batches), [max_iter] * len(batches), [tol] * len(batches),
+                          [solver] * len(batches), pure=False)
         parts = client.gather(futs)
     vsum = sum(p[0] for p in parts)
     D = sum(p[1] for p in parts)
@@ -177,9 +205,15 @@ class RouteFit:
 def _initial_weights(net: RoadNetwork) -> np.ndarray:
     """Fastest-path costs scaled to about 2 per turn: high enough that MaxEnt's partition function is finite."""
     w = np.zeros(len(net.feature_specs))
-    k = net.feature_names.index("free_flow_time") if "free_flow_time" in net.feature_names else 0
+    names = net.feature_names
+    k = next((names.index(n) for n in ("free_flow_time", "travel_time", "length") if n in names), 0)
     mean = float(net.features[:, k].mean()) or 1.0
-    w[k] = 2.0 / mean
+    if "link_constant" in names and names[k] != "link_constant":
+        # table networks: half of the 2 per turn from the link constant, so that short links still cost >= 1
+        w[k] = 1.0 / mean
+        w[names.index("link_constant")] = 1.0
+    else:
+        w[k] = 2.0 / mean
     return w
 
 
@@ -212,6 +246,8 @@ def fit_routes(
     client: Any = None,
     progress: Callable[[int, float], None] | None = None,
     soft_max_iter: int = 500,
+    solver: str = "linear",
+    link_size: bool = False,
 ) -> RouteFit:
     """Learn route-cost weights from observed routes (MaxEnt for ``horizon=None``, RHIP for a finite H).
 
@@ -232,6 +268,17 @@ def fit_routes(
         Solve destination batches on a cluster.
     progress : callable, optional
         ``progress(iteration, loss)`` after each iteration (the CLI's progress bar).
+    solver : {"linear", "value-iteration"}
+        How MaxEnt (``horizon=None``) computes the partition function and expected visits: ``"linear"`` (default)
+        solves the recursive logit's sparse linear system, one LU factor per iteration for every destination
+        (Fosgerau et al. 2013); ``"value-iteration"`` iterates soft backups (at most ``soft_max_iter``), the
+        baseline. Ignored for a finite horizon.
+    link_size : bool
+        Add the link-size attribute of Fosgerau et al. (2013) as a cost feature ``link_size``: for each
+        destination, the expected number of entries of each link by that destination's trips under the base
+        (starting-weight, fastest-path-like) logit -- large on links that many overlapping paths share. Its
+        weight is >= 0 like the others. Costs then depend on the destination, so each destination gets its own
+        factorisation (MaxEnt, linear solver only). See :func:`link_size_attribute`.
 
     Returns
     -------
@@ -253,20 +300,36 @@ def fit_routes(
     if horizon is not None and horizon < 1:
         raise RouteFitError("horizon 0 (max-margin planning without a margin) is minimised by zero costs; use H >= 1 or None")
     _check_fit_options(l2=l2, max_iter=max_iter, batch_size=batch_size, tol=tol, soft_max_iter=soft_max_iter)
+    if solver not in SOLVERS:
+        raise RouteFitError(f"solver: expected one of {list(SOLVERS)}, got {solver!r}")
     if not isinstance(demos, RouteDemos):
         demos = prepare_demos(net, demos)
+    if link_size:
+        if horizon is not None or solver != "linear":
+            raise RouteFitError("link_size needs MaxEnt with the linear solver (horizon=None, solver='linear')")
+        return _fit_link_size(net, demos, l2=l2, max_iter=max_iter, tol=tol, w0=w0, progress=progress)
     X = net.features
     w = _initial_weights(net) if w0 is None else np.asarray(w0, dtype=float).copy()
     net_future = client.scatter(net, broadcast=True) if client is not None else None
     rows: list[dict[str, Any]] = []
-    state = {"evals": 0, "converged": True, "eval_seconds": 0.0, "last": None}
+    state = {"evals": 0, "converged": True, "eval_seconds": 0.0, "last": None, "diverged": 0}
     t0 = time.perf_counter()
 
     def fun(wv: np.ndarray) -> tuple[float, np.ndarray]:
         t = time.perf_counter()
         costs = np.maximum(X @ wv, COST_FLOOR)
-        loss, gc, conv = route_objective(net, demos, costs, horizon=horizon, batch_size=batch_size, client=client,
-                                         net_future=net_future, max_iter=soft_max_iter)
+        try:
+            loss, gc, conv = route_objective(net, demos, costs, horizon=horizon, batch_size=batch_size,
+                                             client=client, net_future=net_future, max_iter=soft_max_iter,
+                                             solver=solver)
+        except rl.PathSumDivergence:
+            if state["evals"] == 0:
+                raise
+            # a line-search trial beyond the region of finite path sums: the negative log-likelihood there is
+            # +inf (the partition function diverges), which L-BFGS-B answers by shortening the step
+            state["evals"] += 1
+            state["diverged"] += 1
+            return float("inf"), np.zeros_like(wv)
         state["evals"] += 1
         state["converged"] &= conv
         state["eval_seconds"] += time.perf_counter() - t
@@ -282,7 +345,18 @@ def fit_routes(
         if progress is not None:
             progress(len(rows), loss)
 
-    obj0, g0 = fun(w)
+    for doubling in range(31):
+        try:
+            obj0, g0 = fun(w)
+            break
+        except rl.PathSumDivergence:
+            # the starting costs are too small for the network's cycles (short links, dense junctions): the
+            # MaxEnt path sums diverge, so scale the start up until they are finite
+            if doubling == 30 or w0 is not None:
+                raise
+            w = 2.0 * w
+            state["evals"] = 0
+    state["initial_doublings"] = doubling
     rows.append({"iteration": 0, "loss": state["last"][0], "objective": obj0, "grad_norm": float(np.linalg.norm(g0)),
                  "seconds": time.perf_counter() - t0})
     res = minimize(fun, w, jac=True, method="L-BFGS-B", bounds=[(0.0, None)] * len(w), callback=callback,
@@ -295,7 +369,9 @@ def fit_routes(
         "evaluations": state["evals"], "seconds_per_evaluation": state["eval_seconds"] / max(state["evals"], 1),
         "final_loss": state["last"][0], "final_objective": final_obj,
         "projected_grad_norm": float(np.linalg.norm(np.where((w <= 0) & (final_g > 0), 0.0, final_g))),
-        "maxent_converged": bool(state["last"][1]), "n_trips": len(demos), "n_destinations": len(np.unique(demos.dest)),
+        "maxent_converged": bool(state["last"][1]), "solver": solver if horizon is None else "rhip",
+        "diverged_evaluations": state["diverged"], "initial_weight_doublings": state["initial_doublings"],
+        "n_trips": len(demos), "n_destinations": len(np.unique(demos.dest)),
     }
     reward = make_reward(net, w, method="rhip" if horizon is not None else "maxent", horizon=horizon, l2=l2,
                          diagnostics=diag, curve=curve)
@@ -303,28 +379,165 @@ def fit_routes(
 
 
 def make_reward(net: RoadNetwork, w: np.ndarray, *, method: str, horizon: int | None, l2: float,
-                diagnostics: dict | None = None, curve: pd.DataFrame | None = None, network: dict | None = None) -> Reward:
-    """Wrap route-cost weights as a :class:`Reward` (``kind="route"``) that records how to rebuild the features."""
+                diagnostics: dict | None = None, curve: pd.DataFrame | None = None, network: dict | None = None,
+                link_size: dict | None = None) -> Reward:
+    """Wrap route-cost weights as a :class:`Reward` (``kind="route"``) that records how to rebuild the features.
+
+    A table network's reward also records, per feature, its name, table, column and unit
+    (``mdp.feature_sources``) and the tables it came from (``provenance``).
+    """
+    specs = list(net.feature_specs)
+    if link_size is not None:
+        specs.append(LINK_SIZE_SPEC)
+    prov = {"method": method, "paper": "Ziebart et al. 2008; Barnes et al. 2023 (RHIP)"
+            + ("; Fosgerau, Frejinger & Karlstrom 2013 (recursive logit, link size)" if link_size else ""),
+            "horizon": horizon, "l2": l2, "net": net.meta.get("net")}
+    mdp = {"type": "road", "vclass": net.meta.get("vclass"), "classes": net.meta.get("classes"),
+           "junction_types": net.meta.get("junction_types"), "user_columns": net.meta.get("user_columns", []),
+           "n_edge_features": net.n_edge_features, "cost_floor": COST_FLOOR, "horizon": horizon,
+           "sign": "weights are costs per feature unit (reward = -cost)"}
+    if net.meta.get("source") == "tables":
+        prov.update({k: net.meta.get(k) for k in ("links", "turns", "nodes")})
+        mdp.update({"network": "tables", "features": list(net.meta.get("features", net.feature_names)),
+                    "feature_sources": net.meta.get("feature_sources"), "derived": net.meta.get("derived")})
+    if link_size is not None:
+        mdp["link_size"] = link_size
     return Reward(
         kind="route",
-        features=list(net.feature_specs),
+        features=specs,
         weights=np.asarray(w, dtype=float),
-        provenance={"method": method, "paper": "Ziebart et al. 2008; Barnes et al. 2023 (RHIP)",
-                    "horizon": horizon, "l2": l2, "net": net.meta.get("net")},
-        mdp={"type": "road", "vclass": net.meta.get("vclass"), "classes": net.meta.get("classes"),
-             "junction_types": net.meta.get("junction_types"), "user_columns": net.meta.get("user_columns", []),
-             "n_edge_features": net.n_edge_features, "cost_floor": COST_FLOOR, "horizon": horizon,
-             "sign": "weights are costs per feature unit (reward = -cost)"},
+        provenance=prov,
+        mdp=mdp,
         network=network,
         extra={"diagnostics": diagnostics or {}, "training_curve": [] if curve is None else curve.to_dict("records")},
     )
+
+
+# ------------------------------------------------------------------------------------------ link-size attribute
+
+
+
+def link_size_attribute(net: RoadNetwork, base_costs: np.ndarray, origins: np.ndarray, dests: np.ndarray,
+                        *, batch_size: int = 64) -> tuple[np.ndarray, np.ndarray]:
+    """The link-size attribute per destination: ``LS[a, m]``, shape (S, M), with the destinations (M,).
+
+    ``LS[a, m]`` is the expected number of times a trip to ``dests[m]`` (from that destination's origins, mean
+    over its trips) enters link ``a`` under MaxEnt with ``base_costs`` -- the recursive logit of Fosgerau,
+    Frejinger & Karlstrom (2013), Section 4, computes the attribute from link flows of a base model in the same
+    way. Links shared by many of the paths to a destination get values near 1, links of one path among many
+    near 0.
+    """
+    origins = np.asarray(origins, dtype=np.int64)
+    ud, col = np.unique(np.asarray(dests, dtype=np.int64), return_inverse=True)
+    fac = rl.factorize(net, base_costs)
+    LS = np.zeros((net.n_states, len(ud)))
+    for b0 in range(0, len(ud), batch_size):
+        sel = (col >= b0) & (col < b0 + batch_size)
+        db = ud[b0:b0 + batch_size]
+        _, Dt = rl.batch_gradient_terms(fac, db, origins[sel], col[sel] - b0, per_destination=True)
+        n = np.bincount(col[sel] - b0, minlength=len(db)).astype(float)
+        LS[:, b0:b0 + len(db)] = (net.incidence_to @ Dt) / n[None, :]
+    return ud, LS
+
+
+def link_size_costs(reward: Reward, net: RoadNetwork, origins: np.ndarray, dests: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Per-destination turn costs (T, M) of a link-size model, for the distinct ``dests`` (M,) it returns."""
+    info = (reward.mdp or {}).get("link_size")
+    if not info:
+        raise RouteError("reward has no link-size attribute (field 'mdp.link_size')")
+    k = len(net.feature_specs)
+    base = net.turn_costs(np.asarray(info["base_weights"], dtype=float))
+    ud, LS = link_size_attribute(net, base, origins, dests)
+    w = np.asarray(reward.weights, dtype=float)
+    c = np.maximum(net.features @ w[:k], COST_FLOOR)[:, None] + w[k] * LS[net.turn_to]
+    return ud, c
+
+
+def _fit_link_size(net: RoadNetwork, demos: RouteDemos, *, l2: float, max_iter: int, tol: float,
+                   w0: np.ndarray | None, progress: Callable[[int, float], None] | None) -> RouteFit:
+    """MaxEnt with the link-size attribute: one factorisation per destination (costs depend on it)."""
+    X = net.features
+    K = X.shape[1]
+    base_w = _initial_weights(net)
+    base = net.turn_costs(base_w)
+    for _ in range(30):  # the base model itself needs finite path sums (as in fit_routes' start)
+        try:
+            ud, LS = link_size_attribute(net, base, demos.origin, demos.dest)
+            break
+        except rl.PathSumDivergence:
+            base_w, base = 2.0 * base_w, 2.0 * base
+    col = np.searchsorted(ud, demos.dest)
+    groups = [np.flatnonzero(col == m) for m in range(len(ud))]
+    counts = np.zeros((net.n_turns, len(ud)))
+    for i, r in enumerate(demos.routes):
+        if len(r) > 1:
+            np.add.at(counts[:, col[i]], net.turn_index(r[:-1], r[1:]), 1.0)
+    LS_t = LS[net.turn_to]  # (T, M): the link-size feature of each turn, per destination
+    N = len(demos)
+    state = {"evals": 0, "last": None, "diverged": 0}
+    rows: list[dict[str, Any]] = []
+    t0 = time.perf_counter()
+
+    def fun(wv: np.ndarray) -> tuple[float, np.ndarray]:
+        base_c = np.maximum(X @ wv[:K], COST_FLOOR)
+        loss, g_c, g_ls = 0.0, np.zeros(net.n_turns), 0.0
+        try:
+            for m, sel in enumerate(groups):
+                c = base_c + wv[K] * LS_t[:, m]
+                fac = rl.factorize(net, c, many_columns=False)
+                vsum, D = rl.batch_gradient_terms(fac, ud[m:m + 1], demos.origin[sel], np.zeros(len(sel), np.int64))
+                diff = counts[:, m] - D
+                loss += float(counts[:, m] @ c) - vsum
+                g_c += diff
+                g_ls += float(LS_t[:, m] @ diff)
+        except rl.PathSumDivergence:
+            if state["evals"] == 0:
+                raise
+            state["diverged"] += 1
+            return float("inf"), np.zeros_like(wv)
+        state["evals"] += 1
+        state["last"] = loss / N
+        g = np.concatenate([X.T @ g_c, [g_ls]]) / N + l2 * wv
+        return loss / N + 0.5 * l2 * float(wv @ wv), g
+
+    w = np.concatenate([base_w if w0 is None else np.asarray(w0, dtype=float)[:K], [0.0]])
+    if w0 is not None and len(w0) == K + 1:
+        w[K] = float(w0[K])
+    obj0, g0 = fun(w)
+    rows.append({"iteration": 0, "loss": state["last"], "objective": obj0, "grad_norm": float(np.linalg.norm(g0)),
+                 "seconds": time.perf_counter() - t0})
+
+    def callback(wv: np.ndarray) -> None:
+        rows.append({"iteration": len(rows), "loss": state["last"], "objective": state["last"] + 0.5 * l2 * float(wv @ wv),
+                     "grad_norm": float("nan"), "seconds": time.perf_counter() - t0})
+        if progress is not None:
+            progress(len(rows) - 1, state["last"])
+
+    res = minimize(fun, w, jac=True, method="L-BFGS-B", bounds=[(0.0, None)] * len(w), callback=callback,
+                   options={"maxiter": max_iter, "ftol": tol, "gtol": 1e-6})
+    final_obj, _ = fun(res.x)
+    curve = pd.DataFrame(rows)
+    diag = {"optimizer": "L-BFGS-B", "message": str(res.message), "success": bool(res.success),
+            "iterations": int(res.nit), "evaluations": state["evals"], "final_loss": state["last"],
+            "final_objective": final_obj, "solver": "linear, one factorisation per destination",
+            "diverged_evaluations": state["diverged"], "n_trips": N, "n_destinations": len(ud),
+            "seconds": time.perf_counter() - t0}
+    reward = make_reward(net, res.x, method="maxent_link_size", horizon=None, l2=l2, diagnostics=diag, curve=curve,
+                         link_size={"base_weights": base_w.tolist(),
+                                    "definition": "expected entries per trip to the destination under the base "
+                                                  "weights (MaxEnt), from the trips' own origins"})
+    return RouteFit(reward, curve, diag)
 
 
 def check_model_network(reward: Reward, net: RoadNetwork, *, source: str = "model") -> None:
     """Raise :class:`RouteError` unless the network's features are the model's (same names, same order)."""
     if reward.kind != "route":
         raise RouteError(f"{source}: reward kind is {reward.kind!r}, expected 'route'")
-    if reward.feature_names != net.feature_names:
+    names = reward.feature_names
+    if (reward.mdp or {}).get("link_size") and names and names[-1] == LINK_SIZE_SPEC.name:
+        names = names[:-1]  # computed per destination, not a column of the network
+    if names != net.feature_names:
         missing = [n for n in reward.feature_names if n not in net.feature_names]
         raise RouteError(f"{source}: model features {reward.feature_names} do not match the network's "
                          f"{net.feature_names} (missing here: {missing}); build the network with the model's road classes")
@@ -340,6 +553,9 @@ def network_costs(reward: Reward, net: RoadNetwork) -> np.ndarray:
         stored as TorchScript (routes read weights only; see :func:`drive_irl.export.turn_costs`).
     """
     check_model_network(reward, net)
+    if (reward.mdp or {}).get("link_size"):
+        raise RouteError("a link-size model's costs depend on the destination and its trips' origins; use "
+                         "drive_irl.irl.routes.link_size_costs (routes evaluate does)")
     fmt = (reward.network or {}).get("format") if reward.is_deep else None
     if fmt == "torch_state_dict":
         return _deep_costs(reward, net)

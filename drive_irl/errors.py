@@ -5,3 +5,7 @@ from __future__ import annotations
 
 class DriveIRLError(ValueError):
     """Base class of every error drive_irl raises about bad input; the message names the file, field or row."""
+
+
+class RewardFormatError(DriveIRLError):
+    """A reward file is malformed, truncated, of an unknown (newer) version, or names unknown features."""

@@ -27,7 +27,6 @@ when the caller opts in (``trust_code=True``, ``--trust-code``) and refused othe
 from __future__ import annotations
 
 import json
-import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,8 +35,16 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from drive_irl.errors import DriveIRLError
-from drive_irl.reward import Reward, network_file
+from drive_irl.networks import (
+    ExportError,
+    TorchScriptAdapter,
+    load_network_module,
+    network_inputs,
+    network_path,
+    torch_wrappers,
+)
+from drive_irl.reward import Reward
+from drive_irl.route_costs import road_network_for, turn_costs
 from drive_irl.safe_files import iterparse_xml, parse_xml
 from drive_irl.schema import atomic_write
 from drive_irl.serialize import jsonable
@@ -67,10 +74,6 @@ FORMATS = ("json", "sumo-weights", "torchscript")
 DUAROUTER_OPTIONS = ("--weight-attribute", "effort")
 
 
-class ExportError(DriveIRLError):
-    """A reward cannot be exported as asked (wrong kind, missing network, a network of another map)."""
-
-
 # ---------------------------------------------------------------------------------------------------- JSON
 
 
@@ -89,7 +92,7 @@ def export_json(reward: Reward, out: str | os.PathLike, *, force: bool = False) 
                reward.mdp, dict(reward.network) if reward.network else None, dict(reward.extra))
     check_output(out, force=force)
     if reward.is_deep:
-        src = Path(_network_path(reward))
+        src = Path(network_path(reward))
         dst = out.with_name(out.stem + (".ts.pt" if reward.network.get("format") == "torchscript" else ".pt"))
         same = src.resolve() == dst.resolve()
         if not same:
@@ -108,142 +111,6 @@ def export_json(reward: Reward, out: str | os.PathLike, *, force: bool = False) 
 
 
 # ------------------------------------------------------------------------------------------------ networks
-
-
-def _network_path(reward: Reward) -> str:
-    path = network_file(reward)
-    if not path.is_file():
-        raise ExportError(f"reward: field 'network.path': network file {path} not found (it belongs beside the JSON)")
-    return str(path)
-
-
-def network_inputs(reward: Reward) -> list[str]:
-    """Names of the raw features a reward's network (or linear weights) takes, in input order."""
-    info = reward.network or {}
-    if info.get("inputs"):
-        return list(info["inputs"])
-    return reward.feature_names
-
-
-def _module_class():
-    """The TorchScript-able wrappers, imported lazily so that importing export.py does not import torch."""
-    from drive_irl.export_torch import ExportedReward, Linear, RouteMLP
-
-    return ExportedReward, Linear, RouteMLP
-
-
-#: Largest hidden-layer width and number of layers a reward file may ask for (a hostile file could otherwise
-#: make the loader allocate gigabytes before the weights are even compared with the architecture).
-MAX_HIDDEN_WIDTH = 4096
-MAX_HIDDEN_LAYERS = 16
-
-
-def _hidden(info: dict[str, Any]) -> list[int]:
-    h = info.get("hidden")
-    hidden = [] if h is None else h if isinstance(h, list) else [h]
-    if (not all(isinstance(x, int) and not isinstance(x, bool) and 1 <= x <= MAX_HIDDEN_WIDTH for x in hidden)
-            or len(hidden) > MAX_HIDDEN_LAYERS):
-        raise ExportError(f"reward: field 'network.hidden' is {h!r}: expected at most {MAX_HIDDEN_LAYERS} layer "
-                          f"widths, each an integer in [1, {MAX_HIDDEN_WIDTH}]")
-    return hidden
-
-
-def load_network_module(reward: Reward, *, trust_code: bool | None = None):
-    """The reward as a torch module (``ExportedReward``): deep networks rebuilt from their weights files, linear
-    rewards as a dot product. ``module.values(x)`` evaluates numpy features ``x`` (N, K).
-
-    Weights files (``torch.state_dict``, ``torch_state_dict``) are read with ``torch.load(weights_only=True)``
-    and the architecture from the JSON: nothing in them runs. A ``torchscript`` network file is code; it is
-    loaded only with ``trust_code=True`` (default: the reward's :attr:`~drive_irl.reward.Reward.trust_code`,
-    set by ``load_reward(..., trust_code=True)`` / ``--trust-code``).
-
-    Raises
-    ------
-    ExportError
-        Unknown ``network.format`` / architecture, a missing or unloadable network file, weights that do not fit
-        the architecture, or a TorchScript network without ``trust_code`` (field named).
-    """
-    from drive_irl.weights import WeightsError, load_state_dict
-
-    ExportedReward, Linear, RouteMLP = _module_class()
-    floor = -math.inf
-    output = "cost" if reward.kind == "route" else "reward"
-    if reward.kind == "route":
-        floor = float((reward.mdp or {}).get("cost_floor", 1e-6))
-    info = reward.network or {}
-    if not reward.is_deep:
-        return ExportedReward(Linear(reward.weights), reward.feature_names, output, floor)
-    fmt = info.get("format")
-    path = _network_path(reward)
-    inputs = network_inputs(reward)
-    trusted = reward.trust_code if trust_code is None else trust_code
-    if fmt == "torchscript":
-        if not trusted:
-            raise ExportError(f"{path}: field 'network.format' is 'torchscript': loading it runs code stored in the "
-                              "file, so it is refused by default; pass --trust-code (trust_code=True) only for a "
-                              "file you trust, or store the network as weights (format 'torch.state_dict')")
-        import torch
-
-        try:
-            return _TorchScriptAdapter(torch.jit.load(path, map_location="cpu"), inputs, output)
-        except Exception as exc:
-            raise ExportError(f"{path}: not a loadable TorchScript file: {str(exc).strip().splitlines()[0]}") from None
-    if fmt not in ("torch.state_dict", "torch_state_dict"):
-        raise ExportError(f"reward: field 'network.format': unknown network format {fmt!r}; known: "
-                          "torch.state_dict, torch_state_dict, torchscript")
-    try:
-        state = load_state_dict(path, source="reward")
-    except WeightsError as exc:
-        raise ExportError(str(exc)) from None
-    bad = [k for k, v in state.items() if v.is_floating_point() and not bool(v.isfinite().all())]
-    if bad:  # a NaN network scores every row NaN: planners then fail far from the cause
-        raise ExportError(f"{path}: network weights {bad[:3]} hold NaN or infinite values")
-    if fmt == "torch.state_dict":
-        from drive_irl.irl.deep import RewardNet
-
-        net = RewardNet(len(inputs), _hidden(info))
-        _load_state(net, state, path)
-        return ExportedReward(net, inputs, output, floor)
-    from drive_irl.irl.routes import route_mlp
-
-    for key in ("hidden", "feature_scale"):
-        if key not in info:
-            raise ExportError(f"reward: field 'network.{key}' is missing (needed to rebuild the route network)")
-    hidden = _hidden(info)
-    scale = np.asarray(info["feature_scale"], dtype=float) if isinstance(info["feature_scale"], list) else None
-    if len(hidden) != 1 or scale is None or scale.shape != (len(inputs),) or not np.all(np.isfinite(scale)) \
-            or np.any(scale <= 0):
-        raise ExportError(f"reward: field 'network': a route network needs one 'hidden' width and a "
-                          f"'feature_scale' of {len(inputs)} positive numbers")
-    mlp = route_mlp(len(inputs), hidden[0])
-    _load_state(mlp, state, path)
-    return ExportedReward(RouteMLP(mlp, scale, float(info.get("cost_scale", 1.0))), inputs, output, floor)
-
-
-def _load_state(module, state: dict[str, Any], path: str) -> None:
-    try:
-        module.load_state_dict(state)
-    except (RuntimeError, KeyError, ValueError) as exc:
-        msg = str(exc).strip().splitlines()[0]
-        raise ExportError(f"{path}: network weights do not fit the architecture in field 'network': {msg}") from None
-
-
-class _TorchScriptAdapter:
-    """A loaded TorchScript reward with the ``values`` helper of ExportedReward."""
-
-    def __init__(self, module, feature_names: list[str], output: str):
-        self.module = module
-        self.feature_names = feature_names
-        self.output = output
-
-    def __call__(self, x):
-        return self.module(x)
-
-    def values(self, x: np.ndarray) -> np.ndarray:
-        import torch
-
-        with torch.no_grad():
-            return self.module(torch.from_numpy(np.array(x, dtype=np.float64))).numpy()
 
 
 def export_torchscript(reward: Reward, out: str | os.PathLike, *, force: bool = False,
@@ -267,7 +134,7 @@ def export_torchscript(reward: Reward, out: str | os.PathLike, *, force: bool = 
 
     check_output(out, force=force)
     mod = load_network_module(reward, trust_code=trust_code)
-    if isinstance(mod, _TorchScriptAdapter):
+    if isinstance(mod, TorchScriptAdapter):
         scripted = mod.module
     else:
         mod.eval()
@@ -317,14 +184,14 @@ def save_deep_reward(reward: Reward, module, json_path: str | os.PathLike, *, fm
     if fmt == "torchscript":
         import torch
 
-        ExportedReward, _, _ = _module_class()
+        ExportedReward, _, _ = torch_wrappers()
         inputs = network_inputs(reward)
         wrapped = ExportedReward(module, inputs, "cost" if reward.kind == "route" else "reward")
         scripted = _script(wrapped.eval())
         atomic_write(pt, lambda tmp: torch.jit.save(scripted, tmp), force=force)
         reward.network = {"format": "torchscript", "path": pt.name, "inputs": inputs}
     else:
-        from drive_irl.irl.deep import RewardNet
+        from drive_irl.reward_net import RewardNet
 
         info = dict(reward.network or {})
         if isinstance(module, RewardNet):
@@ -345,48 +212,6 @@ def save_deep_reward(reward: Reward, module, json_path: str | os.PathLike, *, fm
 
 
 # ------------------------------------------------------------------------------------------------- routes
-
-
-def road_network_for(reward: Reward, net: Any, *, edge_csv: str | os.PathLike | None = None):
-    """The :class:`~drive_irl.mdp.roads.RoadNetwork` on which a route reward's features are computed.
-
-    ``net`` is a RoadNetwork (returned as is after the feature check) or a SUMO ``.net.xml`` path, read with
-    the reward's vehicle class, road classes and junction types (field ``mdp``) so that a reward learned on one
-    network applies to another.
-
-    Raises
-    ------
-    drive_irl.mdp.roads.RouteError
-        If the network's features are not the reward's (names the missing ones).
-    ExportError
-        If the reward needs user edge columns and no ``edge_csv`` is given.
-    """
-    from drive_irl.irl.routes import check_model_network
-    from drive_irl.mdp.roads import RoadNetwork, road_network
-
-    if reward.kind != "route":
-        raise ExportError(f"reward: field 'kind' is {reward.kind!r}; SUMO weights and routes need a 'route' reward")
-    if not isinstance(net, RoadNetwork):
-        mdp = reward.mdp or {}
-        if mdp.get("user_columns") and edge_csv is None:
-            raise ExportError(f"reward: field 'mdp.user_columns' lists user edge columns {mdp['user_columns']}; "
-                              "give the edge-feature CSV of the network")
-        net = road_network(net, vclass=mdp.get("vclass", "passenger"), edge_csv=edge_csv,
-                           classes=mdp.get("classes"), junction_types=mdp.get("junction_types"))
-    check_model_network(reward, net, source="reward")
-    return net
-
-
-def turn_costs(reward: Reward, net, *, trust_code: bool | None = None) -> np.ndarray:
-    """Learned cost of each turn of ``net`` (T,), as the library's route prediction uses it (a TorchScript
-    network only with ``trust_code``, see :func:`load_network_module`)."""
-    from drive_irl.irl.routes import network_costs
-
-    if reward.is_deep and (reward.network or {}).get("format") == "torchscript":
-        from drive_irl.mdp.roads import COST_FLOOR
-
-        return np.maximum(load_network_module(reward, trust_code=trust_code).values(net.features), COST_FLOOR)
-    return network_costs(reward, net)
 
 
 @dataclass

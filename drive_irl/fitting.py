@@ -20,7 +20,13 @@ import pandas as pd
 from drive_irl.errors import DriveIRLError
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_specs
 from drive_irl.irl.maxent import MaxEntResult, fit_maxent
-from drive_irl.mdp.driving import Discretisation, DrivingMDP, build_driving_mdp, has_side_gaps, to_demonstrations
+from drive_irl.mdp.driving import (
+    Discretisation,
+    DrivingMDP,
+    build_driving_mdp,
+    has_side_gaps,
+    to_demonstrations,
+)
 from drive_irl.reward import Reward, cosine
 from drive_irl.schema import get_meta
 

@@ -22,7 +22,8 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from drive_irl.errors import DriveIRLError
+from drive_irl.errors import RewardFormatError
+from drive_irl.networks import network_file
 from drive_irl.serialize import jsonable
 from drive_irl.specs import FeatureSpec
 
@@ -54,10 +55,6 @@ KINDS = ("driving", "route", "tabular")
 
 #: The JSON Schema of the current format version.
 SCHEMA_PATH = Path(__file__).resolve().parent / "resources" / "reward.schema.json"
-
-
-class RewardFormatError(DriveIRLError):
-    """A reward file is malformed, truncated, of an unknown (newer) version, or names unknown features."""
 
 
 @dataclass
@@ -160,7 +157,7 @@ class Reward:
 
         if self.kind == "driving" or (self.kind == "tabular" and self.is_deep and self._driving_inputs()):
             if self.is_deep:
-                from drive_irl.export import load_network_module, network_inputs
+                from drive_irl.networks import load_network_module, network_inputs
 
                 inputs = network_inputs(self)
                 phi = step_features(df, inputs).to_numpy(dtype=float)
@@ -191,7 +188,7 @@ class Reward:
         )
 
     def _driving_inputs(self) -> bool:
-        from drive_irl.export import network_inputs
+        from drive_irl.networks import network_inputs
 
         return all(n in _driving_specs() for n in network_inputs(self))
 
@@ -256,7 +253,7 @@ class Reward:
         :class:`~drive_irl.mdp.roads.RoadNetwork` or the path of a SUMO ``.net.xml`` (built with the reward's
         road classes, see :func:`drive_irl.export.road_network_for`).
         """
-        from drive_irl.export import road_network_for, turn_costs
+        from drive_irl.route_costs import road_network_for, turn_costs
 
         if self.kind != "route":
             raise RewardFormatError(f"route_cost: reward kind is {self.kind!r}, expected 'route'")
@@ -596,16 +593,6 @@ def _confined_network_path(json_path: Path, rel: str) -> Path:
         raise RewardFormatError(f"{json_path}: field 'network.path' is {rel!r}, which resolves to a file outside "
                                 f"the reward's folder {base}; refused (network files must sit beside the JSON)")
     return json_path.parent / rel
-
-
-def network_file(reward: "Reward") -> Path:
-    """Where a deep reward's network file is: the path :func:`load_reward` checked, else ``network.path``
-    (a reward built in this process). Raises :class:`RewardFormatError` when the reward has none."""
-    info = reward.network or {}
-    p = info.get("resolved_path") or info.get("path")
-    if not p:
-        raise RewardFormatError("reward: field 'network.path' is missing: the reward has no network weights")
-    return Path(p)
 
 
 def cosine(a: np.ndarray, b: np.ndarray) -> float:

@@ -42,8 +42,6 @@ for CSV.
 
 from __future__ import annotations
 
-from drive_irl.errors import DriveIRLError
-
 import json
 import os
 import tempfile
@@ -53,6 +51,8 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+
+from drive_irl.errors import DriveIRLError
 
 __all__ = [
     "ACTIONS",

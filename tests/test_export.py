@@ -26,8 +26,9 @@ from drive_irl.export import (
     write_sumo_weights,
 )
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_specs, step_features
-from drive_irl.irl.routes import _mlp, make_reward, network_costs, save_deep
+from drive_irl.irl.routes import make_reward, network_costs, save_deep
 from drive_irl.mdp.roads import road_network
+from drive_irl.networks import route_mlp
 from drive_irl.reward import Reward, load_reward
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -56,7 +57,7 @@ def linear_route_reward(net, *, turn_weights: bool = True, seed: int = 0) -> Rew
 
 def deep_route_reward(net, tmp_path) -> Reward:
     torch.manual_seed(0)
-    mlp = _mlp(len(net.feature_names), 8)
+    mlp = route_mlp(len(net.feature_names), 8)
     scale = np.maximum(net.features.max(axis=0), 1e-9)
     r = make_reward(net, np.zeros(len(net.feature_names)), method="deep_maxent", horizon=None, l2=0.0,
                     network={"format": "torch_state_dict", "hidden": 8, "feature_scale": scale.tolist(),

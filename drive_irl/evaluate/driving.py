@@ -50,7 +50,7 @@ def check_reward_features(reward: Reward, features: Sequence[str], *, name: str 
     """
     where = f" of scenario '{scenario}'" if scenario else ""
     if reward.network:
-        from drive_irl.export import network_inputs
+        from drive_irl.networks import network_inputs
 
         if reward.kind not in ("driving", "tabular"):
             raise TransferError(f"{name}: kind is '{reward.kind}', expected a 'driving' reward")
@@ -81,7 +81,7 @@ class NetworkDriver:
     """
 
     def __init__(self, reward: Reward, name: str = "deep reward"):
-        from drive_irl.export import network_inputs
+        from drive_irl.networks import network_inputs
 
         path = (reward.network or {}).get("resolved_path") or (reward.network or {}).get("path")
         if not path or not Path(path).exists():
@@ -334,9 +334,9 @@ def TablePolicy(model: Any, r: np.ndarray):
 
 def table_features(reward: Reward, sc: Any, name: str) -> tuple[str, ...]:
     """Driving features of the world model for a deep or tabular reward (raises when it cannot be planned)."""
-    from drive_irl.export import network_inputs
     from drive_irl.features.driving import DRIVING_FEATURES
     from drive_irl.mdp.driving import Discretisation
+    from drive_irl.networks import network_inputs
 
     if reward.network and reward.kind in ("driving", "tabular"):
         inputs = tuple(network_inputs(reward))
@@ -362,7 +362,7 @@ def reward_table(reward: Reward, model: Any) -> np.ndarray:
     the MDP's ``feature_names``."""
     S, A, K = model.mdp.features.shape
     if reward.network:
-        from drive_irl.export import load_network_module, network_inputs
+        from drive_irl.networks import load_network_module, network_inputs
 
         cols = [list(model.feature_names).index(f) for f in network_inputs(reward)]
         X = model.mdp.features.reshape(S * A, K)[:, cols]

@@ -36,7 +36,7 @@ import pandas as pd
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.features.roads import CostFeatures
-from drive_irl.reward import FeatureSpec
+from drive_irl.specs import FeatureSpec
 
 __all__ = [
     "DEFAULT_UNITS",

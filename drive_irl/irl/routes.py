@@ -37,7 +37,9 @@ from drive_irl.errors import DriveIRLError
 from drive_irl.features.road_tables import LINK_SIZE_SPEC
 from drive_irl.mdp import recursive_logit as rl
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError, rhip_backward, rhip_forward
+from drive_irl.networks import route_mlp
 from drive_irl.reward import Reward
+from drive_irl.route_costs import check_model_network, network_costs
 
 #: MaxEnt solvers of :func:`route_objective` / :func:`fit_routes` (``horizon=None``).
 SOLVERS = ("linear", "value-iteration")
@@ -416,7 +418,6 @@ def make_reward(net: RoadNetwork, w: np.ndarray, *, method: str, horizon: int | 
 # ------------------------------------------------------------------------------------------ link-size attribute
 
 
-
 def link_size_attribute(net: RoadNetwork, base_costs: np.ndarray, origins: np.ndarray, dests: np.ndarray,
                         *, batch_size: int = 64) -> tuple[np.ndarray, np.ndarray]:
     """The link-size attribute per destination: ``LS[a, m]``, shape (S, M), with the destinations (M,).
@@ -530,84 +531,7 @@ def _fit_link_size(net: RoadNetwork, demos: RouteDemos, *, l2: float, max_iter: 
     return RouteFit(reward, curve, diag)
 
 
-def check_model_network(reward: Reward, net: RoadNetwork, *, source: str = "model") -> None:
-    """Raise :class:`RouteError` unless the network's features are the model's (same names, same order)."""
-    if reward.kind != "route":
-        raise RouteError(f"{source}: reward kind is {reward.kind!r}, expected 'route'")
-    names = reward.feature_names
-    if (reward.mdp or {}).get("link_size") and names and names[-1] == LINK_SIZE_SPEC.name:
-        names = names[:-1]  # computed per destination, not a column of the network
-    if names != net.feature_names:
-        missing = [n for n in reward.feature_names if n not in net.feature_names]
-        raise RouteError(f"{source}: model features {reward.feature_names} do not match the network's "
-                         f"{net.feature_names} (missing here: {missing}); build the network with the model's road classes")
-
-
-def network_costs(reward: Reward, net: RoadNetwork) -> np.ndarray:
-    """Turn costs (T,) of a route reward on a network (linear, or the torch network of a deep reward).
-
-    Raises
-    ------
-    RouteError
-        Features that are not the network's, a deep network file that does not load as weights, or a network
-        stored as TorchScript (routes read weights only; see :func:`drive_irl.export.turn_costs`).
-    """
-    check_model_network(reward, net)
-    if (reward.mdp or {}).get("link_size"):
-        raise RouteError("a link-size model's costs depend on the destination and its trips' origins; use "
-                         "drive_irl.irl.routes.link_size_costs (routes evaluate does)")
-    fmt = (reward.network or {}).get("format") if reward.is_deep else None
-    if fmt == "torch_state_dict":
-        return _deep_costs(reward, net)
-    if fmt is not None:
-        raise RouteError(f"model: field 'network.format' is {fmt!r}; route prediction reads deep route models "
-                         "stored as weights ('torch_state_dict', written by 'routes fit --deep')")
-    return net.turn_costs(reward.weights)
-
-
 # --------------------------------------------------------------------------------------------- deep variant
-
-
-def route_mlp(k: int, hidden: int):
-    """The deep route cost network: Linear(k, hidden) - Tanh - Linear(hidden, 1) - Softplus (costs >= 0)."""
-    import torch
-
-    return torch.nn.Sequential(torch.nn.Linear(k, hidden), torch.nn.Tanh(), torch.nn.Linear(hidden, 1), torch.nn.Softplus())
-
-
-_mlp = route_mlp  # the name earlier releases used inside this module
-
-
-def _deep_costs(reward: Reward, net: RoadNetwork) -> np.ndarray:
-    import torch
-
-    from drive_irl.reward import network_file
-    from drive_irl.weights import WeightsError, load_state_dict
-
-    info = reward.network or {}
-    path = network_file(reward)
-    hidden, scale = info.get("hidden"), info.get("feature_scale")
-    k = len(reward.features)
-    if not (isinstance(hidden, int) and not isinstance(hidden, bool) and 1 <= hidden <= 4096):
-        raise RouteError(f"model: field 'network.hidden' is {hidden!r}, expected an integer in [1, 4096]")
-    scale = np.asarray(scale, dtype=float) if isinstance(scale, list) else None
-    if scale is None or scale.shape != (k,) or not np.all(np.isfinite(scale)) or np.any(scale <= 0):
-        raise RouteError(f"model: field 'network.feature_scale' must be {k} positive numbers")
-    try:
-        state = load_state_dict(path, source="model")
-    except WeightsError as exc:
-        raise RouteError(str(exc)) from None
-    if not all(bool(v.isfinite().all()) for v in state.values() if v.is_floating_point()):
-        raise RouteError(f"{path}: network weights hold NaN or infinite values")
-    model = route_mlp(k, hidden)
-    try:
-        model.load_state_dict(state)
-    except (RuntimeError, KeyError, ValueError) as exc:
-        raise RouteError(f"{path}: network weights do not fit field 'network' of the model: "
-                         f"{str(exc).strip().splitlines()[0]}") from None
-    with torch.no_grad():
-        c = model(torch.as_tensor(net.features / scale, dtype=torch.float32)).squeeze(1).double().numpy()
-    return np.maximum(c * float(info.get("cost_scale", 1.0)), COST_FLOOR)
 
 
 def fit_routes_deep(

@@ -21,13 +21,13 @@ instead by a self-loop in ``P``.
 
 from __future__ import annotations
 
-from drive_irl.errors import DriveIRLError
-
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
+
+from drive_irl.errors import DriveIRLError
 
 __all__ = [
     "TabularMDP",

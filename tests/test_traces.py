@@ -115,21 +115,36 @@ def test_gaps_are_filled_with_shortest_paths(town):
 
 
 def test_bad_traces_are_listed_and_the_rest_matched(town):
+    """Time going back is an error naming the fix; a repeated timestamp is collapsed and a fix 5 km from any
+    road is dropped (reported), neither rejects its trace."""
     df, net = town
     tr = sample_traces(df, every=5, noise=0, net=net, coords="xy")
     ids = tr["trace"].unique()
-    bad_time, far = ids[0], ids[1]
-    rows_t = np.flatnonzero((tr["trace"] == bad_time).to_numpy())
-    tr.loc[rows_t[2], "t"] = tr.loc[rows_t[1], "t"]  # point 2 repeats point 1's time
+    back, dup, far = ids[0], ids[1], ids[2]
+    rows_b = np.flatnonzero((tr["trace"] == back).to_numpy())
+    tr.loc[rows_b[2], "t"] = tr.loc[rows_b[1], "t"] - 1.0  # fix 2 is before fix 1
+    rows_d = np.flatnonzero((tr["trace"] == dup).to_numpy())
+    tr.loc[rows_d[2], "t"] = tr.loc[rows_d[1], "t"]  # fix 2 repeats fix 1's time
     rows_f = np.flatnonzero((tr["trace"] == far).to_numpy())
-    tr.loc[rows_f[1], "x"] += 5000.0  # point 1 is 5 km away from any road
-    routes, errors = MapMatcher(net).match_many(tr)
-    assert set(routes["id"]) == set(ids) - {bad_time, far}
+    tr.loc[rows_f[1], "x"] += 5000.0  # fix 1 is 5 km away from any road
+    out = MapMatcher(net).match_all(tr)
+    routes, errors = out.routes, out.errors
+    assert set(routes["id"]) == set(ids) - {back}
+    assert len(routes) + len(errors) == len(ids)
     reasons = dict(zip(errors["trace"], errors["reason"]))
-    assert "point 2" in reasons[bad_time] and "increase" in reasons[bad_time]
-    assert "point 1" in reasons[far] and "far from any road" in reasons[far]
-    with pytest.raises(TraceError, match="not after"):
-        MapMatcher(net).match("x", np.array([0.0, 0.0]), np.zeros((2, 2)))
+    assert "fix 2" in reasons[back] and "increase" in reasons[back]
+    r = routes.set_index("id")
+    assert r.loc[dup, "duplicate"] == 1 and r.loc[far, "far"] == 1 and r.loc[far, "dropped"] == 1
+    truth = _truth(df)
+    assert r.loc[far, "edges"].split() == truth[far]
+    pts = out.points[out.points["trace"] == far].set_index("fix")
+    assert pts.loc[1, "status"] == "far" and pts.loc[1, "distance"] > 4000
+    assert (pts.drop(index=1)["distance"] < 10).all()  # noise-free fixes, on one of the lanes
+    assert len(out.points) == len(tr) - len(rows_b)  # every fix of every matched trace, none lost
+    with pytest.raises(TraceError, match="before"):
+        MapMatcher(net).match("x", np.array([1.0, 0.0]), np.zeros((2, 2)))
+    with pytest.raises(TraceError, match="at least two"):
+        MapMatcher(net).match("x", np.array([1.0]), np.zeros((1, 2)))
 
 
 def test_outlier_is_dropped_not_fatal(town):

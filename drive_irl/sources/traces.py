@@ -34,7 +34,7 @@ import os
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -46,8 +46,10 @@ from drive_irl.errors import DriveIRLError
 from drive_irl.schema import atomic_write
 
 __all__ = [
+    "FIX_STATUS",
     "MapMatcher",
     "MatchResult",
+    "MatchTables",
     "Network",
     "TraceError",
     "load_network",
@@ -86,6 +88,9 @@ class Network:
         differ slightly in length).
     proj : pyproj.Proj or None
         The network's projection (None for a Cartesian network); ``offset`` (2,) SUMO's netOffset [m].
+    reverse : ndarray, shape (E,), optional
+        Index of each edge's reverse (the edge between the same two nodes the other way; -1 for none): turns
+        onto it are U-turns, which the matcher penalises.
     """
 
     path: Path
@@ -99,6 +104,7 @@ class Network:
     proj: Any
     offset: np.ndarray
     index: dict[str, int] = field(default_factory=dict)
+    reverse: np.ndarray | None = None
     _tree: Any = None
     _tree_seg: np.ndarray | None = None
     _sumolib_net: Any = None
@@ -228,8 +234,10 @@ def load_network(path: str | os.PathLike, *, vclass: str | None = "passenger") -
 
         proj = pyproj.Proj(loc["projParameter"])
         offset = np.asarray(net.getLocationOffset(), dtype=float)
+    ends = {(e.getFromNode().getID(), e.getToNode().getID()): i for i, e in enumerate(edges)}
+    reverse = np.array([ends.get((e.getToNode().getID(), e.getFromNode().getID()), -1) for e in edges])
     out = Network(p, ids, length, graph, np.concatenate(segs), np.concatenate(seg_edge), np.concatenate(seg_off),
-                  np.concatenate(seg_scale), proj, offset)
+                  np.concatenate(seg_scale), proj, offset, reverse=reverse)
     _NET_CACHE[key] = out
     return out
 
@@ -396,6 +404,16 @@ def read_traces(path: str | os.PathLike) -> pd.DataFrame:
 
 # --------------------------------------------------------------------------------------------------- matching
 
+#: Reasons a fix does not take part in the Viterbi decoding (the ``status`` of the per-fix table), and why.
+FIX_STATUS = {
+    "matched": "decoded by the HMM",
+    "duplicate": "same timestamp as the previous fix: collapsed into it",
+    "stationary": "within 2 sigma of the last kept fix (standing still, or noise): collapsed (Newson & Krumm 4.1)",
+    "far": "no road within the search radius: dropped as an outlier",
+    "outlier": "no plausible route to or from it while its neighbours connect: dropped as an outlier",
+    "unbridged": "in a piece of the trace that no route joins to the rest: dropped",
+}
+
 
 @dataclass
 class MatchResult:
@@ -405,18 +423,28 @@ class MatchResult:
     ----------
     trace : str
     edges : list of str
-        The matched edge route in driving order (gaps between matched points filled with shortest paths).
+        The matched edge route in driving order (gaps between matched points filled with shortest paths; pieces
+        of a trace split at a break joined by the shortest route between them).
     point_edges : list of str
-        The matched edge of each fix that the matcher kept (see ``thin`` in :class:`MapMatcher`).
+        The matched edge of each fix that the HMM decoded (status ``matched`` in ``points``).
     score : float
-        Viterbi log-probability of the decoded path divided by the number of fixes (<= 0; closer to 0 is a
-        better fit).
+        Viterbi log-probability of the decoded path divided by the number of decoded fixes (<= 0; closer to 0
+        is a better fit).
     mean_distance : float
-        Mean distance between the fixes and their matched lane positions [m].
+        Mean distance between the decoded fixes and their matched positions [m].
     dropped : int
-        Fixes dropped as outliers to mend breaks (see ``max_dropped`` in :class:`MapMatcher`).
-    sigma : float
-        The emission sigma the match used [m] (given, or estimated).
+        Fixes dropped (status ``far``, ``outlier`` or ``unbridged``); collapsed fixes are not counted.
+    sigma, beta, radius : float
+        The emission sigma [m], transition scale [m] and candidate search radius [m] the match used (given, or
+        estimated from the trace).
+    counts : dict
+        Number of fixes per status (see :data:`FIX_STATUS`).
+    pieces : int
+        Chains the trace was split into at breaks that dropping one fix could not mend (1: none).
+    points : pandas.DataFrame
+        One row per fix given: ``fix`` (its position in the trace), ``t`` [s], ``x``, ``y`` [m], ``status``,
+        ``edge`` (the matched edge; for fixes not decoded, the nearest edge of the matched route), ``offset``
+        (position along the edge [m]), ``distance`` (from the fix to that position [m]).
     """
 
     trace: str
@@ -426,39 +454,73 @@ class MatchResult:
     mean_distance: float
     dropped: int = 0
     sigma: float = float("nan")
+    beta: float = float("nan")
+    radius: float = float("nan")
+    counts: dict = field(default_factory=dict)
+    pieces: int = 1
+    points: pd.DataFrame | None = field(default=None, repr=False)
     _median_distance: float = field(default=float("nan"), repr=False)
+    _median_transition: float = field(default=float("nan"), repr=False)
+
+
+class MatchTables(NamedTuple):
+    """What :meth:`MapMatcher.match_all` returns: three tables, every trace and every fix in one of them."""
+
+    routes: pd.DataFrame
+    errors: pd.DataFrame
+    points: pd.DataFrame
 
 
 class MapMatcher:
-    """HMM map matcher (Newson & Krumm 2009) over a SUMO network.
+    """HMM map matcher (Newson & Krumm 2009) that survives real GPS tracks, over a SUMO or a table network.
+
+    Paper: P. Newson and J. Krumm, "Hidden Markov map matching through noise and sparseness", ACM SIGSPATIAL
+    GIS 2009. States are candidate road positions near each fix; emission ``-0.5 (d / sigma)^2``; transition
+    ``-|d_route - d_line| / beta`` where ``d_route`` is the driving distance between two candidates and
+    ``d_line`` the great-circle (projected straight-line) distance between the fixes; Viterbi decoding.
+
+    What real tracks need beyond the paper's model (each reported per trace and per fix):
+
+    - fixes with the same timestamp are collapsed, fixes within ``2 sigma`` of the last kept one too (the
+      paper's 4.1: standing at a light, or noise);
+    - a fix with no road within the search radius is dropped (``far``), not the trace;
+    - a break in the chain (no candidate of fix ``j`` reachable from any candidate of the last kept fix) is
+      mended by dropping one fix as an ``outlier`` when that reconnects the chain (the previous fix, else
+      ``j``); otherwise the trace is split at ``j`` and the pieces are joined by the shortest route between
+      them (a tunnel gap, a missing road);
+    - U-turns onto the reverse link cost ``uturn_penalty`` metres of extra route, and a transition whose route
+      exceeds ``max_speed * dt + 2 * radius`` is impossible (implausible detours);
+    - sigma, beta and the radius are estimated from the trace (below) unless given.
 
     Parameters
     ----------
     net : path or Network
+        A SUMO ``.net.xml`` or a :class:`Network` (e.g. :meth:`from_tables`).
     sigma : float, optional
-        Standard deviation of the GPS noise in the emission model [m]. Default: estimated per trace as
-        Newson & Krumm do, ``1.4826 * median`` distance between the fixes and their roads, floored at
-        ``min_sigma``: first from the nearest lanes, then from the matched positions, re-matching until the
-        estimate changes by less than 10% (at most three matches).
+        Standard deviation of the GPS noise [m]. Default: Newson & Krumm's robust estimate
+        ``1.4826 * median`` of the distances between the fixes and their roads (the median absolute deviation
+        of a zero-centred error), floored at ``min_sigma``: first from the nearest roads, then from the matched
+        positions, re-matching until the estimate changes by less than 10% (at most three matches).
     beta : float, optional
-        Scale of the transition model [m]: how much longer than the straight line a route between two fixes may
-        plausibly be. Default ``max(10, sigma)``: straight-line distances between noisy fixes are noisy too.
+        Transition scale [m]. Default: Newson & Krumm's estimate ``median |d_route - d_line| / ln 2`` over the
+        decoded transitions, re-estimated with sigma, floored at ``min_beta``; the first match uses
+        ``max(min_beta, sigma)``.
     radius : float, optional
-        Candidate search radius [m]; default ``max(50, 5 * sigma)`` per trace. A fix with no lane within it
-        makes the trace unmatchable ("far from any road").
+        Candidate search radius [m]; default ``max(min_radius, 5 * sigma)`` (beyond 5 sigma a Gaussian error is
+        a one-in-a-million event: the fix is an outlier).
     thin : bool
-        Drop fixes within ``2 sigma`` of the last kept fix before matching (Newson & Krumm, section 4.1); the
-        first and last fix are always kept.
+        Collapse fixes within ``2 sigma`` of the last kept fix (Newson & Krumm, section 4.1).
     max_candidates : int
         Keep the nearest ``K`` candidate edges per fix.
     max_speed : float
-        Implausible-speed cut [m/s]: transitions whose route distance exceeds ``max_speed * dt + 2 * radius``
-        are impossible. Also bounds the shortest-path searches.
-    min_sigma : float
-        [m]; the lateral offset of a lane from the centre line alone is ~1.6 m.
+        [m/s] Bounds plausible routes between fixes (``max_speed * dt + 2 * radius``) and the route searches.
+    min_sigma, min_beta, min_radius : float
+        Floors of the estimates [m].
+    uturn_penalty : float
+        Extra route length [m] charged for a turn onto the link's reverse (a U-turn at a node).
     max_dropped : float
-        Most fixes of one trace that may be dropped as outliers to mend a break in the chain: a count when
-        >= 1, else a share of the trace's fixes (default 10%). 0 turns mending off: every break is an error.
+        Most fixes of one trace that may be dropped as outliers to mend breaks: a count when >= 1, else a
+        share of the trace's fixes (default 10%); further breaks split the trace.
     """
 
     def __init__(
@@ -470,42 +532,107 @@ class MapMatcher:
         radius: float | None = None,
         thin: bool = True,
         max_candidates: int = 8,
-        max_speed: float = 60.0,
+        max_speed: float = 50.0,
         min_sigma: float = 3.0,
+        min_beta: float = 2.0,
+        min_radius: float = 50.0,
+        uturn_penalty: float = 100.0,
         max_dropped: float = 0.1,
     ) -> None:
         self.net = load_network(net) if isinstance(net, (str, os.PathLike)) else net
+        for name, v in (("sigma", sigma), ("beta", beta), ("radius", radius)):
+            if v is not None and not (math.isfinite(v) and v > 0):
+                raise TraceError(f"{name} must be a positive number of metres, got {v!r}")
+        if max_candidates < 1:
+            raise TraceError(f"max_candidates must be >= 1, got {max_candidates}")
+        if not max_dropped >= 0:
+            raise TraceError(f"max_dropped must be >= 0, got {max_dropped}")
         self.sigma, self.beta, self.radius, self.thin = sigma, beta, radius, thin
         self.max_candidates, self.max_speed, self.min_sigma = max_candidates, max_speed, min_sigma
+        self.min_beta, self.min_radius, self.uturn_penalty = min_beta, min_radius, uturn_penalty
         self.max_dropped = max_dropped
-        self._dist: dict[int, np.ndarray] = {}
-        self._pred: dict[int, np.ndarray] = {}
-        self._limit: float = 0.0
+        graph = self.net.graph.tocsr(copy=True)
+        rev = getattr(self.net, "reverse", None)
+        if rev is not None and uturn_penalty > 0:
+            # Charge the U-turn on the graph itself, so that route distances and filled-in paths agree.
+            r, c = graph.nonzero()
+            u = rev[r] == c
+            if u.any():
+                graph = graph.tolil()
+                graph[r[u], c[u]] = np.asarray(graph[r[u], c[u]]).ravel() + uturn_penalty
+                graph = graph.tocsr()
+        self.graph = graph
+        # Shortest-path rows, compressed to the reached edges: source -> (limit, idx, dist, pred).
+        self._rowcache: dict[int, tuple[float, np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._cached = 0
+
+    @classmethod
+    def from_tables(cls, links: pd.DataFrame, nodes: pd.DataFrame, *, name: str = "tables", **options: Any
+                    ) -> MapMatcher:
+        """A matcher over a link/node table network (see :func:`drive_irl.sources.road_geometry.network_from_tables`).
+
+        Examples
+        --------
+        >>> m = MapMatcher.from_tables(links, nodes)  # doctest: +SKIP
+        >>> routes, errors, points = m.match_all(traces)  # doctest: +SKIP
+        """
+        from drive_irl.sources.road_geometry import network_from_tables
+
+        return cls(network_from_tables(links, nodes, name=name), **options)
 
     # ------------------------------------------------------------------ shortest paths
 
     def _rows(self, sources: np.ndarray, limit: float) -> None:
-        """Make sure the shortest-path rows of ``sources`` (searched up to ``limit`` m) are cached."""
-        if limit > self._limit:  # a longer search invalidates the shorter rows
-            self._dist.clear()
-            self._pred.clear()
-            self._limit = max(limit, 2 * self._limit)
-        todo = np.array([s for s in np.unique(sources) if int(s) not in self._dist], dtype=int)
-        if len(todo):
-            d, p = dijkstra(self.net.graph, directed=True, indices=todo, limit=self._limit, return_predecessors=True)
-            for k, s in enumerate(todo):
-                self._dist[int(s)] = d[k]
-                self._pred[int(s)] = p[k]
+        """Make sure the shortest-path rows of ``sources`` searched at least ``limit`` m far are cached."""
+        todo = np.array([s for s in np.unique(sources) if self._rowcache.get(int(s), (-1.0,))[0] < limit],
+                        dtype=int)
+        if not len(todo):
+            return
+        if self._cached > 5_000_000:  # bound the memory (compressed entries), not the reuse within a trace
+            self._rowcache.clear()
+            self._cached = 0
+        lim = limit if math.isfinite(limit) else np.inf
+        for k0 in range(0, len(todo), 64):  # dense (chunk, E) arrays only per chunk
+            chunk = todo[k0:k0 + 64]
+            d, p = dijkstra(self.graph, directed=True, indices=chunk, limit=lim, return_predecessors=True)
+            for k, s in enumerate(chunk):
+                idx = np.flatnonzero(np.isfinite(d[k]))
+                self._rowcache[int(s)] = (float(limit), idx, d[k, idx], p[k, idx].astype(np.int64))
+                self._cached += len(idx)
+
+    def _dist(self, sources: np.ndarray, targets: np.ndarray) -> np.ndarray:
+        """(len(sources), len(targets)) cached distances [m] end of source -> end of target (inf: beyond)."""
+        out = np.full((len(sources), len(targets)), np.inf)
+        for i, s in enumerate(sources):
+            _, idx, dist, _ = self._rowcache[int(s)]
+            pos = np.minimum(np.searchsorted(idx, targets), len(idx) - 1)
+            ok = idx[pos] == targets
+            out[i, ok] = dist[pos[ok]]
+        return out
 
     def _path(self, a: int, b: int) -> list[int]:
         """Edges strictly between a and b on the cached shortest path a -> b."""
-        pred = self._pred[a]
+        _, idx, _, pred = self._rowcache[a]
+
+        def p(k: int) -> int:
+            j = int(np.searchsorted(idx, k))
+            return int(pred[j]) if j < len(idx) and idx[j] == k else -9999
+
         out = []
-        k = pred[b]
+        k = p(b)
         while k != a and k >= 0:
-            out.append(int(k))
-            k = pred[k]
+            out.append(k)
+            k = p(k)
         return out[::-1]
+
+    def _bridge(self, a: int, b: int) -> list[int] | None:
+        """Edges strictly between a and b on the shortest path of any length; None when b is unreachable."""
+        if a == b:
+            return []
+        self._rows(np.array([a]), math.inf)
+        if not np.isfinite(self._dist(np.array([a]), np.array([b]))[0, 0]):
+            return None
+        return self._path(a, b)
 
     # ------------------------------------------------------------------ candidates
 
@@ -528,14 +655,7 @@ class MapMatcher:
         sg = tree_seg[np.concatenate([np.asarray(h, dtype=np.int64) for h in hits if h])]
         key = np.unique(pt * len(self.net.seg) + sg)
         pt, sg = key // len(self.net.seg), key % len(self.net.seg)
-        x0, y0, x1, y1 = self.net.seg[sg].T
-        dx, dy = x1 - x0, y1 - y0
-        L2 = np.maximum(dx * dx + dy * dy, 1e-12)
-        qx, qy = xy[pt, 0], xy[pt, 1]
-        u = np.clip(((qx - x0) * dx + (qy - y0) * dy) / L2, 0.0, 1.0)
-        d = np.hypot(qx - (x0 + u * dx), qy - (y0 + u * dy))
-        pos = (self.net.seg_offset[sg] + u * np.sqrt(L2)) * self.net.seg_scale[sg]
-        e = self.net.seg_edge[sg]
+        e, d, pos = self._project(xy[pt], sg)
         # Per (fix, edge) its nearest segment; then per fix the K nearest edges within the radius.
         o = np.lexsort((d, e, pt))
         pt, e, d, pos = pt[o], e[o], d[o], pos[o]
@@ -551,6 +671,33 @@ class MapMatcher:
         cuts = np.searchsorted(pt, np.arange(1, P))
         return list(zip(np.split(e, cuts), np.split(d, cuts), np.split(pos, cuts)))
 
+    def _project(self, q: np.ndarray, sg: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Project points ``q`` (N, 2) on segments ``sg`` (N,): (edge, distance [m], position along edge [m])."""
+        x0, y0, x1, y1 = self.net.seg[sg].T
+        dx, dy = x1 - x0, y1 - y0
+        L2 = np.maximum(dx * dx + dy * dy, 1e-12)
+        u = np.clip(((q[:, 0] - x0) * dx + (q[:, 1] - y0) * dy) / L2, 0.0, 1.0)
+        d = np.hypot(q[:, 0] - (x0 + u * dx), q[:, 1] - (y0 + u * dy))
+        pos = (self.net.seg_offset[sg] + u * np.sqrt(L2)) * self.net.seg_scale[sg]
+        return self.net.seg_edge[sg], d, pos
+
+    def _nearest_on(self, xy: np.ndarray, edges: list[int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per fix (P, 2) the nearest position on any of ``edges``: (edge, offset [m], distance [m])."""
+        segs = np.flatnonzero(np.isin(self.net.seg_edge, np.unique(edges)))
+        P = len(xy)
+        be, bd, bp = np.full(P, -1), np.full(P, np.inf), np.full(P, np.nan)
+        step = max(1, 2_000_000 // max(1, len(segs)))
+        for s in range(0, P, step):
+            q = xy[s:s + step]
+            n = len(q)
+            e, d, pos = self._project(np.repeat(q, len(segs), axis=0), np.tile(segs, n))
+            d = d.reshape(n, -1)
+            k = np.argmin(d, axis=1)
+            r = np.arange(n)
+            be[s:s + n], bd[s:s + n] = e.reshape(n, -1)[r, k], d[r, k]
+            bp[s:s + n] = pos.reshape(n, -1)[r, k]
+        return be, bp, bd
+
     # ------------------------------------------------------------------ one trace
 
     def match(self, trace: str, t: np.ndarray, xy: np.ndarray) -> MatchResult:
@@ -561,180 +708,249 @@ class MapMatcher:
         trace : str
             Its id (for messages).
         t : ndarray, shape (P,)
-            Time of each fix [s], strictly increasing.
+            Time of each fix [s], non-decreasing (fixes with the same time are collapsed).
         xy : ndarray, shape (P, 2)
             Fixes in the network frame [m].
 
         Raises
         ------
         TraceError
-            Non-increasing time, a fix far from any road, or two consecutive fixes that no route connects
-            (trace and point named).
+            Fewer than two fixes, a coordinate or time that is not a finite number, time going backwards, or
+            no fix near any road (trace and fix named).
         """
+        t = np.asarray(t, dtype=float)
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
         P = len(t)
-        if P == 0:
-            raise TraceError(f"trace {trace!r}: no points")
-        if not np.all(np.isfinite(xy)) or not np.all(np.isfinite(t)):
-            i = int(np.flatnonzero(~(np.isfinite(xy).all(axis=1) & np.isfinite(t)))[0])
-            raise TraceError(f"trace {trace!r}: point {i}: coordinates or time not finite")
+        if P < 2:
+            raise TraceError(f"trace {trace!r}: {P} fix(es); a trace needs at least two")
+        bad = ~(np.isfinite(xy).all(axis=1) & np.isfinite(t))
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            raise TraceError(f"trace {trace!r}: fix {i}: coordinates or time not a finite number "
+                             f"(t={t[i]!r}, x={xy[i, 0]!r}, y={xy[i, 1]!r})")
         dts = np.diff(t)
-        if (dts <= 0).any():
-            i = int(np.flatnonzero(dts <= 0)[0]) + 1
-            raise TraceError(f"trace {trace!r}: point {i}: time {t[i]:g} s is not after {t[i - 1]:g} s "
+        if (dts < 0).any():
+            i = int(np.flatnonzero(dts < 0)[0]) + 1
+            raise TraceError(f"trace {trace!r}: fix {i}: time {t[i]:g} s is before {t[i - 1]:g} s of fix {i - 1} "
                              "(timestamps must increase)")
+        status = np.full(P, "matched", dtype=object)
+        status[1:][dts == 0] = "duplicate"
+        live = np.flatnonzero(status == "matched")
+        if len(live) < 2:
+            raise TraceError(f"trace {trace!r}: all {P} fixes share one timestamp; a trace needs two times")
         if self.sigma is not None:
-            return self._match(trace, t, xy, float(self.sigma), {})
-        # Sigma: Newson & Krumm's robust estimate, 1.4826 * median distance between the fixes and their roads.
-        # The roads are not known before matching, so start from the nearest lanes (an underestimate where
-        # roads are dense: a noisy fix is often nearer another road than its own), match, and re-estimate from
-        # the matched positions until the estimate settles (at most 3 rounds).
-        near = self.net.tree[0].query(xy)[0]
-        sigma = max(self.min_sigma, 1.4826 * float(np.median(near)))
-        cache: dict[float, list] = {}
-        res = self._match(trace, t, xy, sigma, cache)
-        for _ in range(2):
-            new = max(self.min_sigma, 1.4826 * res._median_distance)
-            if abs(new - sigma) <= 0.1 * sigma:
-                break
-            sigma = new
-            res = self._match(trace, t, xy, sigma, cache)
+            res = self._match(trace, t, xy, live, status, float(self.sigma), self.beta, {})
+        else:
+            # Newson & Krumm's robust estimate; the roads are not known before matching, so start from the
+            # nearest roads (an underestimate where roads are dense: a noisy fix is often nearer another road
+            # than its own), match, and re-estimate from the matched positions until the estimate settles.
+            near = self.net.tree[0].query(xy[live])[0]
+            sigma = max(self.min_sigma, 1.4826 * float(np.median(near)))
+            cache: dict[float, list] = {}
+            res = self._match(trace, t, xy, live, status, sigma, self.beta, cache)
+            for _ in range(2):
+                new = max(self.min_sigma, 1.4826 * res._median_distance)
+                beta = self.beta if self.beta is not None else self._beta_from(res)
+                if abs(new - sigma) <= 0.1 * sigma and abs(beta - res.beta) <= 0.1 * res.beta:
+                    break
+                sigma = new
+                res = self._match(trace, t, xy, live, status, sigma, beta, cache)
         return res
 
-    def _match(self, trace: str, t: np.ndarray, xy: np.ndarray, sigma: float, cache: dict) -> MatchResult:
-        """Match one (checked) trace with a given emission sigma [m]; ``cache`` keeps the candidates of all its
-        fixes per search radius between rounds."""
-        P = len(t)
-        dts = np.diff(t)
-        radius = self.radius if self.radius is not None else max(50.0, 5.0 * sigma)
-        beta = self.beta if self.beta is not None else max(10.0, sigma)
-        # Newson & Krumm drop fixes within 2 sigma of the last kept one: there the noise, not the motion,
-        # decides the straight-line distance. The first and the last fix are always kept.
-        if radius not in cache:
-            cache[radius] = self.candidates(xy, radius)
-        full = cache[radius]
-        orig = np.arange(P)  # fix numbers in the trace as given, for messages
-        if self.thin and P > 2:
-            keep = [0]
-            for i in range(1, P - 1):
-                if np.hypot(*(xy[i] - xy[keep[-1]])) >= 2.0 * sigma:
-                    keep.append(i)
-            keep.append(P - 1)
-            t, xy, orig = t[keep], xy[keep], orig[keep]
-            dts = np.diff(t)
-            P = len(t)
-        cands = [full[i] for i in orig]
-        for i, (e, d, _) in enumerate(cands):
-            if len(e) == 0:
-                near = float(self.net.tree[0].query(xy[i])[0])
-                raise TraceError(f"trace {trace!r}: point {orig[i]} (t={t[i]:g} s, x={xy[i, 0]:.1f}, y={xy[i, 1]:.1f}) is "
-                                 f"far from any road: nearest lane {near:.0f} m away, search radius {radius:g} m")
-        limit = self.max_speed * float(dts.max(initial=0.0)) + 2 * radius + float(self.net.length.max())
-        all_e = np.concatenate([c[0] for c in cands])
-        self._rows(all_e, limit)
-        length = self.net.length
-        # The trace's candidate edges U and their distances among themselves, once: (|U|, |U|).
-        U, inv = np.unique(all_e, return_inverse=True)
-        DU = np.stack([self._dist[int(u)][U] for u in U])
-        local = np.split(inv, np.cumsum([len(c[0]) for c in cands])[:-1])
+    def _beta_from(self, res: MatchResult) -> float:
+        """Newson & Krumm's beta: median |d_route - d_line| of the decoded transitions / ln 2, floored."""
+        m = res._median_transition
+        return max(self.min_beta, m / math.log(2)) if math.isfinite(m) else res.beta
 
-        def step(i: int, j: int, delta: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
-            """Viterbi step from fix i (log-probabilities ``delta``) to fix j: (new delta, argmax, cap, line)."""
+    def _match(self, trace: str, t: np.ndarray, xy: np.ndarray, live: np.ndarray, status0: np.ndarray,
+               sigma: float, beta: float | None, cache: dict) -> MatchResult:
+        """Match one checked trace with a given sigma [m] (and beta [m], None: ``max(min_beta, sigma)``);
+        ``live`` are the fixes left after collapsing duplicates; ``cache`` keeps candidates per radius."""
+        status = status0.copy()
+        radius = self.radius if self.radius is not None else max(self.min_radius, 5.0 * sigma)
+        beta = float(beta) if beta is not None else max(self.min_beta, sigma)
+        if radius not in cache:
+            cache[radius] = self.candidates(xy[live], radius)
+        cand_of = dict(zip(live.tolist(), cache[radius]))
+        kept_fix = [int(i) for i in live if len(cand_of[int(i)][0])]
+        for i in live:
+            if not len(cand_of[int(i)][0]):
+                status[i] = "far"
+        if not kept_fix:
+            near = float(self.net.tree[0].query(xy[live[0]])[0])
+            raise TraceError(f"trace {trace!r}: no fix lies within the search radius {radius:g} m of a road "
+                             f"(fix {live[0]}: nearest road {near:.0f} m away); is the trace in the network's "
+                             "frame?")
+        # Collapse stationary fixes: within 2 sigma of the last kept one the noise, not the motion, decides the
+        # straight-line distance (Newson & Krumm 4.1). The last fix is kept.
+        if self.thin and len(kept_fix) > 2:
+            k2 = [kept_fix[0]]
+            for i in kept_fix[1:-1]:
+                if np.hypot(*(xy[i] - xy[k2[-1]])) >= 2.0 * sigma:
+                    k2.append(i)
+                else:
+                    status[i] = "stationary"
+            k2.append(kept_fix[-1])
+            kept_fix = k2
+        fixes = np.array(kept_fix)
+        cands = [cand_of[i] for i in kept_fix]
+        P = len(fixes)
+        length = self.net.length
+        maxlen = float(length.max())
+        tf, xf = t[fixes], xy[fixes]
+
+        def cap_of(i: int, j: int) -> float:
+            return self.max_speed * float(tf[j] - tf[i]) + 2 * radius
+
+        def step(i: int, j: int, delta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            """Viterbi step from kept fix i (log-probabilities ``delta``) to j: (new delta, argmax, |route-line|)."""
             ea, _, pa = cands[i]
             eb, db, pb = cands[j]
-            line = float(np.hypot(xy[j, 0] - xy[i, 0], xy[j, 1] - xy[i, 1]))
-            D = DU[np.ix_(local[i], local[j])]  # (Ka, Kb): end of a -> end of b
+            line = float(np.hypot(*(xf[j] - xf[i])))
+            cap = cap_of(i, j)
+            self._rows(ea, cap + maxlen)
+            D = self._dist(ea, eb)  # (Ka, Kb): end of a -> end of b
             route = (length[ea] - pa)[:, None] + D - (length[eb] - pb)[None, :]
             same = ea[:, None] == eb[None, :]
-            # Same edge: forward moves are the distance travelled; small backward moves are noise, not loops.
-            route = np.where(same, np.abs(pb[None, :] - pa[:, None]), route)
-            cap = self.max_speed * (t[j] - t[i]) + 2 * radius
-            logt = np.where(np.isfinite(route) & (route <= cap), -np.abs(route - line) / beta, -np.inf)
+            # Same edge: forward moves are the distance travelled; backward moves within 2 sigma are noise, not
+            # loops; a longer backward move needs a real route (a loop or a U-turn elsewhere).
+            back = pa[:, None] - pb[None, :]
+            route = np.where(same & (back <= 2 * sigma), np.abs(back), route)
+            gap = np.abs(route - line)
+            logt = np.where(np.isfinite(route) & (route <= cap), -gap / beta, -np.inf)
             score = delta[:, None] + logt
             best = np.argmax(score, axis=0)
-            return score[best, np.arange(len(eb))] - 0.5 * (db / sigma) ** 2, best, cap, line
+            cols = np.arange(len(eb))
+            return score[best, cols] - 0.5 * (db / sigma) ** 2, best, gap[best, cols]
 
-        # Viterbi in log space over the kept fixes; deltas[k][c] = best log-probability of candidate c at fix
-        # kept[k]. A break (no candidate of the next fix reachable) is mended by dropping one fix as an outlier:
-        # first the previous fix (often a noisy fix matched to a dead end), else the new one; at most
-        # ``max_dropped`` of a trace's fixes are dropped, and the result says how many.
-        emis = lambda j: -0.5 * (cands[j][1] / sigma) ** 2
-        kept, deltas, backs = [0], [emis(0)], []
-        budget = self.max_dropped if self.max_dropped >= 1 else int(self.max_dropped * P)
+        emis = lambda j: -0.5 * (cands[j][1] / sigma) ** 2  # noqa: E731
+        budget = self.max_dropped if self.max_dropped >= 1 else int(self.max_dropped * len(live))
         dropped = 0
+        # chains: list of [kept positions, deltas, backs, gaps]; a new chain starts at an unmendable break.
+        chains = [[[0], [emis(0)], [], []]]
         j = 1
         while j < P:
-            new, best, cap, line = step(kept[-1], j, deltas[-1])
+            kept, deltas, backs, gaps = chains[-1]
+            new, best, gap = step(kept[-1], j, deltas[-1])
             if np.isfinite(new).any():
-                kept.append(j), deltas.append(new), backs.append(best)
+                kept.append(j), deltas.append(new), backs.append(best), gaps.append(gap)
                 j += 1
                 continue
             if dropped < budget:
-                if len(kept) == 1:  # drop the first fix: restart at j
-                    kept, deltas, backs = [j], [emis(j)], []
+                # The previous fix an outlier? Then j is reachable from the one before it.
+                if len(kept) >= 2:
+                    new2, best2, gap2 = step(kept[-2], j, deltas[-2])
+                    if np.isfinite(new2).any():
+                        status[fixes[kept[-1]]] = "outlier"
+                        kept.pop(), deltas.pop(), backs.pop(), gaps.pop()
+                        kept.append(j), deltas.append(new2), backs.append(best2), gaps.append(gap2)
+                        dropped += 1
+                        j += 1
+                        continue
+                # Fix j an outlier? Then the next fix is reachable from the last kept one.
+                if j + 1 < P and np.isfinite(step(kept[-1], j + 1, deltas[-1])[0]).any():
+                    status[fixes[j]] = "outlier"
                     dropped += 1
                     j += 1
                     continue
-                new2, best2, _, _ = step(kept[-2], j, deltas[-2])
-                if np.isfinite(new2).any():
-                    kept.pop(), deltas.pop(), backs.pop()
-                    kept.append(j), deltas.append(new2), backs.append(best2)
-                    dropped += 1
-                    j += 1
+            chains.append([[j], [emis(j)], [], []])  # split: the pieces are joined after decoding
+            j += 1
+        # Decode each chain; join them by the shortest routes between them, from the largest chain outwards.
+        decoded = []
+        for kept, deltas, backs, gaps in chains:
+            k = int(np.argmax(deltas[-1]))
+            total = float(deltas[-1][k])
+            states, tgap = [k], []
+            for best, gap in zip(reversed(backs), reversed(gaps)):
+                tgap.append(float(gap[k]))
+                k = int(best[k])
+                states.append(k)
+            states.reverse()
+            decoded.append((kept, states, total, tgap))
+        anchor = max(range(len(decoded)), key=lambda c: len(decoded[c][0]))
+        use = [anchor]
+        for c in range(anchor + 1, len(decoded)):  # forwards
+            a = self._edges_of(decoded[use[-1]], cands)[-1]
+            if self._bridge(a, self._edges_of(decoded[c], cands)[0]) is not None:
+                use.append(c)
+        for c in range(anchor - 1, -1, -1):  # backwards
+            b = self._edges_of(decoded[use[0]], cands)[0]
+            if self._bridge(self._edges_of(decoded[c], cands)[-1], b) is not None:
+                use.insert(0, c)
+        for c in set(range(len(decoded))) - set(use):
+            status[fixes[decoded[c][0]]] = "unbridged"
+        pe, dist, pos, total, tgaps = [], [], [], 0.0, []
+        route_idx: list[int] = []
+        for c in use:
+            kept, states, tot, tgap = decoded[c]
+            e_c = [int(cands[i][0][s]) for i, s in zip(kept, states)]
+            if route_idx:
+                route_idx.extend(self._bridge(route_idx[-1], e_c[0]) or [])
+                if route_idx[-1] != e_c[0]:
+                    route_idx.append(e_c[0])
+            else:
+                route_idx.append(e_c[0])
+            for a, b in zip(e_c[:-1], e_c[1:]):
+                if a == b:
                     continue
-                if j < P - 1 or len(kept) > 1:  # drop fix j itself
-                    dropped += 1
-                    j += 1
-                    continue
-            raise TraceError(
-                f"trace {trace!r}: point {orig[j]} (t={t[j]:g} s) cannot be reached from point {orig[kept[-1]]} "
-                f"(t={t[kept[-1]]:g} s): no route of at most {cap:.0f} m connects their candidate roads "
-                f"({line:.0f} m apart)" + (f"; {dropped} point(s) already dropped as outliers" if dropped else ""))
-        delta = deltas[-1]
-        k = int(np.argmax(delta))
-        total = float(delta[k])
-        states = [k]
-        for best in reversed(backs):
-            k = int(best[k])
-            states.append(k)
-        states.reverse()
-        pe = [int(cands[i][0][c]) for i, c in zip(kept, states)]
-        dist = [float(cands[i][1][c]) for i, c in zip(kept, states)]
-        route_idx: list[int] = [pe[0]]
-        for a, b in zip(pe[:-1], pe[1:]):
-            if a == b:
-                continue
-            route_idx.extend(self._path(a, b))
-            route_idx.append(b)
+                route_idx.extend(self._path(a, b))
+                route_idx.append(b)
+            pe += e_c
+            dist += [float(cands[i][1][s]) for i, s in zip(kept, states)]
+            pos += [float(cands[i][2][s]) for i, s in zip(kept, states)]
+            total += tot
+            tgaps += tgap
         ids = self.net.edge_ids
-        res = MatchResult(trace, [ids[e] for e in route_idx], [ids[e] for e in pe], total / len(kept),
-                          float(np.mean(dist)), dropped, sigma)
+        # Per fix: decoded fixes at their decoded position; the others projected on the matched route.
+        P0 = len(t)
+        f_edge, f_off, f_dist = np.full(P0, -1), np.full(P0, np.nan), np.full(P0, np.nan)
+        dec = np.array([fixes[i] for c in use for i in decoded[c][0]])
+        f_edge[dec], f_off[dec], f_dist[dec] = pe, pos, dist
+        rest = np.flatnonzero(f_edge < 0)
+        if len(rest):
+            f_edge[rest], f_off[rest], f_dist[rest] = self._nearest_on(xy[rest], route_idx)
+        points = pd.DataFrame({"fix": np.arange(P0), "t": t, "x": xy[:, 0], "y": xy[:, 1],
+                               "status": pd.array(status.astype(str), dtype="str"),
+                               "edge": [ids[e] for e in f_edge], "offset": f_off, "distance": f_dist})
+        counts = {k: int((status == k).sum()) for k in FIX_STATUS}
+        n_drop = counts["far"] + counts["outlier"] + counts["unbridged"]
+        res = MatchResult(trace, [ids[e] for e in route_idx], [ids[e] for e in pe], total / len(pe),
+                          float(np.mean(dist)), n_drop, sigma, beta, radius, counts, len(chains), points)
         res._median_distance = float(np.median(dist))
+        res._median_transition = float(np.median(tgaps)) if tgaps else math.nan
         return res
+
+    @staticmethod
+    def _edges_of(chain: tuple, cands: list) -> list[int]:
+        kept, states = chain[0], chain[1]
+        return [int(cands[i][0][s]) for i, s in zip(kept, states)]
 
     # ------------------------------------------------------------------ many traces
 
-    def match_many(self, traces: pd.DataFrame, *, progress: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
-        """Match every trace of a traces table.
+    def match_all(self, traces: pd.DataFrame, *, progress: bool = False) -> MatchTables:
+        """Match every trace of a traces table; every trace ends up in ``routes`` or ``errors``.
 
         Returns
         -------
-        routes : pandas.DataFrame
-            Route table (:mod:`drive_irl.route_table`) with ``id`` (trace), ``edges``, ``depart`` (first fix's
-            time), and extra columns ``score``, ``mean_distance`` [m], ``points`` (fixes given), ``dropped``
-            (fixes dropped as outliers).
-        errors : pandas.DataFrame
-            ``trace``, ``points``, ``reason``: every trace that could not be matched (none is dropped silently).
+        MatchTables
+            ``routes``: route table (:mod:`drive_irl.route_table`) with ``id`` (trace), ``edges``, ``depart``
+            (first fix's time) and ``score``, ``mean_distance`` [m], ``points`` (fixes given), ``dropped``, the
+            fix counts per status (``duplicate``, ``stationary``, ``far``, ``outlier``, ``unbridged``),
+            ``pieces``, ``sigma``, ``beta``, ``radius`` [m]; ``errors``: ``trace``, ``points``, ``reason``;
+            ``points``: the per-fix table of every matched trace (``trace`` then the columns of
+            :attr:`MatchResult.points`).
         """
         from drive_irl.route_table import coerce_routes
 
-        xy = _xy(traces, self.net)
         tr = traces["trace"].astype(str).to_numpy()
         t = traces["t"].to_numpy(dtype=float)
-        order = np.argsort(tr, kind="stable")  # keep each trace's file order: non-increasing times are errors
+        xy = _xy(traces, self.net)
+        invalid = traces.attrs.get("invalid", {}) if isinstance(traces.attrs.get("invalid"), dict) else {}
+        order = np.argsort(tr, kind="stable")  # keep each trace's file order: time going back is an error
         tr, t, xy = tr[order], t[order], xy[order]
-        starts = np.flatnonzero(np.concatenate([[True], tr[1:] != tr[:-1]]))
+        starts = np.flatnonzero(np.concatenate([[True], tr[1:] != tr[:-1]])) if len(tr) else np.empty(0, int)
         ends = np.append(starts[1:], len(tr))
-        rows, errs = [], []
+        rows, errs, pts = [], [], []
         it: Iterable = zip(starts, ends)
         if progress:
             from tqdm import tqdm
@@ -742,20 +958,40 @@ class MapMatcher:
             it = tqdm(list(it), desc="matching", unit="trace")
         for s, e in it:
             name = str(tr[s])
+            if name in invalid:
+                errs.append({"trace": name, "points": int(e - s), "reason": f"trace {name!r}: {invalid[name]}"})
+                continue
             try:
                 r = self.match(name, t[s:e], xy[s:e])
             except TraceError as exc:
                 errs.append({"trace": name, "points": int(e - s), "reason": str(exc)})
                 continue
-            rows.append({"id": name, "edges": " ".join(r.edges), "depart": f"{t[s]:.2f}", "score": r.score,
-                         "mean_distance": r.mean_distance, "points": int(e - s), "dropped": r.dropped})
-        routes = pd.DataFrame(rows, columns=["id", "edges", "depart", "score", "mean_distance", "points", "dropped"])
-        routes = coerce_routes(routes, source="matched routes")
-        routes["score"] = routes["score"].astype(float)
-        routes["mean_distance"] = routes["mean_distance"].astype(float)
-        routes["points"] = routes["points"].astype("Int64")
-        routes["dropped"] = routes["dropped"].astype("Int64")
-        return routes, pd.DataFrame(errs, columns=["trace", "points", "reason"])
+            row = {"id": name, "edges": " ".join(r.edges), "depart": f"{t[s]:.2f}", "score": r.score,
+                   "mean_distance": r.mean_distance, "points": int(e - s), "dropped": r.dropped}
+            row.update({k: r.counts[k] for k in _COUNT_COLS})
+            row.update({"pieces": r.pieces, "sigma": r.sigma, "beta": r.beta, "radius": r.radius})
+            rows.append(row)
+            pts.append(r.points.assign(trace=name))
+        cols = ["id", "edges", "depart", "score", "mean_distance", "points", "dropped", *_COUNT_COLS, "pieces",
+                "sigma", "beta", "radius"]
+        routes = coerce_routes(pd.DataFrame(rows, columns=cols), source="matched routes")
+        for c in ("score", "mean_distance", "sigma", "beta", "radius"):
+            routes[c] = routes[c].astype(float)
+        for c in ("points", "dropped", *_COUNT_COLS, "pieces"):
+            routes[c] = routes[c].astype("Int64")
+        pcols = ["trace", "fix", "t", "x", "y", "status", "edge", "offset", "distance"]
+        points = pd.concat(pts, ignore_index=True)[pcols] if pts else pd.DataFrame(columns=pcols)
+        if self.net.proj is not None and len(points):
+            points["lon"], points["lat"] = self.net.xy_to_lonlat(points["x"].to_numpy(), points["y"].to_numpy())
+        return MatchTables(routes, pd.DataFrame(errs, columns=["trace", "points", "reason"]), points)
+
+    def match_many(self, traces: pd.DataFrame, *, progress: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
+        """Match every trace of a traces table: ``(routes, errors)`` of :meth:`match_all`."""
+        out = self.match_all(traces, progress=progress)
+        return out.routes, out.errors
+
+
+_COUNT_COLS = ("duplicate", "stationary", "far", "outlier", "unbridged")
 
 
 def _xy(traces: pd.DataFrame, net: Network) -> np.ndarray:

@@ -1,0 +1,178 @@
+"""The map matcher's network geometry from plain link/node tables (any road network, not only SUMO's).
+
+A map matcher needs per link a polyline, a length and which links follow which. SUMO networks give these
+through :func:`drive_irl.sources.traces.load_network`; this module builds the same
+:class:`~drive_irl.sources.traces.Network` from the tables every other source has:
+
+- ``nodes``: ``id`` and either ``x, y`` [m, a projected frame] or ``lon, lat`` [deg, WGS84];
+- ``links``: ``id, from_node, to_node`` and optionally ``length`` [m] (default: the polyline's length) and
+  ``shape`` (the link's polyline, ``"x,y x,y ..."`` in the nodes' coordinates, SUMO's notation; default: the
+  straight line between its nodes).
+
+Link ``f`` follows link ``e`` where ``e.to_node == f.from_node`` (the table networks of the route issue, the
+Beijing benchmark, OpenStreetMap graphs such as kubicka's). A link whose end nodes are the reverse of ``e``'s is
+``e``'s U-turn; the matcher penalises those turns. Networks in lon/lat are projected to a local azimuthal
+equidistant frame centred on the nodes (pyproj), in which Euclidean distances are great-circle distances to
+better than 0.1% within 100 km of the centre.
+
+Examples
+--------
+>>> import pandas as pd
+>>> nodes = pd.DataFrame({"id": ["a", "b", "c"], "x": [0.0, 100.0, 100.0], "y": [0.0, 0.0, 100.0]})
+>>> links = pd.DataFrame({"id": ["ab", "bc"], "from_node": ["a", "b"], "to_node": ["b", "c"]})
+>>> net = network_from_tables(links, nodes)
+>>> net.edge_ids, net.length.tolist()
+(['ab', 'bc'], [100.0, 100.0])
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import scipy.sparse as sp
+
+from drive_irl.errors import DriveIRLError
+
+__all__ = ["NetworkTableError", "local_projection", "network_from_tables"]
+
+
+class NetworkTableError(DriveIRLError):
+    """A link or node table cannot describe a road network (the message names the table, row and column)."""
+
+
+def local_projection(lon: np.ndarray, lat: np.ndarray):
+    """An azimuthal equidistant projection (pyproj.Proj) centred on the mean of ``lon``, ``lat`` [deg]."""
+    import pyproj
+
+    return pyproj.Proj(proj="aeqd", lat_0=float(np.mean(lat)), lon_0=float(np.mean(lon)), datum="WGS84",
+                       units="m")
+
+
+def _numeric(df: pd.DataFrame, col: str, what: str) -> np.ndarray:
+    v = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
+    bad = ~np.isfinite(v)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise NetworkTableError(f"{what}: row {i} (id {df['id'].iloc[i]!r}): column '{col}' is "
+                                f"{df[col].iloc[i]!r}, expected a finite number")
+    return v
+
+
+def network_from_tables(
+    links: pd.DataFrame,
+    nodes: pd.DataFrame,
+    *,
+    name: str = "tables",
+    proj=None,
+):
+    """Build the matcher's :class:`~drive_irl.sources.traces.Network` from link and node tables.
+
+    Parameters
+    ----------
+    links : DataFrame, one row per directed link
+        ``id``, ``from_node``, ``to_node``; optional ``length`` [m] and ``shape`` (see the module docstring).
+    nodes : DataFrame, one row per node
+        ``id`` and ``x, y`` [m] or ``lon, lat`` [deg].
+    name : str
+        Shown in messages in place of a file name.
+    proj : pyproj.Proj, optional
+        With ``lon, lat`` nodes: the projection to use (default :func:`local_projection` of the nodes).
+
+    Returns
+    -------
+    Network
+        ``edge_ids`` in the links' row order; ``proj`` set when the nodes are lon/lat (traces may then be given
+        in lon/lat), ``reverse`` (E,) the index of each link's U-turn partner (-1 for none).
+
+    Raises
+    ------
+    NetworkTableError
+        A missing column, a node without coordinates (row and id named), a link naming an unknown node, a
+        duplicate link id, or no links.
+    """
+    from drive_irl.sources.traces import Network
+
+    for tab, need in (("links", ("id", "from_node", "to_node")), ("nodes", ("id",))):
+        df = links if tab == "links" else nodes
+        miss = [c for c in need if c not in df.columns]
+        if miss:
+            raise NetworkTableError(f"{name}: the {tab} table lacks column(s) {miss}; got {list(df.columns)}")
+    geo = {"lon", "lat"} <= set(nodes.columns) and not {"x", "y"} <= set(nodes.columns)
+    if not geo and not {"x", "y"} <= set(nodes.columns):
+        raise NetworkTableError(f"{name}: the nodes have no coordinates: expected columns x, y [m] or lon, lat "
+                                f"[deg]; got {list(nodes.columns)}")
+    if len(links) == 0:
+        raise NetworkTableError(f"{name}: the links table is empty")
+    cx, cy = ("lon", "lat") if geo else ("x", "y")
+    nx, ny = _numeric(nodes, cx, f"{name}: nodes"), _numeric(nodes, cy, f"{name}: nodes")
+    if geo:
+        proj = proj if proj is not None else local_projection(nx, ny)
+        nx, ny = (np.asarray(a, dtype=float) for a in proj(nx, ny))
+    else:
+        proj = None
+    node_ids = nodes["id"].astype(str).to_numpy()
+    if len(set(node_ids)) != len(node_ids):
+        dup = pd.Series(node_ids).duplicated()
+        raise NetworkTableError(f"{name}: nodes: duplicate node id {node_ids[int(np.argmax(dup))]!r}")
+    pos = {n: i for i, n in enumerate(node_ids)}
+    ids = links["id"].astype(str).to_numpy()
+    if len(set(ids)) != len(ids):
+        dup = pd.Series(ids).duplicated()
+        raise NetworkTableError(f"{name}: links: duplicate link id {ids[int(np.argmax(dup))]!r}")
+    fr, to = links["from_node"].astype(str).to_numpy(), links["to_node"].astype(str).to_numpy()
+    fi = np.array([pos.get(n, -1) for n in fr])
+    ti = np.array([pos.get(n, -1) for n in to])
+    for col, arr, src in (("from_node", fi, fr), ("to_node", ti, to)):
+        if (arr < 0).any():
+            i = int(np.flatnonzero(arr < 0)[0])
+            raise NetworkTableError(f"{name}: links: row {i} (id {ids[i]!r}): {col} {src[i]!r} is not in the "
+                                    "nodes table")
+    E = len(ids)
+    # Polylines: the given shapes, else the straight line between the end nodes.
+    segs, seg_edge, seg_off, poly_len = [], [], [], np.zeros(E)
+    shapes = links["shape"].to_numpy() if "shape" in links.columns else None
+    for i in range(E):
+        pts = None
+        if shapes is not None and isinstance(shapes[i], str) and shapes[i].strip():
+            try:
+                pts = np.array([[float(v) for v in p.split(",")] for p in shapes[i].split()], dtype=float)
+            except ValueError:
+                pts = None
+            if pts is None or pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2 or not np.isfinite(pts).all():
+                raise NetworkTableError(f"{name}: links: row {i} (id {ids[i]!r}): shape {shapes[i]!r} is not "
+                                        "'x,y x,y ...' with at least two points")
+            if geo:
+                pts = np.column_stack(proj(pts[:, 0], pts[:, 1]))
+        if pts is None:
+            pts = np.array([[nx[fi[i]], ny[fi[i]]], [nx[ti[i]], ny[ti[i]]]])
+        d = np.hypot(*np.diff(pts, axis=0).T)
+        poly_len[i] = float(d.sum())
+        segs.append(np.column_stack([pts[:-1], pts[1:]]))
+        seg_edge.append(np.full(len(d), i))
+        seg_off.append(np.concatenate([[0.0], np.cumsum(d)[:-1]]))
+    if "length" in links.columns:
+        length = _numeric(links, "length", f"{name}: links")
+        if (length < 0).any():
+            i = int(np.flatnonzero(length < 0)[0])
+            raise NetworkTableError(f"{name}: links: row {i} (id {ids[i]!r}): length {length[i]:g} m is negative")
+    else:
+        length = poly_len.copy()
+    length = np.maximum(length, 1e-3)  # a zero-length link (duplicate nodes) still needs a positive weight
+    seg_edge_a = np.concatenate(seg_edge)
+    seg_scale = (length / np.maximum(poly_len, 1e-9))[seg_edge_a]
+    # Successors: f follows e where e ends at f's start node. graph[e, f] = length[f] (as for SUMO networks:
+    # a path's weight runs from the end of its first link to the end of its last).
+    order = np.argsort(fi, kind="stable")
+    starts = np.searchsorted(fi[order], np.arange(len(node_ids) + 1))
+    counts = starts[ti + 1] - starts[ti]
+    rows = np.repeat(np.arange(E), counts)
+    cols = order[np.concatenate([np.arange(starts[ti[e]], starts[ti[e] + 1]) for e in range(E)])] if rows.size \
+        else np.empty(0, int)
+    graph = sp.csr_matrix((length[cols] + 1e-6, (rows, cols)), shape=(E, E))
+    # The U-turn partner: the link from e's end node back to its start node.
+    key = {(a, b): i for i, (a, b) in enumerate(zip(fi.tolist(), ti.tolist()))}
+    reverse = np.array([key.get((b, a), -1) if a != b else -1 for a, b in zip(fi.tolist(), ti.tolist())])
+    return Network(Path(name), list(ids), length, graph, np.concatenate(segs), seg_edge_a, np.concatenate(seg_off),
+                   seg_scale, proj, np.zeros(2), reverse=reverse)

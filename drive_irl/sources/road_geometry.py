@@ -130,28 +130,31 @@ def network_from_tables(
             raise NetworkTableError(f"{name}: links: row {i} (id {ids[i]!r}): {col} {src[i]!r} is not in the "
                                     "nodes table")
     E = len(ids)
-    # Polylines: the given shapes, else the straight line between the end nodes.
-    segs, seg_edge, seg_off, poly_len = [], [], [], np.zeros(E)
-    shapes = links["shape"].to_numpy() if "shape" in links.columns else None
-    for i in range(E):
-        pts = None
-        if shapes is not None and isinstance(shapes[i], str) and shapes[i].strip():
-            try:
-                pts = np.array([[float(v) for v in p.split(",")] for p in shapes[i].split()], dtype=float)
-            except ValueError:
-                pts = None
-            if pts is None or pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2 or not np.isfinite(pts).all():
-                raise NetworkTableError(f"{name}: links: row {i} (id {ids[i]!r}): shape {shapes[i]!r} is not "
-                                        "'x,y x,y ...' with at least two points")
-            if geo:
-                pts = np.column_stack(proj(pts[:, 0], pts[:, 1]))
-        if pts is None:
-            pts = np.array([[nx[fi[i]], ny[fi[i]]], [nx[ti[i]], ny[ti[i]]]])
+    # Polylines: the given shapes, else the straight line between the end nodes (vectorised: OSM graphs hold
+    # tens of thousands of straight links).
+    shapes = links["shape"].to_numpy() if "shape" in links.columns else np.full(E, None)
+    has = np.array([isinstance(v, str) and bool(v.strip()) for v in shapes], dtype=bool)
+    straight = np.flatnonzero(~has)
+    seg_parts = [np.column_stack([nx[fi[straight]], ny[fi[straight]], nx[ti[straight]], ny[ti[straight]]])]
+    edge_parts, off_parts = [straight], [np.zeros(len(straight))]
+    poly_len = np.zeros(E)
+    poly_len[straight] = np.hypot(nx[ti[straight]] - nx[fi[straight]], ny[ti[straight]] - ny[fi[straight]])
+    for i in np.flatnonzero(has):
+        try:
+            pts = np.array([[float(v) for v in p.split(",")] for p in shapes[i].split()], dtype=float)
+        except ValueError:
+            pts = None
+        if pts is None or pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2 or not np.isfinite(pts).all():
+            raise NetworkTableError(f"{name}: links: row {i} (id {ids[i]!r}): shape {shapes[i]!r} is not "
+                                    "'x,y x,y ...' with at least two points")
+        if geo:
+            pts = np.column_stack(proj(pts[:, 0], pts[:, 1]))
         d = np.hypot(*np.diff(pts, axis=0).T)
         poly_len[i] = float(d.sum())
-        segs.append(np.column_stack([pts[:-1], pts[1:]]))
-        seg_edge.append(np.full(len(d), i))
-        seg_off.append(np.concatenate([[0.0], np.cumsum(d)[:-1]]))
+        seg_parts.append(np.column_stack([pts[:-1], pts[1:]]))
+        edge_parts.append(np.full(len(d), i))
+        off_parts.append(np.concatenate([[0.0], np.cumsum(d)[:-1]]))
+    segs, seg_edge, seg_off = seg_parts, edge_parts, off_parts
     if "length" in links.columns:
         length = _numeric(links, "length", f"{name}: links")
         if (length < 0).any():
@@ -168,8 +171,9 @@ def network_from_tables(
     starts = np.searchsorted(fi[order], np.arange(len(node_ids) + 1))
     counts = starts[ti + 1] - starts[ti]
     rows = np.repeat(np.arange(E), counts)
-    cols = order[np.concatenate([np.arange(starts[ti[e]], starts[ti[e] + 1]) for e in range(E)])] if rows.size \
-        else np.empty(0, int)
+    # successors of e: the links starting at e's end node, order[starts[ti[e]] : starts[ti[e] + 1]]
+    within = np.arange(len(rows)) - np.repeat(np.cumsum(counts) - counts, counts)
+    cols = order[np.repeat(starts[ti], counts) + within] if rows.size else np.empty(0, int)
     graph = sp.csr_matrix((length[cols] + 1e-6, (rows, cols)), shape=(E, E))
     # The U-turn partner: the link from e's end node back to its start node.
     key = {(a, b): i for i, (a, b) in enumerate(zip(fi.tolist(), ti.tolist()))}

@@ -122,7 +122,8 @@ class Network:
             seg_len = np.hypot(x1 - x0, y1 - y0)
             n = np.maximum(1, np.ceil(seg_len / 5.0)).astype(int)
             rep = np.repeat(np.arange(len(self.seg)), n + 1)
-            frac = np.concatenate([np.linspace(0, 1, k + 1) for k in n])
+            within = np.arange(len(rep)) - np.repeat(np.cumsum(n + 1) - (n + 1), n + 1)
+            frac = within / n[rep]  # 0, 1/n, ..., 1 along each segment
             pts = np.column_stack([x0[rep] + frac * (x1 - x0)[rep], y0[rep] + frac * (y1 - y0)[rep]])
             self._tree = cKDTree(pts)
             self._tree_seg = rep
@@ -440,7 +441,10 @@ class MatchResult:
     counts : dict
         Number of fixes per status (see :data:`FIX_STATUS`).
     pieces : int
-        Chains the trace was split into at breaks that dropping one fix could not mend (1: none).
+        Chains the trace was split into where no route at all crosses a break (1: none).
+    bridged : int
+        Breaks that dropping one fix could not mend, crossed by a route longer than plausible (a gap in the
+        trace, or a wrong road left).
     points : pandas.DataFrame
         One row per fix given: ``fix`` (its position in the trace), ``t`` [s], ``x``, ``y`` [m], ``status``,
         ``edge`` (the matched edge; for fixes not decoded, the nearest edge of the matched route), ``offset``
@@ -458,6 +462,7 @@ class MatchResult:
     radius: float = float("nan")
     counts: dict = field(default_factory=dict)
     pieces: int = 1
+    bridged: int = 0
     points: pd.DataFrame | None = field(default=None, repr=False)
     _median_distance: float = field(default=float("nan"), repr=False)
     _median_transition: float = field(default=float("nan"), repr=False)
@@ -551,16 +556,12 @@ class MapMatcher:
         self.max_candidates, self.max_speed, self.min_sigma = max_candidates, max_speed, min_sigma
         self.min_beta, self.min_radius, self.uturn_penalty = min_beta, min_radius, uturn_penalty
         self.max_dropped = max_dropped
-        graph = self.net.graph.tocsr(copy=True)
+        graph = self.net.graph.tocoo(copy=True)
         rev = getattr(self.net, "reverse", None)
         if rev is not None and uturn_penalty > 0:
             # Charge the U-turn on the graph itself, so that route distances and filled-in paths agree.
-            r, c = graph.nonzero()
-            u = rev[r] == c
-            if u.any():
-                graph = graph.tolil()
-                graph[r[u], c[u]] = np.asarray(graph[r[u], c[u]]).ravel() + uturn_penalty
-                graph = graph.tocsr()
+            graph.data[rev[graph.row] == graph.col] += uturn_penalty
+        graph = graph.tocsr()
         self.graph = graph
         # Shortest-path rows, compressed to the reached edges: source -> (limit, idx, dist, pred).
         self._rowcache: dict[int, tuple[float, np.ndarray, np.ndarray, np.ndarray]] = {}
@@ -802,12 +803,13 @@ class MapMatcher:
         def cap_of(i: int, j: int) -> float:
             return self.max_speed * float(tf[j] - tf[i]) + 2 * radius
 
-        def step(i: int, j: int, delta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             """Viterbi step from kept fix i (log-probabilities ``delta``) to j: (new delta, argmax, |route-line|)."""
             ea, _, pa = cands[i]
             eb, db, pb = cands[j]
             line = float(np.hypot(*(xf[j] - xf[i])))
-            cap = cap_of(i, j)
+            cap = math.inf if uncapped else cap_of(i, j)
             self._rows(ea, cap + maxlen)
             D = self._dist(ea, eb)  # (Ka, Kb): end of a -> end of b
             route = (length[ea] - pa)[:, None] + D - (length[eb] - pb)[None, :]
@@ -825,7 +827,7 @@ class MapMatcher:
 
         emis = lambda j: -0.5 * (cands[j][1] / sigma) ** 2  # noqa: E731
         budget = self.max_dropped if self.max_dropped >= 1 else int(self.max_dropped * len(live))
-        dropped = 0
+        dropped = bridged = 0
         # chains: list of [kept positions, deltas, backs, gaps]; a new chain starts at an unmendable break.
         chains = [[[0], [emis(0)], [], []]]
         j = 1
@@ -853,6 +855,14 @@ class MapMatcher:
                     dropped += 1
                     j += 1
                     continue
+            # No plausible route: allow any route (the trace has a gap, or the last fixes sat on a wrong road
+            # that the decoding can still leave); a transition of any length is then merely improbable.
+            new, best, gap = step(kept[-1], j, deltas[-1], uncapped=True)
+            if np.isfinite(new).any():
+                kept.append(j), deltas.append(new), backs.append(best), gaps.append(gap)
+                bridged += 1
+                j += 1
+                continue
             chains.append([[j], [emis(j)], [], []])  # split: the pieces are joined after decoding
             j += 1
         # Decode each chain; join them by the shortest routes between them, from the largest chain outwards.
@@ -915,7 +925,7 @@ class MapMatcher:
         counts = {k: int((status == k).sum()) for k in FIX_STATUS}
         n_drop = counts["far"] + counts["outlier"] + counts["unbridged"]
         res = MatchResult(trace, [ids[e] for e in route_idx], [ids[e] for e in pe], total / len(pe),
-                          float(np.mean(dist)), n_drop, sigma, beta, radius, counts, len(chains), points)
+                          float(np.mean(dist)), n_drop, sigma, beta, radius, counts, len(chains), bridged, points)
         res._median_distance = float(np.median(dist))
         res._median_transition = float(np.median(tgaps)) if tgaps else math.nan
         return res
@@ -936,7 +946,7 @@ class MapMatcher:
             ``routes``: route table (:mod:`drive_irl.route_table`) with ``id`` (trace), ``edges``, ``depart``
             (first fix's time) and ``score``, ``mean_distance`` [m], ``points`` (fixes given), ``dropped``, the
             fix counts per status (``duplicate``, ``stationary``, ``far``, ``outlier``, ``unbridged``),
-            ``pieces``, ``sigma``, ``beta``, ``radius`` [m]; ``errors``: ``trace``, ``points``, ``reason``;
+            ``bridged``, ``pieces``, ``sigma``, ``beta``, ``radius`` [m]; ``errors``: ``trace``, ``points``, ``reason``;
             ``points``: the per-fix table of every matched trace (``trace`` then the columns of
             :attr:`MatchResult.points`).
         """
@@ -969,15 +979,15 @@ class MapMatcher:
             row = {"id": name, "edges": " ".join(r.edges), "depart": f"{t[s]:.2f}", "score": r.score,
                    "mean_distance": r.mean_distance, "points": int(e - s), "dropped": r.dropped}
             row.update({k: r.counts[k] for k in _COUNT_COLS})
-            row.update({"pieces": r.pieces, "sigma": r.sigma, "beta": r.beta, "radius": r.radius})
+            row.update({"bridged": r.bridged, "pieces": r.pieces, "sigma": r.sigma, "beta": r.beta, "radius": r.radius})
             rows.append(row)
             pts.append(r.points.assign(trace=name))
-        cols = ["id", "edges", "depart", "score", "mean_distance", "points", "dropped", *_COUNT_COLS, "pieces",
-                "sigma", "beta", "radius"]
+        cols = ["id", "edges", "depart", "score", "mean_distance", "points", "dropped", *_COUNT_COLS, "bridged",
+                "pieces", "sigma", "beta", "radius"]
         routes = coerce_routes(pd.DataFrame(rows, columns=cols), source="matched routes")
         for c in ("score", "mean_distance", "sigma", "beta", "radius"):
             routes[c] = routes[c].astype(float)
-        for c in ("points", "dropped", *_COUNT_COLS, "pieces"):
+        for c in ("points", "dropped", *_COUNT_COLS, "bridged", "pieces"):
             routes[c] = routes[c].astype("Int64")
         pcols = ["trace", "fix", "t", "x", "y", "status", "edge", "offset", "distance"]
         points = pd.concat(pts, ignore_index=True)[pcols] if pts else pd.DataFrame(columns=pcols)
@@ -1005,17 +1015,25 @@ def _xy(traces: pd.DataFrame, net: Network) -> np.ndarray:
 # --------------------------------------------------------------------------------------------------- accuracy
 
 
-def route_accuracy(predicted: dict[str, Sequence[str]], truth: dict[str, Sequence[str]]) -> dict[str, float]:
+def route_accuracy(predicted: dict[str, Sequence[str]], truth: dict[str, Sequence[str]], *,
+                   lengths: dict[str, float] | None = None) -> dict[str, float]:
     """Exact-route share and mean edge Jaccard of predicted routes against the true ones.
 
-    Every true route counts: a trace with no prediction (unmatched) scores Jaccard 0 and is not exact.
+    Every true route counts: a trace with no prediction (unmatched) scores Jaccard 0, is not exact and has
+    route mismatch fraction 1.
+
+    Parameters
+    ----------
+    lengths : dict, optional
+        Edge id -> length [m]; adds ``mismatch``, the mean of Newson & Krumm's route mismatch fraction
+        ``(length erroneously added + length erroneously subtracted) / true length`` over edge sets.
 
     Returns
     -------
     dict
         ``n`` (true routes), ``exact`` (share whose edge sequence is identical), ``jaccard`` (mean of
         ``|A & B| / |A | B|`` over edge sets), ``recall``, ``precision`` (edge-set, micro-averaged),
-        ``unmatched`` (count).
+        ``unmatched`` (count), and with ``lengths`` ``mismatch``.
     """
     n = len(truth)
     if n == 0:
@@ -1023,17 +1041,25 @@ def route_accuracy(predicted: dict[str, Sequence[str]], truth: dict[str, Sequenc
     exact = jac = 0.0
     hit = n_true = n_pred = 0
     unmatched = 0
+    mis = 0.0
+    L = (lambda s: sum(lengths[e] for e in s)) if lengths is not None else None
     for k, tr in truth.items():
         pr = predicted.get(k)
         A = set(tr)
         n_true += len(A)
         if pr is None:
             unmatched += 1
+            mis += 1.0
             continue
         B = set(pr)
+        if L is not None:
+            mis += (L(B - A) + L(A - B)) / max(L(A), 1e-9)
         n_pred += len(B)
         hit += len(A & B)
         exact += list(pr) == list(tr)
         jac += len(A & B) / max(1, len(A | B))
-    return {"n": n, "exact": exact / n, "jaccard": jac / n, "recall": hit / max(1, n_true),
-            "precision": hit / max(1, n_pred), "unmatched": unmatched}
+    out = {"n": n, "exact": exact / n, "jaccard": jac / n, "recall": hit / max(1, n_true),
+           "precision": hit / max(1, n_pred), "unmatched": unmatched}
+    if lengths is not None:
+        out["mismatch"] = mis / n
+    return out

@@ -10,6 +10,7 @@ from drive_irl.cli import main
 from drive_irl.route_table import edge_lists, read_routes, validate_routes
 from drive_irl.sources.sumo import SumoError, run_sumo
 from drive_irl.sources.traces import (
+    FIX_STATUS,
     MapMatcher,
     TraceError,
     load_network,
@@ -177,9 +178,11 @@ def test_read_traces_errors(tmp_path):
     p.write_text("trace,t,x\na,0,1\n")
     with pytest.raises(TraceError, match="needs columns"):
         read_traces(p)
-    p.write_text("trace,t,x,y\na,0,1,2\na,oops,1,2\n")
-    with pytest.raises(TraceError, match=r"row 1 \(trace 'a'\): column 't'"):
-        read_traces(p)
+    p.write_text("trace,t,x,y\na,0,1,2\na,oops,1,2\nb,0,1,2\n")
+    df = read_traces(p)  # the bad value is recorded for its trace; the other traces are kept
+    assert set(df["trace"]) == {"a", "b"}
+    assert df.attrs["invalid"] == {"a": f"fix 1 ({p} row 1): column 't' is 'oops', expected a number or an ISO "
+                                        "8601 date-time"}
 
 
 def test_cli_sample_and_match(tiny_town, tmp_path, capsys):
@@ -193,8 +196,19 @@ def test_cli_sample_and_match(tiny_town, tmp_path, capsys):
     broken = tr["trace"].iloc[0]
     tr.loc[tr.index[1], "t"] = -1.0
     write_traces(tr, traces)
-    assert main(["traces", "match", "--net", str(tiny_town.net), "--traces", str(traces), "--out", str(out)]) == 0
+    assert main(["traces", "match", "--net", str(tiny_town.net), "--traces", str(traces), "--out", str(out),
+                 "--plot", str(tmp_path / "plots"), "--truth", str(truth)]) == 0
     routes = read_routes(out)
+    pts = pd.read_csv(tmp_path / "routes.points.csv", dtype={"trace": str, "edge": str})
+    assert len(pts) == (tr["trace"] != broken).sum()  # one row per fix of every matched trace
+    assert set(pts["status"]) <= set(FIX_STATUS) and pts["distance"].notna().all()
+    pngs = sorted((tmp_path / "plots").glob("*.png"))
+    assert len(pngs) == len(routes) and pngs[0].read_bytes()[:4] == b"\x89PNG"
+    # An existing output is refused without --force (before anything is matched or written).
+    assert main(["traces", "match", "--net", str(tiny_town.net), "--traces", str(traces), "--out", str(out)]) == 2
+    assert "exists; pass --force" in capsys.readouterr().err
+    assert main(["traces", "match", "--net", str(tiny_town.net), "--traces", str(traces), "--out", str(out),
+                 "--force"]) == 0
     errors = pd.read_csv(tmp_path / "routes.errors.csv", dtype={"trace": str})
     assert errors["trace"].tolist() == [broken]
     assert len(routes) + len(errors) == tr["trace"].nunique()
@@ -203,6 +217,7 @@ def test_cli_sample_and_match(tiny_town, tmp_path, capsys):
     t = read_routes(truth)
     acc = route_accuracy(dict(zip(routes["id"], edge_lists(routes))), dict(zip(t["id"], edge_lists(t))))
     assert acc["jaccard"] > 0.9
+    capsys.readouterr()
     assert main(["traces", "match", "--net", str(tmp_path / "no.net.xml"), "--traces", str(traces),
                  "--out", str(tmp_path / "x.csv")]) == 2
     assert "no such network" in capsys.readouterr().err

@@ -146,28 +146,79 @@ def _sample(args: argparse.Namespace) -> int:
     return 0
 
 
+def _read_table_any(path: str, what: str):
+    """A CSV or Parquet table (the link/node tables of ``traces match --links/--nodes``)."""
+    import pandas as pd
+
+    from drive_irl.sources.traces import TraceError
+
+    p = Path(path)
+    if not p.is_file():
+        raise TraceError(f"{p}: no such {what} table")
+    try:
+        return pd.read_parquet(p) if p.suffix == ".parquet" else pd.read_csv(p, dtype={"id": str, "from_node": str,
+                                                                                      "to_node": str})
+    except Exception as exc:
+        raise TraceError(f"{p}: cannot read the {what} table: {exc}") from None
+
+
 def _match(args: argparse.Namespace) -> int:
     import pandas as pd
 
-    from drive_irl.route_table import write_routes
+    from drive_irl.route_table import read_routes, write_routes
     from drive_irl.schema import atomic_write
-    from drive_irl.sources.traces import MapMatcher, read_traces
+    from drive_irl.sources.traces import MapMatcher, TraceError, read_traces
 
-    traces = read_traces(args.traces)
-    matcher = MapMatcher(args.net, sigma=args.sigma, beta=args.beta, radius=args.radius,
-                         max_candidates=args.candidates, max_dropped=args.max_dropped)
-    routes, errors = matcher.match_many(traces, progress=args.progress)
+    # Options and outputs first: nothing is written when any of them is wrong.
+    if bool(args.net) == bool(args.links or args.nodes):
+        raise TraceError("give the network as --net NET.net.xml, or as --links LINKS --nodes NODES tables")
+    if bool(args.links) != bool(args.nodes):
+        raise TraceError("a table network needs both --links and --nodes")
     out = Path(args.out)
+    if out.suffix.lower() not in (".xml", ".csv", ".parquet"):
+        raise TraceError(f"{out}: matched routes must be .rou.xml, .csv or .parquet")
+    err_path = Path(args.errors) if args.errors else out.with_name(out.name.split(".")[0] + ".errors.csv")
+    pts_path = Path(args.points) if args.points else out.with_name(out.name.split(".")[0] + ".points.csv")
+    side = out.with_name(out.name.removesuffix(".xml").removesuffix(".rou") + ".match.csv")
+    outputs = [out, err_path, pts_path] + ([side] if out.suffix.lower() == ".xml" else [])
+    if not args.force:
+        for o in outputs:
+            if o.exists():
+                raise FileExistsError(f"{o}: exists; pass --force to overwrite")
+    options = dict(sigma=args.sigma, beta=args.beta, radius=args.radius, max_candidates=args.candidates,
+                   max_dropped=args.max_dropped, uturn_penalty=args.uturn_penalty)
+    if args.net:
+        matcher = MapMatcher(args.net, **options)
+    else:
+        matcher = MapMatcher.from_tables(_read_table_any(args.links, "links"), _read_table_any(args.nodes, "nodes"),
+                                         name=str(args.links), **options)
+    truth = None
+    if args.truth:
+        tr = read_routes(args.truth)
+        truth = dict(zip(tr["id"].astype(str), (e.split() for e in tr["edges"])))
+    src = args.traces.split(",") if "," in args.traces else args.traces
+    traces = read_traces(src)
+    res = matcher.match_all(traces, progress=args.progress)
+    routes, errors = res.routes, res.errors
     write_routes(routes, out)
     if out.suffix.lower() == ".xml":
         # SUMO's route files have no place for the match quality: it goes beside them.
-        side = out.with_name(out.name.removesuffix(".xml").removesuffix(".rou") + ".match.csv")
-        cols = ["id", "score", "mean_distance", "points", "dropped"]
+        cols = [c for c in routes.columns if c not in ("edges", "depart")]
         atomic_write(side, lambda tmp: routes[cols].to_csv(tmp, index=False))
-    err_path = Path(args.errors) if args.errors else out.with_name(out.name.split(".")[0] + ".errors.csv")
     atomic_write(err_path, lambda tmp: pd.DataFrame(errors).to_csv(tmp, index=False))
+    atomic_write(pts_path, lambda tmp: res.points.to_csv(tmp, index=False, float_format="%.10g"))
     n = traces["trace"].nunique()
-    print(f"wrote {out}: {len(routes)} of {n} traces matched; {len(errors)} unmatched, listed in {err_path}")
+    if args.plot:
+        from drive_irl.sources.match_plot import plot_match
+
+        d = Path(args.plot)
+        for r in routes.itertuples():
+            safe = "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in str(r.id))
+            plot_match(matcher.net, res.points[res.points["trace"] == r.id], d / f"{safe}.png",
+                       route=r.edges.split(), truth=(truth or {}).get(str(r.id)), title=f"trace {r.id}")
+    dropped = int(routes["dropped"].sum()) if len(routes) else 0
+    print(f"wrote {out}: {len(routes)} of {n} traces matched ({dropped} fixes dropped, per fix in {pts_path}); "
+          f"{len(errors)} unmatched, listed in {err_path}" + (f"; plots in {args.plot}" if args.plot else ""))
     for reason in errors["reason"].head(3):
         print(f"  unmatched: {reason}", file=sys.stderr)
     return 0 if len(routes) or not n else 2
@@ -223,19 +274,35 @@ def register(reg) -> None:
     p.set_defaults(func=_sample)
 
     p = reg.traces.add_parser(
-        "match", help="map-match traces to edge routes (HMM / Viterbi, Newson & Krumm 2009)",
-        description="Match each trace to an edge route; unmatched traces are listed with the reason in the "
-                    "errors file (default <out>.errors.csv).")
-    p.add_argument("--net", required=True, metavar="NET", help="network .net.xml")
-    p.add_argument("--traces", required=True, metavar="traces.csv", help="traces (.csv/.parquet: trace, t, x, y "
-                                                                         "or lon, lat)")
+        "match", help="map-match GPS traces to edge routes (robust HMM / Viterbi, Newson & Krumm 2009)",
+        description="Match each trace to an edge route on a SUMO network or a link/node table network. Outlier "
+                    "fixes are dropped, stationary and duplicate fixes collapsed, breaks bridged; the routes "
+                    "file gets the per-trace counts, the points file one row per fix (matched link, offset, "
+                    "distance, status). Unmatched traces are listed with the reason in the errors file.")
+    p.add_argument("--net", metavar="NET", help="SUMO network .net.xml")
+    p.add_argument("--links", metavar="LINKS.csv", help="table network: links (id, from_node, to_node[, length, "
+                                                       "shape]) as CSV or Parquet; with --nodes")
+    p.add_argument("--nodes", metavar="NODES.csv", help="table network: nodes (id and x, y [m] or lon, lat [deg])")
+    p.add_argument("--traces", required=True, metavar="traces.csv",
+                   help="traces: one table (trace, t, x, y or lon, lat; t in s or ISO 8601), or a folder / "
+                        "comma-separated list of one CSV per trace")
     p.add_argument("--out", required=True, metavar="routes.rou.xml", help="matched routes (.rou.xml, .csv, .parquet)")
     p.add_argument("--errors", metavar="ERR.csv", help="unmatched traces with reasons (default <out>.errors.csv)")
-    p.add_argument("--sigma", type=float, help="GPS noise std [m] (default: estimated per trace)")
-    p.add_argument("--beta", type=float, help="transition scale [m] (default max(10, sigma))")
+    p.add_argument("--points", metavar="PTS.csv", help="per-fix table: matched link, offset [m], distance [m], "
+                                                      "status (default <out>.points.csv)")
+    p.add_argument("--plot", metavar="DIR", help="write a PNG per matched trace (fixes, match, --truth) into DIR")
+    p.add_argument("--truth", metavar="ROUTES", help="ground-truth routes (route file/table, ids = trace ids), "
+                                                    "drawn in the --plot pictures")
+    p.add_argument("--sigma", type=float, help="GPS noise std [m] (default: estimated per trace, 1.4826 x median "
+                                               "distance to the roads)")
+    p.add_argument("--beta", type=float, help="transition scale [m] (default: estimated per trace, median "
+                                              "|route - straight line| / ln 2)")
     p.add_argument("--radius", type=float, help="candidate search radius [m] (default max(50, 5 sigma))")
     p.add_argument("--candidates", type=int, default=8, help="candidate edges per fix (default 8)")
     p.add_argument("--max-dropped", type=float, default=0.1,
                    help="outlier fixes a trace may lose to mend breaks: count (>=1) or share (default 0.1)")
+    p.add_argument("--uturn-penalty", type=float, default=100.0, metavar="M",
+                   help="extra route length [m] charged for a U-turn onto the reverse link (default 100)")
+    p.add_argument("--force", action="store_true", help="overwrite existing output files")
     p.add_argument("--progress", action="store_true", help="show a progress bar")
     p.set_defaults(func=_match)

@@ -367,15 +367,51 @@ def write_traces(traces: pd.DataFrame, path: str | os.PathLike) -> Path:
     raise TraceError(f"{p}: unknown traces format '{p.suffix}', expected .csv or .parquet")
 
 
-def read_traces(path: str | os.PathLike) -> pd.DataFrame:
-    """Read a traces table (``.csv``/``.parquet``), checking its columns.
+def _times(v: pd.Series) -> tuple[np.ndarray, np.ndarray]:
+    """Timestamps as seconds: numbers as they are, ISO 8601 date-times as seconds since 1970-01-01 UTC.
+
+    Returns the values [s] and a mask of the entries that are neither (NaN in the values)."""
+    num = pd.to_numeric(v, errors="coerce")
+    if num.notna().any() or v.isna().all():
+        return num.to_numpy(dtype=float), (num.isna() & v.notna() | v.isna()).to_numpy()
+    dt = pd.to_datetime(v, errors="coerce", format="ISO8601", utc=True)
+    ok = dt.notna().to_numpy()
+    sec = np.full(len(v), np.nan)
+    sec[ok] = (dt[ok] - pd.Timestamp("1970-01-01", tz="UTC")).dt.total_seconds().to_numpy()
+    return sec, ~ok
+
+
+def read_traces(path: str | os.PathLike | Sequence[str | os.PathLike]) -> pd.DataFrame:
+    """Read traces: one table for many (``.csv``/``.parquet``), or one CSV per trace (a folder of them, or a list).
+
+    Columns: ``trace`` (optional in a one-trace file: the file's stem names it), ``t`` [s] (numbers, or ISO 8601
+    date-times such as ``2013-05-01T08:00:03Z``, read as seconds since 1970 UTC), and ``x, y`` [m] or
+    ``lon, lat`` [deg].
+
+    A value that is not a number does not stop the others: its trace is recorded in
+    ``attrs["invalid"]`` (trace -> "row R: column 'c' is 'v', expected a number") and
+    :meth:`MapMatcher.match_all` lists it with that reason while matching the rest.
 
     Raises
     ------
     TraceError
-        The file is missing or unreadable, or lacks ``trace``, ``t`` and a pair ``x, y`` or ``lon, lat``, or a
-        value is not a number (file, row and column named).
+        A file is missing or unreadable, lacks ``t`` and a pair ``x, y`` or ``lon, lat``, or a row has no trace
+        id (file and row named).
     """
+    if isinstance(path, (str, os.PathLike)) and Path(path).is_dir():
+        files = sorted(Path(path).glob("*.csv")) + sorted(Path(path).glob("*.parquet"))
+        if not files:
+            raise TraceError(f"{path}: no .csv or .parquet traces in this folder")
+        path = files
+    if not isinstance(path, (str, os.PathLike)):
+        parts = [read_traces(p) for p in path]
+        if not parts:
+            raise TraceError("no traces files given")
+        invalid = {k: v for d in parts for k, v in d.attrs.get("invalid", {}).items()}
+        cols = list(dict.fromkeys(c for d in parts for c in d.columns))
+        out = pd.concat([d.reindex(columns=cols) for d in parts], ignore_index=True)
+        out.attrs = {"invalid": invalid, "source": ", ".join(d.attrs["source"] for d in parts)}
+        return out
     p = Path(path)
     if not p.exists():
         raise TraceError(f"{p}: no such traces file")
@@ -383,23 +419,32 @@ def read_traces(path: str | os.PathLike) -> pd.DataFrame:
         df = pd.read_parquet(p) if p.suffix == ".parquet" else pd.read_csv(p, dtype={"trace": str})
     except Exception as exc:
         raise TraceError(f"{p}: cannot read traces: {exc}") from None
-    need = {"trace", "t"}
-    if not need <= set(df.columns) or not ({"x", "y"} <= set(df.columns) or {"lon", "lat"} <= set(df.columns)):
+    if "trace" not in df.columns:
+        df.insert(0, "trace", p.stem.removesuffix(".traces"))
+    if "t" not in df.columns or not ({"x", "y"} <= set(df.columns) or {"lon", "lat"} <= set(df.columns)):
         raise TraceError(f"{p}: a traces table needs columns trace, t and x, y or lon, lat; got {list(df.columns)}")
-    for c in ("t", "x", "y", "lon", "lat"):
-        if c in df.columns:
-            v = pd.to_numeric(df[c], errors="coerce")
-            bad = v.isna().to_numpy()
-            if bad.any():
-                row = int(np.flatnonzero(bad)[0])
-                raise TraceError(f"{p}: row {row} (trace {df['trace'].iloc[row]!r}): column '{c}' is "
-                                 f"{df[c].iloc[row]!r}, expected a number")
-            df[c] = v.astype(float)
     if df["trace"].isna().any():
         row = int(np.flatnonzero(df["trace"].isna().to_numpy())[0])
         raise TraceError(f"{p}: row {row}: missing trace id")
     df["trace"] = df["trace"].astype(str)
+    invalid: dict[str, str] = {}
+    for c in ("t", "x", "y", "lon", "lat"):
+        if c in df.columns:
+            if c == "t":
+                v, bad = _times(df[c])
+            else:
+                num = pd.to_numeric(df[c], errors="coerce")
+                v, bad = num.to_numpy(dtype=float), num.isna().to_numpy()
+            for row in np.flatnonzero(bad):
+                tid = df["trace"].iloc[row]
+                if tid not in invalid:
+                    fix = int((df["trace"].iloc[:row] == tid).sum())
+                    what = "a number" + (" or an ISO 8601 date-time" if c == "t" else "")
+                    invalid[tid] = (f"fix {fix} ({p} row {row}): column '{c}' is {df[c].iloc[row]!r}, "
+                                    f"expected {what}")
+            df[c] = v
     df.attrs["source"] = str(p)
+    df.attrs["invalid"] = invalid
     return df
 
 

@@ -416,7 +416,8 @@ def read_traces(path: str | os.PathLike | Sequence[str | os.PathLike]) -> pd.Dat
     if not p.exists():
         raise TraceError(f"{p}: no such traces file")
     try:
-        df = pd.read_parquet(p) if p.suffix == ".parquet" else pd.read_csv(p, dtype={"trace": str})
+        df = pd.read_parquet(p) if p.suffix == ".parquet" else pd.read_csv(p, dtype={"trace": str},
+                                                                            keep_default_na=False, na_values=[""])
     except Exception as exc:
         raise TraceError(f"{p}: cannot read traces: {exc}") from None
     if "trace" not in df.columns:
@@ -630,13 +631,13 @@ class MapMatcher:
 
     def _rows(self, sources: np.ndarray, limit: float) -> None:
         """Make sure the shortest-path rows of ``sources`` searched at least ``limit`` m far are cached."""
+        if self._cached > 5_000_000:  # bound the memory (compressed entries), not the reuse within a trace
+            self._rowcache.clear()
+            self._cached = 0
         todo = np.array([s for s in np.unique(sources) if self._rowcache.get(int(s), (-1.0,))[0] < limit],
                         dtype=int)
         if not len(todo):
             return
-        if self._cached > 5_000_000:  # bound the memory (compressed entries), not the reuse within a trace
-            self._rowcache.clear()
-            self._cached = 0
         lim = limit if math.isfinite(limit) else np.inf
         for k0 in range(0, len(todo), 64):  # dense (chunk, E) arrays only per chunk
             chunk = todo[k0:k0 + 64]
@@ -658,6 +659,8 @@ class MapMatcher:
 
     def _path(self, a: int, b: int) -> list[int]:
         """Edges strictly between a and b on the cached shortest path a -> b."""
+        if a not in self._rowcache or not np.isfinite(self._dist(np.array([a]), np.array([b]))[0, 0]):
+            self._rows(np.array([a]), math.inf)  # evicted, or searched not far enough: search again
         _, idx, _, pred = self._rowcache[a]
 
         def p(k: int) -> int:

@@ -1,0 +1,290 @@
+"""Map-matching accuracy on real GPS: drive_irl's robust HMM against sumolib's mapTrace and leuvenmapmatching.
+
+Data (``../shared/data/real``, or ``--data``):
+
+- ``kubicka-dev``: 20 real 1 Hz tracks, each with its OpenStreetMap graph and a hand-checked route (arc ids);
+- ``beijing-taxi``: the manually matched sets ``beijing_set60`` and ``beijing_sparse`` on the Beijing graph.
+  Their timestamps are placeholders (0, 1, 2, ...: the data set's README), so the fixes get a nominal 10 s
+  interval (the median step between fixes is 76 m, 27 km/h at 10 s, a taxi's urban speed); "30 s" and "60 s"
+  keep every 3rd and 6th fix (and the last).
+
+Every matcher gets the same fixes in the same projected frame (kubicka: a local azimuthal equidistant
+projection of each track's graph) and the same graph; for sumolib the link/node tables are written as plain
+SUMO XML and built with ``netconvert`` (edge ids kept; its junction geometry shortens the edges a little, which
+is sumolib's normal input). Parameters are each matcher's defaults or the paper's estimates, the same for every
+track: drive_irl estimates sigma/beta/radius per trace (Newson & Krumm); mapTrace gets ``delta`` 50 m (its
+candidate radius, the same as drive_irl's minimum) and ``fillGaps`` 5000 m; leuvenmapmatching's
+DistanceMatcher gets ``max_dist`` 50 m, ``obs_noise`` 10 m, non-emitting states on.
+
+Columns: mean edge-set Jaccard, exact-route share, Newson & Krumm's route mismatch fraction ((length added +
+length missed) / true length), rejected (traces with no route), traces per second (matching only; building
+the matcher's network is timed apart, ``build s``). A trace a matcher rejects or fails on counts as Jaccard 0,
+mismatch 1.
+
+    nice .venv/bin/python bench/bench_matching.py [--quick] [--no-leuven] [--no-sumolib]
+
+Writes bench/results/bench_matching.{json,md}.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import io
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from drive_irl.sources.beijing import read_beijing_network, read_beijing_paths, read_beijing_trajectories
+from drive_irl.sources.kubicka import read_kubicka
+from drive_irl.sources.road_geometry import network_from_tables
+from drive_irl.sources.traces import MapMatcher, route_accuracy
+
+ROOT = Path(__file__).resolve().parents[1]
+NOMINAL_DT = 10.0  # [s] Beijing fixes (placeholder timestamps), see the docstring
+
+
+# --------------------------------------------------------------------------------------------------- data
+
+
+def _xy_links_nodes(links: pd.DataFrame, nodes: pd.DataFrame, traces: pd.DataFrame):
+    """Project lon/lat tables to one metric frame (the one drive_irl's adapter picks) for every matcher."""
+    net = network_from_tables(links, nodes)
+    if "lon" in nodes.columns:
+        x, y = net.proj(nodes["lon"].to_numpy(), nodes["lat"].to_numpy())
+        nodes = pd.DataFrame({"id": nodes["id"], "x": x, "y": y})
+        tx, ty = net.proj(traces["lon"].to_numpy(), traces["lat"].to_numpy())
+        traces = pd.DataFrame({"trace": traces["trace"], "t": traces["t"], "x": tx, "y": ty})
+    return links, nodes, traces
+
+
+def kubicka_cases(data: Path, quick: bool) -> list[dict]:
+    tracks = read_kubicka(data / "kubicka-dev")
+    if quick:
+        tracks = sorted(tracks, key=lambda k: len(k.trace))[:4]
+    out = []
+    for k in tracks:
+        links, nodes, traces = _xy_links_nodes(k.links, k.nodes, k.trace)
+        out.append({"set": "kubicka 1 Hz", "key": k.name, "links": links, "nodes": nodes, "traces": traces,
+                    "truth": {k.name: k.truth["edges"].iloc[0].split()}})
+    return out
+
+
+def beijing_cases(data: Path, quick: bool, every: list[int]) -> list[dict]:
+    net = read_beijing_network(data / "beijing-taxi")
+    links = net.links[["id", "from_node", "to_node", "length"]]
+    out = []
+    for s in ("set60", "sparse"):
+        mm = data / "beijing-taxi" / "manual_matched"
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the published point counts are off by one in places (reader warns)
+            tr = read_beijing_trajectories(mm / f"beijing_{s}.coor.txt")
+        routes, _ = read_beijing_paths(mm / f"beijing_{s}.txt", net, trajectories=tr)
+        truth = {r.id: r.edges.split() for r in routes.itertuples()}
+        tr = tr[tr["trace"].isin(truth)]
+        if quick:
+            keep = sorted(truth)[:5]
+            tr, truth = tr[tr["trace"].isin(keep)], {k: truth[k] for k in keep}
+        tr = tr.assign(t=tr.groupby("trace").cumcount() * NOMINAL_DT)
+        for k in every:
+            step = max(1, round(k / NOMINAL_DT))
+            pos = tr.groupby("trace").cumcount()
+            last = ~tr["trace"].duplicated(keep="last")
+            th = tr[(pos % step == 0) | last]
+            out.append({"set": f"beijing {s} {k} s", "key": "beijing", "links": links, "nodes": net.nodes[["id", "x", "y"]],
+                        "traces": th[["trace", "t", "x", "y"]], "truth": truth})
+    return out
+
+
+# --------------------------------------------------------------------------------------------------- matchers
+
+
+def run_ours(case: dict, cache: dict) -> tuple[dict, float, float]:
+    t0 = time.perf_counter()
+    if case["key"] not in cache:
+        cache[case["key"]] = MapMatcher.from_tables(case["links"], case["nodes"], name=case["key"])
+    m = cache[case["key"]]
+    t1 = time.perf_counter()
+    routes, _ = m.match_many(case["traces"])
+    pred = {r.id: r.edges.split() for r in routes.itertuples()}
+    return pred, t1 - t0, time.perf_counter() - t1
+
+
+def _sumo_net(case: dict, tmp: Path, cache: dict):
+    if case["key"] in cache:
+        return cache[case["key"]]
+    from xml.sax.saxutils import quoteattr
+
+    import sumo
+    import sumolib
+
+    links, nodes = case["links"], case["nodes"]
+    nx, ex = tmp / f"{case['key']}.nod.xml", tmp / f"{case['key']}.edg.xml"
+    with open(nx, "w") as fh:
+        fh.write("<nodes>\n")
+        for r in nodes.itertuples():
+            fh.write(f'  <node id={quoteattr(str(r.id))} x="{r.x:.3f}" y="{r.y:.3f}"/>\n')
+        fh.write("</nodes>\n")
+    loops = 0
+    with open(ex, "w") as fh:
+        fh.write("<edges>\n")
+        for r in links.itertuples():
+            if r.from_node == r.to_node:
+                loops += 1  # SUMO has no self-loop edges
+                continue
+            fh.write(f'  <edge id={quoteattr(str(r.id))} from={quoteattr(str(r.from_node))} '
+                     f'to={quoteattr(str(r.to_node))} numLanes="1" speed="13.9"/>\n')
+        fh.write("</edges>\n")
+    out = tmp / f"{case['key']}.net.xml"
+    exe = Path(sumo.SUMO_HOME) / "bin" / "netconvert"
+    subprocess.run([str(exe), "-n", str(nx), "-e", str(ex), "-o", str(out), "--offset.disable-normalization",
+                    "--no-internal-links", "--no-warnings", "--geometry.remove", "false",
+                    "--junctions.join", "false", "--edges.join", "false"], check=True, capture_output=True)
+    with contextlib.redirect_stderr(io.StringIO()):
+        net = sumolib.net.readNet(str(out))
+    cache[case["key"]] = net
+    return net
+
+
+def run_sumolib(case: dict, cache: dict, tmp: Path) -> tuple[dict, float, float]:
+    from sumolib.route import mapTrace
+
+    t0 = time.perf_counter()
+    net = _sumo_net(case, tmp, cache)
+    t1 = time.perf_counter()
+    pred = {}
+    for tid, g in case["traces"].groupby("trace", sort=False):
+        pts = list(zip(g["x"].to_numpy(), g["y"].to_numpy()))
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):
+                edges = mapTrace(pts, net, 50.0, fillGaps=5000.0)
+        except Exception:  # a peer's crash on one trace counts as a rejection
+            continue
+        if edges:
+            pred[str(tid)] = [e.getID() for e in edges]
+    return pred, t1 - t0, time.perf_counter() - t1
+
+
+def run_leuven(case: dict, cache: dict) -> tuple[dict, float, float]:
+    from leuvenmapmatching.map.inmem import InMemMap
+    from leuvenmapmatching.matcher.distance import DistanceMatcher
+
+    t0 = time.perf_counter()
+    if case["key"] not in cache:
+        m = InMemMap(case["key"], use_latlon=False, use_rtree=True, index_edges=True)
+        num = {str(n): i for i, n in enumerate(case["nodes"]["id"])}  # its R-tree wants integer node keys
+        for r in case["nodes"].itertuples():
+            m.add_node(num[str(r.id)], (float(r.y), float(r.x)))
+        for r in case["links"].itertuples():
+            if r.from_node != r.to_node:
+                m.add_edge(num[str(r.from_node)], num[str(r.to_node)])
+        arc = {(num[str(a)], num[str(b)]): str(i) for i, a, b in zip(case["links"]["id"], case["links"]["from_node"],
+                                                                    case["links"]["to_node"])}
+        cache[case["key"]] = (m, arc)
+    m, arc = cache[case["key"]]
+    t1 = time.perf_counter()
+    pred = {}
+    import logging
+
+    logging.getLogger("be.kuleuven.cs.dtai.mapmatching").setLevel(logging.ERROR)
+    for tid, g in case["traces"].groupby("trace", sort=False):
+        path = list(zip(g["y"].to_numpy(), g["x"].to_numpy()))
+        matcher = DistanceMatcher(m, max_dist=50, obs_noise=10, obs_noise_ne=10, non_emitting_states=True,
+                                  max_lattice_width=8)
+        try:
+            matcher.match(path)
+            nodes = matcher.path_pred_onlynodes
+        except Exception:
+            continue
+        edges = [arc.get((a, b)) for a, b in zip(nodes, nodes[1:])]
+        edges = [e for e in edges if e is not None]
+        if edges:
+            pred[str(tid)] = edges
+    return pred, t1 - t0, time.perf_counter() - t1
+
+
+# --------------------------------------------------------------------------------------------------- main
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="4 kubicka tracks, 5 Beijing traces per set")
+    ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data" / "real"), help="real data folder")
+    ap.add_argument("--no-leuven", action="store_true", help="leave leuvenmapmatching out")
+    ap.add_argument("--no-sumolib", action="store_true", help="leave sumolib's mapTrace out")
+    ap.add_argument("--out", default="bench_matching", help="result name under bench/results")
+    args = ap.parse_args()
+    data = Path(args.data)
+    if not data.is_dir():
+        data = Path("/work/shared/data/real")
+    cases = kubicka_cases(data, args.quick) + beijing_cases(data, args.quick, [10, 30, 60])
+    matchers = [("drive_irl", "ours")]
+    if not args.no_sumolib:
+        matchers.append(("sumolib mapTrace", "sumolib"))
+    if not args.no_leuven:
+        try:
+            import leuvenmapmatching  # noqa: F401
+
+            matchers.append(("leuvenmapmatching", "leuven"))
+        except ImportError:
+            print("leuvenmapmatching is not installed: left out", file=sys.stderr)
+    caches: dict[str, dict] = {k: {} for _, k in matchers}
+    acc: dict[tuple[str, str], dict] = {}
+    with tempfile.TemporaryDirectory() as tmpd:
+        tmp = Path(tmpd)
+        for case in cases:
+            lengths = dict(zip(case["links"]["id"].astype(str), case["links"]["length"].astype(float)))
+            for label, key in matchers:
+                if key == "ours":
+                    pred, build, match = run_ours(case, caches[key])
+                elif key == "sumolib":
+                    pred, build, match = run_sumolib(case, caches[key], tmp)
+                else:
+                    pred, build, match = run_leuven(case, caches[key])
+                a = acc.setdefault((case["set"], label), {"J": [], "exact": [], "mis": [], "rejected": 0, "n": 0,
+                                                          "build": 0.0, "match": 0.0})
+                for tid, truth in case["truth"].items():
+                    r = route_accuracy({tid: pred[tid]} if tid in pred else {}, {tid: truth}, lengths=lengths)
+                    a["J"].append(r["jaccard"])
+                    a["exact"].append(r["exact"])
+                    a["mis"].append(r["mismatch"])
+                    a["rejected"] += int(tid not in pred)
+                    a["n"] += 1
+                a["build"] += build
+                a["match"] += match
+                print(f"{case['set']:<22} {case['key']:<9} {label:<18} J={np.mean(a['J']):.3f} "
+                      f"({a['n']} traces so far) {match:.1f} s", file=sys.stderr, flush=True)
+    rows = []
+    for (s, label), a in acc.items():
+        rows.append({"set": s, "matcher": label, "traces": a["n"], "jaccard": float(np.mean(a["J"])),
+                     "exact": float(np.mean(a["exact"])), "mismatch": float(np.mean(a["mis"])),
+                     "rejected": a["rejected"], "traces_per_s": a["n"] / max(a["match"], 1e-9),
+                     "build_s": a["build"]})
+    df = pd.DataFrame(rows)
+    lines = ["| set | matcher | traces | mean Jaccard | exact | mismatch | rejected | traces/s | build s |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in df.itertuples():
+        lines.append(f"| {r.set} | {r.matcher} | {r.traces} | {r.jaccard:.3f} | {r.exact:.2f} | {r.mismatch:.3f} | "
+                     f"{r.rejected} | {r.traces_per_s:.2f} | {r.build_s:.1f} |")
+    cmd = "bench/bench_matching.py" + (" --quick" if args.quick else "")
+    md = "\n".join([f"Command: `nice .venv/bin/python {cmd}`", "", *lines, ""])
+    print(md)
+    res = ROOT / "bench" / "results"
+    res.mkdir(parents=True, exist_ok=True)
+    name = args.out + ("_quick" if args.quick else "")
+    (res / f"{name}.md").write_text(md)
+    (res / f"{name}.json").write_text(json.dumps({"quick": args.quick, "nominal_dt_beijing_s": NOMINAL_DT,
+                                                  "rows": rows}, indent=1))
+
+
+if __name__ == "__main__":
+    os.environ.setdefault("PYTHONWARNINGS", "ignore")
+    main()

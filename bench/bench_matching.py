@@ -19,7 +19,8 @@ DistanceMatcher gets ``max_dist`` 50 m, ``obs_noise`` 10 m, non-emitting states 
 Columns: mean edge-set Jaccard, exact-route share, Newson & Krumm's route mismatch fraction ((length added +
 length missed) / true length), rejected (traces with no route), traces per second (matching only; building
 the matcher's network is timed apart, ``build s``). A trace a matcher rejects or fails on counts as Jaccard 0,
-mismatch 1.
+mismatch 1; so does a peer taking longer than ``--peer-timeout`` seconds on one trace (counted apart as
+"timeouts": sumolib's path search is pure Python and slow on the 70,000-edge Beijing graph).
 
     nice .venv/bin/python bench/bench_matching.py [--quick] [--no-leuven] [--no-sumolib]
 
@@ -33,7 +34,6 @@ import contextlib
 import io
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -45,7 +45,7 @@ import pandas as pd
 
 from drive_irl.sources.beijing import read_beijing_network, read_beijing_paths, read_beijing_trajectories
 from drive_irl.sources.kubicka import read_kubicka
-from drive_irl.sources.road_geometry import network_from_tables
+from drive_irl.sources.road_geometry import network_from_tables, write_sumo_net
 from drive_irl.sources.traces import MapMatcher, route_accuracy
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -106,6 +106,29 @@ def beijing_cases(data: Path, quick: bool, every: list[int]) -> list[dict]:
 
 # --------------------------------------------------------------------------------------------------- matchers
 
+PEER_TIMEOUT = [30]  # [s] per trace for the pure-Python peers (set by --peer-timeout); a timeout is a rejection
+TIMEOUTS: dict[str, int] = {}
+
+
+class _Timeout(Exception):
+    pass
+
+
+@contextlib.contextmanager
+def _time_limit(seconds: int):
+    import signal
+
+    def raise_(*_):
+        raise _Timeout
+
+    old = signal.signal(signal.SIGALRM, raise_)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+
 
 def run_ours(case: dict, cache: dict) -> tuple[dict, float, float]:
     t0 = time.perf_counter()
@@ -121,33 +144,9 @@ def run_ours(case: dict, cache: dict) -> tuple[dict, float, float]:
 def _sumo_net(case: dict, tmp: Path, cache: dict):
     if case["key"] in cache:
         return cache[case["key"]]
-    from xml.sax.saxutils import quoteattr
-
-    import sumo
     import sumolib
 
-    links, nodes = case["links"], case["nodes"]
-    nx, ex = tmp / f"{case['key']}.nod.xml", tmp / f"{case['key']}.edg.xml"
-    with open(nx, "w") as fh:
-        fh.write("<nodes>\n")
-        for r in nodes.itertuples():
-            fh.write(f'  <node id={quoteattr(str(r.id))} x="{r.x:.3f}" y="{r.y:.3f}"/>\n')
-        fh.write("</nodes>\n")
-    loops = 0
-    with open(ex, "w") as fh:
-        fh.write("<edges>\n")
-        for r in links.itertuples():
-            if r.from_node == r.to_node:
-                loops += 1  # SUMO has no self-loop edges
-                continue
-            fh.write(f'  <edge id={quoteattr(str(r.id))} from={quoteattr(str(r.from_node))} '
-                     f'to={quoteattr(str(r.to_node))} numLanes="1" speed="13.9"/>\n')
-        fh.write("</edges>\n")
-    out = tmp / f"{case['key']}.net.xml"
-    exe = Path(sumo.SUMO_HOME) / "bin" / "netconvert"
-    subprocess.run([str(exe), "-n", str(nx), "-e", str(ex), "-o", str(out), "--offset.disable-normalization",
-                    "--no-internal-links", "--no-warnings", "--geometry.remove", "false",
-                    "--junctions.join", "false", "--edges.join", "false"], check=True, capture_output=True)
+    out = write_sumo_net(case["links"], case["nodes"], tmp / f"{case['key']}.net.xml", name=case["key"])
     with contextlib.redirect_stderr(io.StringIO()):
         net = sumolib.net.readNet(str(out))
     cache[case["key"]] = net
@@ -164,8 +163,11 @@ def run_sumolib(case: dict, cache: dict, tmp: Path) -> tuple[dict, float, float]
     for tid, g in case["traces"].groupby("trace", sort=False):
         pts = list(zip(g["x"].to_numpy(), g["y"].to_numpy()))
         try:
-            with contextlib.redirect_stdout(io.StringIO()):
+            with contextlib.redirect_stdout(io.StringIO()), _time_limit(PEER_TIMEOUT[0]):
                 edges = mapTrace(pts, net, 50.0, fillGaps=5000.0)
+        except _Timeout:
+            TIMEOUTS[case["set"] + "|sumolib mapTrace"] = TIMEOUTS.get(case["set"] + "|sumolib mapTrace", 0) + 1
+            continue
         except Exception:  # a peer's crash on one trace counts as a rejection
             continue
         if edges:
@@ -200,8 +202,12 @@ def run_leuven(case: dict, cache: dict) -> tuple[dict, float, float]:
         matcher = DistanceMatcher(m, max_dist=50, obs_noise=10, obs_noise_ne=10, non_emitting_states=True,
                                   max_lattice_width=8)
         try:
-            matcher.match(path)
-            nodes = matcher.path_pred_onlynodes
+            with _time_limit(PEER_TIMEOUT[0]):
+                matcher.match(path)
+                nodes = matcher.path_pred_onlynodes
+        except _Timeout:
+            TIMEOUTS[case["set"] + "|leuvenmapmatching"] = TIMEOUTS.get(case["set"] + "|leuvenmapmatching", 0) + 1
+            continue
         except Exception:
             continue
         edges = [arc.get((a, b)) for a, b in zip(nodes, nodes[1:])]
@@ -220,8 +226,10 @@ def main() -> None:
     ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data" / "real"), help="real data folder")
     ap.add_argument("--no-leuven", action="store_true", help="leave leuvenmapmatching out")
     ap.add_argument("--no-sumolib", action="store_true", help="leave sumolib's mapTrace out")
+    ap.add_argument("--peer-timeout", type=int, default=60, help="seconds per trace for the peers (default 60)")
     ap.add_argument("--out", default="bench_matching", help="result name under bench/results")
     args = ap.parse_args()
+    PEER_TIMEOUT[0] = args.peer_timeout
     data = Path(args.data)
     if not data.is_dir():
         data = Path("/work/shared/data/real")
@@ -266,16 +274,17 @@ def main() -> None:
     for (s, label), a in acc.items():
         rows.append({"set": s, "matcher": label, "traces": a["n"], "jaccard": float(np.mean(a["J"])),
                      "exact": float(np.mean(a["exact"])), "mismatch": float(np.mean(a["mis"])),
-                     "rejected": a["rejected"], "traces_per_s": a["n"] / max(a["match"], 1e-9),
+                     "rejected": a["rejected"], "timeouts": TIMEOUTS.get(f"{s}|{label}", 0), "traces_per_s": a["n"] / max(a["match"], 1e-9),
                      "build_s": a["build"]})
     df = pd.DataFrame(rows)
-    lines = ["| set | matcher | traces | mean Jaccard | exact | mismatch | rejected | traces/s | build s |",
+    lines = ["| set | matcher | traces | mean Jaccard | exact | mismatch | rejected (timeouts) | traces/s | build s |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in df.itertuples():
         lines.append(f"| {r.set} | {r.matcher} | {r.traces} | {r.jaccard:.3f} | {r.exact:.2f} | {r.mismatch:.3f} | "
-                     f"{r.rejected} | {r.traces_per_s:.2f} | {r.build_s:.1f} |")
+                     f"{r.rejected} ({r.timeouts}) | {r.traces_per_s:.2f} | {r.build_s:.1f} |")
     cmd = "bench/bench_matching.py" + (" --quick" if args.quick else "")
-    md = "\n".join([f"Command: `nice .venv/bin/python {cmd}`", "", *lines, ""])
+    md = "\n".join([f"Command: `nice .venv/bin/python {cmd}` (peer time limit {args.peer_timeout} s per trace)",
+                    "", *lines, ""])
     print(md)
     res = ROOT / "bench" / "results"
     res.mkdir(parents=True, exist_ok=True)

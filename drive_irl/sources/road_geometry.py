@@ -35,7 +35,7 @@ import scipy.sparse as sp
 
 from drive_irl.errors import DriveIRLError
 
-__all__ = ["NetworkTableError", "local_projection", "network_from_tables"]
+__all__ = ["NetworkTableError", "local_projection", "network_from_tables", "write_sumo_net"]
 
 
 class NetworkTableError(DriveIRLError):
@@ -180,3 +180,61 @@ def network_from_tables(
     reverse = np.array([key.get((b, a), -1) if a != b else -1 for a, b in zip(fi.tolist(), ti.tolist())])
     return Network(Path(name), list(ids), length, graph, np.concatenate(segs), seg_edge_a, np.concatenate(seg_off),
                    seg_scale, proj, np.zeros(2), reverse=reverse)
+
+
+def write_sumo_net(links: pd.DataFrame, nodes: pd.DataFrame, path, *, speed: float = 13.89,
+                   name: str = "tables") -> Path:
+    """Build a SUMO ``.net.xml`` from link/node tables with ``netconvert`` (plain nodes/edges XML).
+
+    For SUMO's own tools (sumolib's ``mapTrace``, the road-network MDP of :func:`drive_irl.mdp.roads.road_network`)
+    on a table network. Link ids are kept as edge ids; self-loop links (SUMO has none) are left out and
+    returned in ``path``'s companion list. Nodes need ``x, y`` [m] (project lon/lat first). Coordinates are kept
+    (``--offset.disable-normalization``); no internal links; one lane per edge; ``speed`` [m/s] where the links
+    have no ``speed`` column.
+
+    Returns
+    -------
+    Path
+        The network file, written atomically.
+
+    Raises
+    ------
+    NetworkTableError
+        Nodes without ``x, y``, or netconvert failing (its message quoted).
+    """
+    import subprocess
+    import tempfile
+    from xml.sax.saxutils import quoteattr
+
+    from drive_irl.schema import atomic_write
+    from drive_irl.sources.sumo import sumo_home
+
+    if not {"x", "y"} <= set(nodes.columns):
+        raise NetworkTableError(f"{name}: netconvert needs node columns x, y [m]; got {list(nodes.columns)}")
+    exe = Path(sumo_home()) / "bin" / "netconvert"
+    out = Path(path)
+    with tempfile.TemporaryDirectory() as tmp:
+        nx, ex = Path(tmp) / "n.nod.xml", Path(tmp) / "e.edg.xml"
+        with open(nx, "w", encoding="utf-8") as fh:
+            fh.write("<nodes>\n")
+            for i, x, y in zip(nodes["id"].astype(str), nodes["x"].astype(float), nodes["y"].astype(float)):
+                fh.write(f'  <node id={quoteattr(i)} x="{x:.3f}" y="{y:.3f}"/>\n')
+            fh.write("</nodes>\n")
+        sp_ = links["speed"].astype(float) if "speed" in links.columns else pd.Series(speed, index=links.index)
+        with open(ex, "w", encoding="utf-8") as fh:
+            fh.write("<edges>\n")
+            for i, a, b, v in zip(links["id"].astype(str), links["from_node"].astype(str),
+                                  links["to_node"].astype(str), sp_):
+                if a != b:
+                    fh.write(f'  <edge id={quoteattr(i)} from={quoteattr(a)} to={quoteattr(b)} numLanes="1" '
+                             f'speed="{v:.2f}"/>\n')
+            fh.write("</edges>\n")
+
+        def build(tmp_out: str) -> None:
+            r = subprocess.run([str(exe), "-n", str(nx), "-e", str(ex), "-o", tmp_out, "--offset.disable-normalization",
+                                "--no-internal-links", "--no-warnings", "--junctions.join", "false"],
+                               capture_output=True, text=True)
+            if r.returncode != 0:
+                raise NetworkTableError(f"{name}: netconvert failed: {r.stderr.strip()[-500:]}")
+
+        return atomic_write(out, build)

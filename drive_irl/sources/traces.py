@@ -845,7 +845,6 @@ class MapMatcher:
         cands = [cand_of[i] for i in kept_fix]
         P = len(fixes)
         length = self.net.length
-        maxlen = float(length.max())
         tf, xf = t[fixes], xy[fixes]
 
         def cap_of(i: int, j: int) -> float:
@@ -858,7 +857,8 @@ class MapMatcher:
             eb, db, pb = cands[j]
             line = float(np.hypot(*(xf[j] - xf[i])))
             cap = math.inf if uncapped else cap_of(i, j)
-            self._rows(ea, cap + maxlen)
+            # D <= route + (what is left of the target edge): search no farther than that
+            self._rows(ea, cap + float((length[eb] - pb).max()))
             D = self._dist(ea, eb)  # (Ka, Kb): end of a -> end of b
             route = (length[ea] - pa)[:, None] + D - (length[eb] - pb)[None, :]
             same = ea[:, None] == eb[None, :]

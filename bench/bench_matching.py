@@ -91,7 +91,7 @@ def beijing_cases(data: Path, quick: bool, every: list[int]) -> list[dict]:
         truth = {r.id: r.edges.split() for r in routes.itertuples()}
         tr = tr[tr["trace"].isin(truth)]
         if quick:
-            keep = sorted(truth)[:5]
+            keep = sorted(truth)[:3]
             tr, truth = tr[tr["trace"].isin(keep)], {k: truth[k] for k in keep}
         tr = tr.assign(t=tr.groupby("trace").cumcount() * NOMINAL_DT)
         for k in every:
@@ -222,7 +222,7 @@ def run_leuven(case: dict, cache: dict) -> tuple[dict, float, float]:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--quick", action="store_true", help="4 kubicka tracks, 5 Beijing traces per set")
+    ap.add_argument("--quick", action="store_true", help="4 kubicka tracks, 3 Beijing traces per set at 10 and 30 s")
     ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data" / "real"), help="real data folder")
     ap.add_argument("--no-leuven", action="store_true", help="leave leuvenmapmatching out")
     ap.add_argument("--no-sumolib", action="store_true", help="leave sumolib's mapTrace out")
@@ -233,7 +233,7 @@ def main() -> None:
     data = Path(args.data)
     if not data.is_dir():
         data = Path("/work/shared/data/real")
-    cases = kubicka_cases(data, args.quick) + beijing_cases(data, args.quick, [10, 30, 60])
+    cases = kubicka_cases(data, args.quick) + beijing_cases(data, args.quick, [10, 30] if args.quick else [10, 30, 60])
     matchers = [("drive_irl", "ours")]
     if not args.no_sumolib:
         matchers.append(("sumolib mapTrace", "sumolib"))
@@ -288,7 +288,7 @@ def main() -> None:
     print(md)
     res = ROOT / "bench" / "results"
     res.mkdir(parents=True, exist_ok=True)
-    name = args.out + ("_quick" if args.quick else "")
+    name = args.out + ("_quick" if args.quick else "") + ("_ours" if args.no_leuven and args.no_sumolib else "")
     (res / f"{name}.md").write_text(md)
     (res / f"{name}.json").write_text(json.dumps({"quick": args.quick, "nominal_dt_beijing_s": NOMINAL_DT,
                                                   "rows": rows}, indent=1))

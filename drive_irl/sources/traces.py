@@ -843,6 +843,13 @@ class MapMatcher:
             kept_fix = k2
         fixes = np.array(kept_fix)
         cands = [cand_of[i] for i in kept_fix]
+        # A fix on a node is as near the links entering it as the links leaving it. At the start of a trip it
+        # is on the link that leaves, at the end on the link that enters (else the route gains a link the
+        # driver never drove): a millimetre breaks the tie.
+        e0, d0, p0 = cands[0]
+        cands[0] = (e0, d0 + 1e-3 * (p0 >= self.net.length[e0] - 0.5), p0)
+        e1, d1, p1 = cands[-1]
+        cands[-1] = (e1, d1 + 1e-3 * (p1 <= 0.5), p1)
         P = len(fixes)
         length = self.net.length
         tf, xf = t[fixes], xy[fixes]

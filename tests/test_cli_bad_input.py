@@ -145,8 +145,6 @@ ROWS = [
     ("crashed-bad-cell", "fit --demos {d}/crashed.csv --out {o}/fit", ["crashed.csv", "crashed", "row 2", "maybe"], []),
     ("accel-inf", "fit --demos {d}/accel_inf.csv --out {o}/fit", ["accel_inf.csv", "accel", "row 1"], []),
     ("gap-negative", "fit --demos {d}/gap_neg.csv --out {o}/fit", ["gap_neg.csv", "gap", ">= 0"], []),
-    ("trace-x-inf", f"traces match --net {TINY_NET} --traces {{d}}/traces_inf.csv --out {{o}}/m.csv",
-     ["traces_inf.csv", "'x'", "finite"], []),
     ("scenario-lanes-string", "collect highway --scenario {d}/lanes.toml --style speedy --episodes 1 "
      "--out {o}/t.parquet", ["lanes.toml", "lanes_count", "'two'"], []),
     ("scenario-explore-string", "collect highway --scenario {d}/explore.toml --style speedy --episodes 1 "
@@ -248,3 +246,18 @@ def test_entry_point_in_a_subprocess(d, tmp_path):
     assert p.returncode == 2
     assert p.stderr.strip().splitlines()[-1].startswith("drive-irl: error: --l2")
     assert "Traceback" not in p.stderr and not (tmp_path / "fit").exists()
+
+
+def test_traces_nan_and_inf_fixes_follow_one_rule(d, tmp_path, capsys):
+    """A fix whose x is infinite is treated as one whose x is NaN (issue 15): its trace is listed as unmatched
+    with the reason (issue 17: the other traces are still matched), and the command exits 2 when none matched."""
+    src = pd.read_csv(d / "traces_inf.csv")
+    both = pd.concat([src.assign(trace="with-inf"), src.assign(trace="with-nan", x=src["x"].where(~np.isinf(src["x"])))])
+    both.to_csv(tmp_path / "both.csv", index=False)
+    rc = main(["traces", "match", "--net", str(TINY_NET), "--traces", str(tmp_path / "both.csv"),
+               "--out", str(tmp_path / "m.csv")])
+    assert rc == 2
+    errors = pd.read_csv(tmp_path / "m.errors.csv")
+    assert set(errors["trace"]) == {"with-inf", "with-nan"}
+    for reason in errors["reason"]:
+        assert "column 'x'" in reason and "expected a finite number" in reason

@@ -299,9 +299,13 @@ def route_tables(df):
                   for c in ("trace", "t", "x", "y", "lon", "lat", "speed")})))
 def traces_csv(df):
     frame = pd.DataFrame(df)
-    _check("tr.csv", lambda p: frame.to_csv(p, index=False), read_traces,
-           lambda r: [np.isfinite(r[c]).all() or pytest.fail(c) for c in ("t", "x", "y", "lon", "lat")
-                      if c in r.columns])
+    def listed(r):  # every non-finite fix stays in the table, and its trace is listed as invalid with a reason
+        for c in ("t", "x", "y", "lon", "lat"):
+            if c in r.columns:
+                bad = set(r.loc[~np.isfinite(r[c].to_numpy(dtype=float)), "trace"])
+                assert bad <= set(r.attrs["invalid"]), (c, bad, r.attrs["invalid"])
+
+    _check("tr.csv", lambda p: frame.to_csv(p, index=False), read_traces, listed)
 
 
 # ----------------------------------------------------------------------------------------- scenario / style

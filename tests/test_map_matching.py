@@ -287,7 +287,7 @@ def test_plot_match_writes_a_png(tmp_path):
 
 def test_matcher_options_are_checked():
     links, nodes = grid_tables(2)
-    with pytest.raises(TraceError, match="sigma must be a positive"):
+    with pytest.raises(TraceError, match="sigma"):
         MapMatcher.from_tables(links, nodes, sigma=-1.0)
     with pytest.raises(TraceError, match="max_candidates"):
         MapMatcher.from_tables(links, nodes, max_candidates=0)

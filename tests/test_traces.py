@@ -181,7 +181,7 @@ def test_read_traces_errors(tmp_path):
     p.write_text("trace,t,x,y\na,0,1,2\na,oops,1,2\nb,0,1,2\n")
     df = read_traces(p)  # the bad value is recorded for its trace; the other traces are kept
     assert set(df["trace"]) == {"a", "b"}
-    assert df.attrs["invalid"] == {"a": f"fix 1 ({p} row 1): column 't' is 'oops', expected a number or an ISO "
+    assert df.attrs["invalid"] == {"a": f"fix 1 ({p} row 1): column 't' is 'oops', expected a finite number or an ISO "
                                         "8601 date-time"}
 
 

@@ -346,7 +346,6 @@ def register(reg) -> None:
                    help="outlier fixes a trace may lose to mend breaks: count (>=1) or share (default 0.1)")
     p.add_argument("--uturn-penalty", type=float, default=100.0, metavar="M",
                    help="extra route length [m] charged for a U-turn onto the reverse link (default 100)")
-    p.add_argument("--force", action="store_true", help="overwrite existing output files")
     p.add_argument("--progress", action="store_true", help="show a progress bar")
     p.add_argument("--force", action="store_true", help="overwrite existing outputs (routes, .match.csv, errors)")
     p.set_defaults(func=_match)

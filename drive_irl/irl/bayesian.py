@@ -31,7 +31,8 @@ is fixed, or inferred with a log-normal prior.
 * :func:`map_estimate` -- L-BFGS-B on the log-posterior with the same gradient.
 
 **Summaries** (:func:`summarize`): mean, sd, MAP, equal-tailed credible intervals, rank-normalised split
-R-hat and bulk effective sample size (Vehtari, Gelman, Simpson, Carpenter & Buerkner 2021) over >= 2 chains,
+R-hat and bulk / tail effective sample size (Vehtari, Gelman, Simpson, Carpenter & Buerkner 2021; computed by
+ArviZ, the ``bayes`` extra) over >= 2 chains, :meth:`BayesResult.to_inference_data` for ArviZ itself,
 posterior predictive action probabilities. A chain with non-finite draws, mostly divergent HMC transitions, or
 no accepted move after warm-up is *reported and excluded* from the summaries, never silently averaged in.
 
@@ -409,6 +410,9 @@ class BoltzmannModel:
         self.alpha_prior = alpha_prior or AlphaPrior()
         self.N = N
         self.N_s = N.sum(axis=1)
+        # the distinct demonstrated (state, action) pairs, for the pointwise log-likelihood (LOO / WAIC)
+        self.pairs = np.argwhere(N > 0)
+        self.pair_counts = N[self.pairs[:, 0], self.pairs[:, 1]].astype(int)
         self.K = mdp.n_features if parameterization == "linear" else S
         self.keep = None if mdp.terminal is None else (~mdp.terminal).astype(float)
         self.n_solves = 0
@@ -479,6 +483,11 @@ class BoltzmannModel:
     def action_probs(self, Q: np.ndarray, alpha: float) -> np.ndarray:
         """Boltzmann policy ``softmax(alpha Q[s, :])``, shape (S, A)."""
         return np.exp(_log_softmax(alpha * Q))
+
+    def pair_loglik(self, Q: np.ndarray, alpha: float) -> np.ndarray:
+        """``log P(a | s)`` of each demonstrated pair of :attr:`pairs`, shape (P,): the pointwise log-likelihood
+        (each of a pair's ``pair_counts`` decisions has this value)."""
+        return _log_softmax(alpha * Q)[self.pairs[:, 0], self.pairs[:, 1]]
 
     def _grad_from_G(self, sol: Solution, G: np.ndarray) -> np.ndarray:
         """Chain rule from ``dL/dQ[s, a]`` to ``dL/dtheta`` through ``Q* = r + gamma P V^pi`` (pi held fixed).
@@ -568,6 +577,11 @@ class ChainResult:
         Wall time of the chain [s].
     info : dict
         Sampler settings reached (step size, ...).
+    pair_loglik : numpy.ndarray, shape (n, P), optional
+        ``log P(a | s)`` per kept draw of each demonstrated pair (:attr:`BoltzmannModel.pairs`).
+    stats : dict of numpy.ndarray, shape (n,) each
+        Per-draw sampler statistics in ArviZ's names: HMC/MALA ``step_size``, ``acceptance_rate``, ``n_steps``
+        (leapfrog steps), ``diverging``, ``energy``; PolicyWalk ``acceptance_rate`` (0/1 per move).
     """
 
     theta: np.ndarray
@@ -581,6 +595,8 @@ class ChainResult:
     evaluations: int
     seconds: float
     info: dict[str, Any] = field(default_factory=dict)
+    pair_loglik: np.ndarray | None = None
+    stats: dict[str, np.ndarray] = field(default_factory=dict)
 
     def problem(self) -> str | None:
         """Why this chain must not be averaged in (``None`` if it is fine)."""
@@ -645,6 +661,7 @@ def policy_walk(
     out_theta = np.empty((n_samples, K))
     out = {k: np.empty(n_samples) for k in ("alpha", "lpost", "ll")}
     out_acc = np.zeros(n_samples, dtype=bool)
+    out_pll = np.empty((n_samples, len(model.pairs)))
     pred = np.zeros_like(Q)
     acc_total = 0
     S = model.mdp.n_states
@@ -687,12 +704,15 @@ def policy_walk(
             out_theta[k] = theta
             out["alpha"][k], out["lpost"][k], out["ll"][k] = alpha, lpost, ll
             out_acc[k] = accepted
-            pred += model.action_probs(Q, alpha)
+            logp = _log_softmax(alpha * Q)
+            pred += np.exp(logp)
+            out_pll[k] = logp[model.pairs[:, 0], model.pairs[:, 1]]
         _report(progress, chain, i, n_total, acc_total, n_warmup)
     return ChainResult(out_theta, out["alpha"], out["lpost"], out["ll"], out_acc, np.zeros(n_samples, dtype=bool),
                        pred / max(n_samples, 1), model.n_solves - s0, model.n_evaluations - e0,
                        time.perf_counter() - t0, {"sampler": "policywalk", "delta": delta,
-                                                  "accept_rate": float(out_acc.mean()) if n_samples else 0.0})
+                                                  "accept_rate": float(out_acc.mean()) if n_samples else 0.0},
+                       pair_loglik=out_pll, stats={"acceptance_rate": out_acc.astype(float)})
 
 
 class _Target:
@@ -819,6 +839,8 @@ def hmc(
     out = {k: np.empty(n_samples) for k in ("alpha", "lpost", "ll")}
     out_acc = np.zeros(n_samples, dtype=bool)
     out_div = np.zeros(n_samples, dtype=bool)
+    out_pll = np.empty((n_samples, len(m.pairs)))
+    st = {k: np.empty(n_samples) for k in ("step_size", "acceptance_rate", "n_steps", "energy")}
     pred = np.zeros((m.mdp.n_states, m.mdp.n_actions))
     acc_total = 0
     for i in range(n_total):
@@ -834,6 +856,7 @@ def hmc(
         divergent = not np.isfinite(dH) or dH > 1000.0
         accept_prob = 0.0 if divergent else math.exp(min(0.0, -dH))
         accepted = (not divergent) and rng.random() < accept_prob
+        H_kept = H0 + dH if accepted else H0  # Stan's energy__: the Hamiltonian of the state kept
         if accepted:
             z, (lp, grad, ll, sol, alpha) = zn, o
         target.warm = sol  # warm start from the current point, not from a rejected trajectory's end
@@ -859,7 +882,11 @@ def hmc(
             out_theta[k] = m.prior.to_theta(z[:K])
             out["alpha"][k], out["lpost"][k], out["ll"][k] = alpha, m.log_prior(out_theta[k], alpha) + ll, ll
             out_acc[k], out_div[k] = accepted, divergent
-            pred += m.action_probs(sol.Q, alpha)
+            logp = _log_softmax(alpha * sol.Q)
+            pred += np.exp(logp)
+            out_pll[k] = logp[m.pairs[:, 0], m.pairs[:, 1]]
+            st["step_size"][k], st["acceptance_rate"][k] = eps_i, accept_prob
+            st["n_steps"][k], st["energy"][k] = n_steps(eps_i), H_kept
         _report(progress, chain, i, n_total, acc_total, n_warmup)
     return ChainResult(out_theta, out["alpha"], out["lpost"], out["ll"], out_acc, out_div, pred / max(n_samples, 1),
                        m.n_solves - s0, m.n_evaluations - e0, time.perf_counter() - t0,
@@ -867,7 +894,8 @@ def hmc(
                         # with trajectory_length: the step count at the final (unjittered) step size
                         "step_size": eps, "n_leapfrog": n_steps(eps), "trajectory_length": trajectory_length,
                         "accept_rate": float(out_acc.mean()) if n_samples else 0.0,
-                        "divergent": int(out_div.sum())})
+                        "divergent": int(out_div.sum())},
+                       pair_loglik=out_pll, stats=dict(st, diverging=out_div.copy()))
 
 
 def map_estimate(model: BoltzmannModel, starts: Sequence[tuple[np.ndarray, float]], *, max_iter: int = 200
@@ -956,95 +984,58 @@ def auto_delta(model: BoltzmannModel, *, max_iter: int = 50) -> float:
 
 
 # ================================================================================================== summaries
-def _autocov_fft(x: np.ndarray) -> np.ndarray:
-    n = len(x)
-    x = x - x.mean()
-    f = np.fft.rfft(x, n=2 * n)
-    ac = np.fft.irfft(f * np.conj(f))[:n] / n
-    return ac
-
-
-def _split(x: np.ndarray) -> np.ndarray:
-    """(chains, draws) -> (2 chains, draws // 2): split-chain diagnostics detect within-chain drift."""
-    n = x.shape[1] // 2
-    return np.concatenate([x[:, :n], x[:, x.shape[1] - n:]], axis=0)
-
-
-def _rank_normalise(x: np.ndarray) -> np.ndarray:
-    from scipy.stats import norm, rankdata
-
-    r = rankdata(x, method="average").reshape(x.shape)
-    return norm.ppf((r - 0.375) / (x.size + 0.25))
-
-
-def _ess_raw(x: np.ndarray) -> float:
-    """Multi-chain ESS (Stan / BDA3 with Geyer's initial monotone sequence) of ``x`` shaped (chains, draws)."""
-    m, n = x.shape
-    if n < 4 or not np.all(np.isfinite(x)):
-        return float("nan")
-    acov = np.array([_autocov_fft(c) for c in x])
-    chain_mean = x.mean(axis=1)
-    chain_var = acov[:, 0] * n / (n - 1.0)
-    W = chain_var.mean()
-    var_plus = W * (n - 1.0) / n + (chain_mean.var(ddof=1) if m > 1 else 0.0)
-    if var_plus <= 0:
-        return float("nan")  # constant draws: no information about mixing
-    rho = 1.0 - (W - acov.mean(axis=0)) / var_plus
-    rho[0] = 1.0
-    # Geyer: sum pairs while positive, force them monotone
-    t, total, prev = 0, 0.0, np.inf
-    while t + 1 < n:
-        pair = rho[t] + rho[t + 1]
-        if pair < 0:
-            break
-        pair = min(pair, prev)
-        total += pair
-        prev = pair
-        t += 2
-    tau = -1.0 + 2.0 * total
-    tau = max(tau, 1.0 / math.log10(m * n)) if m * n > 1 else tau
-    return float(m * n / tau)
-
-
 def ess(x: np.ndarray) -> float:
-    """Bulk effective sample size of draws ``x`` shaped (chains, draws): rank-normalised, split chains."""
+    """Bulk effective sample size of draws ``x`` shaped (chains, draws): rank-normalised, split chains (ArviZ).
+
+    NaN for constant draws (no information about mixing). Needs the ``bayes`` extra (ArviZ).
+    """
+    from drive_irl.irl.bayes_arviz import ess_bulk
+
     x = np.asarray(x, dtype=float)
     if x.ndim == 1:
         x = x[None, :]
-    if np.ptp(x) == 0:
+    if x.size == 0 or np.ptp(x) == 0 or not np.all(np.isfinite(x)):
         return float("nan")
-    return _ess_raw(_rank_normalise(_split(x)))
+    return float(ess_bulk(x))
 
 
 def rhat(x: np.ndarray) -> float:
-    """Rank-normalised split R-hat (Vehtari et al. 2021) of draws shaped (chains, draws); max of bulk and tail."""
+    """Rank-normalised split R-hat (Vehtari et al. 2021), max of bulk and tail, of draws shaped (chains, draws).
+
+    ArviZ's ``rhat(method="rank")``; NaN with fewer than 2 chains or 4 draws, or for constant draws.
+    """
+    from drive_irl.irl.bayes_arviz import rhat_rank
+
     x = np.asarray(x, dtype=float)
-    if x.ndim != 2 or x.shape[0] < 2 or x.shape[1] < 4:
+    if x.ndim != 2 or x.shape[0] < 2 or x.shape[1] < 4 or np.ptp(x) == 0:
         return float("nan")
-    if np.ptp(x) == 0:
-        return float("nan")
+    return float(rhat_rank(x))
 
-    def _r(y: np.ndarray) -> float:
-        n = y.shape[1]
-        W = y.var(axis=1, ddof=1).mean()
-        B = n * y.mean(axis=1).var(ddof=1)
-        if W <= 0:
-            return float("inf") if B > 0 else float("nan")
-        return float(math.sqrt(((n - 1) / n * W + B / n) / W))
 
-    s = _split(x)
-    bulk = _r(_rank_normalise(s))
-    folded = _r(_rank_normalise(np.abs(s - np.median(s))))
-    return max(bulk, folded)
+def _stats_many(x: np.ndarray, interval: float, map_values: np.ndarray | None, names: Sequence[str]
+                ) -> dict[str, dict[str, Any]]:
+    """Per-name summaries of draws ``x`` shaped (chains, draws, K); ESS and R-hat from ArviZ in one call."""
+    from drive_irl.irl.bayes_arviz import ess_bulk, ess_tail, rhat_rank
+
+    C, n, K = x.shape
+    flat = x.reshape(C * n, K)
+    lo, hi = np.quantile(flat, [(1 - interval) / 2, (1 + interval) / 2], axis=0)
+    const = np.ptp(flat, axis=0) == 0
+    bulk, tail = ess_bulk(x), ess_tail(x)
+    rh = rhat_rank(x) if C >= 2 else np.full(K, np.nan)
+    out = {}
+    for k, name in enumerate(names):
+        out[name] = {"mean": float(flat[:, k].mean()), "sd": float(flat[:, k].std(ddof=1)) if flat.shape[0] > 1 else 0.0,
+                     "median": float(np.median(flat[:, k])), "lo": float(lo[k]), "hi": float(hi[k]),
+                     "map": None if map_values is None else float(map_values[k]),
+                     "ess_bulk": float("nan") if const[k] else float(bulk[k]),
+                     "ess_tail": float("nan") if const[k] else float(tail[k]),
+                     "rhat": (float("nan") if const[k] else float(rh[k])) if C >= 2 else None}
+    return out
 
 
 def _stats(x: np.ndarray, interval: float, map_value: float | None) -> dict[str, Any]:
-    flat = x.ravel()
-    lo, hi = np.quantile(flat, [(1 - interval) / 2, (1 + interval) / 2])
-    return {"mean": float(flat.mean()), "sd": float(flat.std(ddof=1)) if flat.size > 1 else 0.0,
-            "median": float(np.median(flat)), "lo": float(lo), "hi": float(hi),
-            "map": None if map_value is None else float(map_value),
-            "ess_bulk": ess(x), "rhat": rhat(x) if x.shape[0] >= 2 else None}
+    return _stats_many(x[:, :, None], interval, None if map_value is None else np.array([map_value]), ["x"])["x"]
 
 
 def summarize(chains: Sequence[ChainResult], names: Sequence[str], *, interval: float = 0.9,
@@ -1055,7 +1046,8 @@ def summarize(chains: Sequence[ChainResult], names: Sequence[str], *, interval: 
     Returns
     -------
     dict
-        ``interval``, ``weights`` (per name: mean, sd, median, lo, hi, map, ess_bulk, rhat), ``alpha`` (same
+        ``interval``, ``weights`` (per name: mean, sd, median, lo, hi, map, ess_bulk, ess_tail, rhat; ESS and
+        R-hat from ArviZ, see :mod:`drive_irl.irl.bayes_arviz`), ``alpha`` (same
         keys, when inferred), ``normalised_mean`` (mean of ``theta / |theta|``), ``chains_used``,
         ``excluded`` (list of ``{"chain", "reason"}``), ``max_rhat``, ``min_ess``.
     """
@@ -1068,8 +1060,7 @@ def summarize(chains: Sequence[ChainResult], names: Sequence[str], *, interval: 
         return out
     n = min(len(c.alpha) for c in good)
     th = np.stack([c.theta[:n] for c in good])  # (chains, draws, K)
-    out["weights"] = {name: _stats(th[:, :, k], interval, None if map_theta is None else map_theta[k])
-                      for k, name in enumerate(names)}
+    out["weights"] = _stats_many(th, interval, map_theta, names)
     if alpha_inferred:
         al = np.stack([c.alpha[:n] for c in good])
         out["alpha"] = _stats(al, interval, map_alpha)
@@ -1105,6 +1096,10 @@ class BayesResult:
     map_weights : numpy.ndarray, shape (K,)
     map_alpha : float
     chains : list of ChainResult
+    pairs : numpy.ndarray, shape (P, 2), optional
+        The distinct demonstrated ``(state, action)`` pairs, the columns of each chain's ``pair_loglik``.
+    pair_counts : numpy.ndarray, shape (P,), optional
+        Decisions per pair.
     """
 
     reward: Reward
@@ -1114,6 +1109,32 @@ class BayesResult:
     map_weights: np.ndarray
     map_alpha: float
     chains: list[ChainResult]
+    pairs: np.ndarray | None = None
+    pair_counts: np.ndarray | None = None
+
+    def to_inference_data(self) -> Any:
+        """The posterior as an ``arviz.InferenceData``: draws per chain with feature coordinates, sample stats,
+        pointwise log-likelihood per decision (for ``az.loo``); see :mod:`drive_irl.irl.bayes_arviz`.
+
+        Raises
+        ------
+        drive_irl.irl.bayes_arviz.MissingExtraError
+            ArviZ (the ``bayes`` extra) is not installed.
+
+        Examples
+        --------
+        >>> import arviz as az  # doctest: +SKIP
+        >>> idata = res.to_inference_data(); az.summary(idata, var_names=["theta"])  # doctest: +SKIP
+        """
+        from drive_irl.irl.bayes_arviz import to_inference_data
+
+        return to_inference_data(self)
+
+    def save_netcdf(self, path: str | Path, *, force: bool = True) -> Path:
+        """Write :meth:`to_inference_data` as NetCDF (h5netcdf), atomically."""
+        from drive_irl.irl.bayes_arviz import write_netcdf
+
+        return write_netcdf(self, path, force=force)
 
     def intervals(self) -> pd.DataFrame:
         """Per weight: mean, lo, hi, ess_bulk, rhat as a table."""
@@ -1422,4 +1443,5 @@ def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstration
         kind = "tabular" if parameterization == "state" else _default_kind(specs)
     reward = Reward(kind=kind, features=specs,
                     weights=mean_w, provenance=prov, posterior=summary)
-    return BayesResult(reward, table, summary, predictive, np.asarray(map_theta), float(map_alpha), results)
+    return BayesResult(reward, table, summary, predictive, np.asarray(map_theta), float(map_alpha), results,
+                       pairs=model.pairs, pair_counts=model.pair_counts)

@@ -123,6 +123,11 @@ def test_cli_collect_then_fit(tmp_path, capsys):
     assert b.provenance["settings"]["trajectory_length"] == 1.0 and b.provenance["settings"]["target_accept"] == 0.9
     for info in b.posterior["chain_info"]:
         assert info["n_leapfrog"] == int(np.ceil(1.0 / info["step_size"]))
+    # the posterior as ArviZ NetCDF beside the reward, draws per chain with the feature names
+    az = pytest.importorskip("arviz")
+    idata = az.from_netcdf(tmp_path / "bayes" / "cautious.nc")
+    assert list(idata.posterior["feature"].values) == b.feature_names and idata.posterior.sizes["draw"] == 20
+    assert json.loads((tmp_path / "bayes" / "summary.json").read_text())["groups"]["cautious"]["posterior_netcdf"] == "cautious.nc"
     assert main(["fit", "--demos", str(out), "--method", "bayesian", "--target-accept", "1.5",
                  "--out", str(tmp_path / "b2")]) == 2
     assert "target_accept must lie in (0, 1)" in capsys.readouterr().err

@@ -307,6 +307,20 @@ def test_cli_fit_predict_evaluate(cli_files, capsys):
     res = json.loads(js.read_text())
     assert 0 <= res["predicted"]["mean_iou"] <= 1 and res["model_mean_log_likelihood"] < 0
     assert "baseline_fastest" in res
+    # --plot: a sample of trips drawn over the learned edge cost, one non-empty PNG each
+    plots = tmp / "plots"
+    assert main(["routes", "evaluate", "--net", str(TINY), "--observed", str(tmp / "test.rou.xml"), "--predicted",
+                 str(out), "--model", str(tmp / "model.json"), "--plot", str(plots), "--plot-trips", "3"]) == 0
+    pngs = sorted(plots.glob("trip-*.png"))
+    assert len(pngs) == 3 and all(p.stat().st_size > 5000 for p in pngs)
+    assert pngs[0].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # an existing plot folder is not overwritten silently; a bad count is refused before any output
+    assert main(["routes", "evaluate", "--net", str(TINY), "--observed", str(tmp / "test.rou.xml"), "--predicted",
+                 str(out), "--plot", str(plots)]) == 2
+    assert "holds trip plots already" in capsys.readouterr().err
+    assert main(["routes", "evaluate", "--net", str(TINY), "--observed", str(tmp / "test.rou.xml"), "--predicted",
+                 str(out), "--plot", str(tmp / "p2"), "--plot-trips", "0"]) == 2
+    assert not (tmp / "p2").exists()
 
 
 def test_cli_resume_keeps_finished_chunks(cli_files):

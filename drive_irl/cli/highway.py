@@ -140,6 +140,9 @@ def _fit(a) -> int:
 
     kwargs: dict = {}
     if a.method == "bayesian":
+        from drive_irl.irl.bayes_arviz import require_arviz
+
+        require_arviz()  # the diagnostics and the NetCDF posterior need the 'bayes' extra: say so before any work
         kwargs = {"chains": a.chains, "samples": a.samples, "seed": a.seed, "prior": a.prior,
                   "trajectory_length": a.trajectory_length, "target_accept": a.target_accept}
     deep = a.method == "deep"
@@ -171,6 +174,9 @@ def _fit(a) -> int:
                                    "true_weights": f.true_weights, "cosine": f.cosine}
         if a.method == "bayesian" and getattr(f.result, "samples", None) is not None:
             f.result.samples.to_parquet(out / f"{safe}.samples.parquet")
+            # the posterior as ArviZ InferenceData (draws, sample stats, per-decision log-likelihood)
+            f.result.save_netcdf(out / f"{safe}.nc")
+            summary["groups"][name]["posterior_netcdf"] = f"{safe}.nc"
         if f.is_deep:
             loglik = f.result.diagnostics["loglik"]
             summary["groups"][name].update(loglik=loglik, network=f.reward.network)

@@ -216,6 +216,15 @@ def _evaluate(args: argparse.Namespace) -> int:
     from drive_irl.route_table import read_routes
     from drive_irl.schema import atomic_write
 
+    from drive_irl.errors import DriveIRLError
+
+    if args.plot_trips < 1:
+        raise DriveIRLError(f"--plot-trips must be >= 1, got {args.plot_trips}")
+    plot_dir = Path(args.plot) if args.plot else None
+    if plot_dir is not None and plot_dir.exists() and (not plot_dir.is_dir() or any(plot_dir.glob("trip-*.png"))) \
+            and not getattr(args, "force", False):
+        raise DriveIRLError(f"--plot {plot_dir}: {'is not a folder' if not plot_dir.is_dir() else 'holds trip plots already'}"
+                            "; choose another folder" + (" or pass --force" if hasattr(args, "force") else ""))
     model = load_reward(args.model) if args.model else None
     net = _load_net(args.net, vclass=args.vclass, edge_csv=args.edge_features, model=model)
     obs_t = read_routes(args.observed)
@@ -246,6 +255,22 @@ def _evaluate(args: argparse.Namespace) -> int:
         print(f"model mean log-likelihood per trip: {res['model_mean_log_likelihood']:.4f}")
     if args.json:
         atomic_write(args.json, lambda tmp: Path(tmp).write_text(text))
+    if plot_dir is not None:
+        from drive_irl.evaluate.plots import edge_shapes
+        from drive_irl.evaluate.route_plots import edge_cost_map, plot_trips
+
+        obs_by_id = dict(zip(obs_t["id"], obs_t["edges"]))
+        trips = [(vid, str(obs_by_id[vid]).split(), by_id[vid].split() if isinstance(by_id.get(vid), str) else None)
+                 for vid in demos.ids]
+        if model is not None:
+            cost, label = edge_cost_map(model, net), "learned edge cost"
+        else:  # no model: colour by the free-flow travel time, the fastest-route baseline's cost
+            import pandas as pd
+
+            cost, label = pd.Series(net.free_flow_time, index=net.edge_ids), "free-flow time [s]"
+        paths = plot_trips(edge_shapes(args.net), trips, plot_dir, edge_cost=cost, cost_label=label,
+                           n=args.plot_trips, seed=args.seed)
+        print(f"wrote {len(paths)} trip plot(s) to {plot_dir}/")
     return 0
 
 
@@ -294,6 +319,10 @@ def register(reg: Any) -> None:
     p.add_argument("--predicted", required=True, help="predicted routes (matched by id)")
     p.add_argument("--model", help="model JSON: also report the mean log-likelihood of the observed routes")
     p.add_argument("--json", metavar="OUT", help="write the metrics as JSON")
+    p.add_argument("--plot", metavar="DIR", help="draw a sample of trips (observed vs predicted route over the "
+                   "learned edge cost, or the free-flow time without --model) as DIR/trip-<id>.png")
+    p.add_argument("--plot-trips", type=int, default=6, metavar="N", help="trips to draw with --plot (default 6)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the --plot sample of trips")
     p.add_argument("--vclass", default=None, help="vehicle class (default: the model's, else passenger)")
-    p.add_argument("--edge-features", metavar="CSV")
+    p.add_argument("--edge-features", metavar="CSV", help="the per-edge CSV the model was fitted with")
     p.set_defaults(func=_evaluate)

@@ -82,7 +82,13 @@ def _demo(a) -> int:
             from drive_irl.irl import bayesian  # noqa: F401
 
             bayes = hasattr(bayesian, "fit_bayesian")
+            from drive_irl.irl.bayes_arviz import require_arviz
+
+            require_arviz()  # the posterior diagnostics come from ArviZ (the 'bayes' extra)
         except ImportError:
+            bayes = False
+        except DriveIRLError as exc:
+            print(f"drive-irl demo: Bayesian section skipped: {exc}")
             bayes = False
     run_demo(a.out, scenario=a.scenario, styles=styles, episodes=a.episodes, heldout=a.heldout,
              explore_episodes=a.explore_episodes, seed=a.seed, transfer=transfer,

@@ -86,6 +86,7 @@ __all__ = [
     "ChainResult",
     "policy_walk",
     "hmc",
+    "log_posterior",
     "map_estimate",
     "auto_delta",
     "ess",
@@ -747,6 +748,25 @@ class _Target:
             lp += lpa
             grad[K] = g_alpha * alpha + ga
         return lp, grad, ll, sol, alpha
+
+
+def log_posterior(model: BoltzmannModel) -> Callable[[np.ndarray], tuple[float, np.ndarray]]:
+    """The log posterior and its gradient in the samplers' unconstrained coordinates, for external samplers.
+
+    Returns ``f(z) -> (log density, gradient)`` with ``z = [u (K), log alpha (when alpha is inferred)]``, ``u``
+    the prior's unconstrained coordinates (``theta`` itself for unbounded priors; Jacobian included), the same
+    target :func:`hmc` samples; ``f.to_params(z)`` gives ``(theta, alpha)`` and ``f.dim`` the length of ``z``.
+    Each call costs one warm-started policy iteration and one adjoint solve (``model.n_solves`` counts them).
+    """
+    target = _Target(model)
+
+    def f(z: np.ndarray) -> tuple[float, np.ndarray]:
+        lp, grad, *_ = target(np.asarray(z, dtype=float))
+        return float(lp), grad
+
+    f.to_params = target.split  # type: ignore[attr-defined]
+    f.dim = model.K + (1 if model.infer_alpha else 0)  # type: ignore[attr-defined]
+    return f
 
 
 def hmc(

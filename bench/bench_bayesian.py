@@ -12,7 +12,14 @@ Every sampler runs 2 chains from the same prior draws; time counts warm-up and s
 ESS is the smallest bulk ESS over the weights (rank-normalised, split chains). The ratio is gradient sampler
 ESS/s over PolicyWalk ESS/s, measured in this one run on this machine.
 
-    nice .venv/bin/python bench/bench_bayesian.py [--quick]
+``--nuts`` adds nutpie's NUTS (https://github.com/pymc-devs/nutpie, Rust; a maintained NUTS that takes a Python
+log density with gradient through ``nutpie.compiled_pyfunc.from_pyfunc``) on the library's own log posterior
+(:func:`drive_irl.irl.bayesian.log_posterior`, the target HMC samples), same chains, draws and seeds as HMC
+(warm-up = its tuning). nutpie runs the Python callback on threads of its own: those get an 64 MiB stack
+(``RUST_MIN_STACK``) because the library's dense LU solve overflows Rust's default 2 MiB thread stack.
+``--states N`` sizes the random MDP (default 1000).
+
+    nice .venv/bin/python bench/bench_bayesian.py [--quick] [--nuts] [--states N] [--skip-driving]
 
 Writes bench/results/bench_bayesian.{json,md}.
 """
@@ -26,11 +33,52 @@ import numpy as np
 
 from bayes_common import boltzmann, machine, optimal, random_mdp, rollouts, write_result
 
-from drive_irl.irl.bayesian import fit_bayesian
+from drive_irl.irl.bayesian import BoltzmannModel, fit_bayesian, log_posterior, parse_prior
+
+
+def nuts_fit(mdp, demos, *, alpha: float, samples: int, warmup: int, chains: int = 2, seed: int = 11) -> dict:
+    """nutpie NUTS on the library's log posterior; summary numbers like fit_bayesian's."""
+    import os
+
+    os.environ.setdefault("RUST_MIN_STACK", str(64 * 1024 * 1024))  # before nutpie starts its threads
+    import nutpie
+    from nutpie.compiled_pyfunc import from_pyfunc
+
+    from drive_irl.irl.bayes_arviz import ess_bulk, rhat_rank
+
+    model = BoltzmannModel(mdp, demos, prior=parse_prior("gaussian:0,1"), alpha=alpha)
+    f = log_posterior(model)
+
+    def make_logp_fn():
+        def logp(x, **_):
+            lp, g = f(np.array(x, dtype=np.float64))
+            if not np.isfinite(lp):
+                raise ValueError("log density is not finite")  # nutpie rejects the point
+            return lp, np.ascontiguousarray(g, dtype=np.float64)
+        return logp
+
+    def make_expand_fn(seed1, seed2, chain):
+        def expand(x, **_):
+            return {"theta": np.asarray(f.to_params(np.asarray(x, dtype=np.float64))[0], dtype=np.float64)}
+        return expand
+
+    # start every chain from a prior draw, as fit_bayesian does
+    cm = from_pyfunc(f.dim, make_logp_fn, make_expand_fn, [np.dtype("float64")], [(model.K,)], ["theta"],
+                     make_initial_point_fn=lambda s: np.random.default_rng([seed, s]).normal(size=f.dim))
+    t0 = time.perf_counter()
+    idata = nutpie.sample(cm, draws=samples, tune=warmup, chains=chains, cores=1, seed=seed, progress_bar=False)
+    secs = time.perf_counter() - t0
+    th = idata.posterior["theta"].values  # (chain, draw, K)
+    ss = idata.sample_stats
+    return {"seconds": secs, "theta": th, "min_ess": float(np.nanmin(ess_bulk(th))),
+            "max_rhat": float(np.nanmax(rhat_rank(th))), "mdp_solves": model.n_solves,
+            "evaluations": model.n_evaluations, "divergent": int(ss["diverging"].values.sum()),
+            "mean_tree_size": float(ss["n_steps"].values.mean()) if "n_steps" in ss else None,
+            "step_size": float(ss["step_size"].values.mean()) if "step_size" in ss else None}
 
 
 def run_case(name: str, mdp, demos, theta_true, *, alpha: float, pw_samples: int, hmc_samples: int,
-             mala_samples: int) -> dict:
+             mala_samples: int, nuts: bool = False) -> dict:
     out = {"case": name, "n_states": mdp.n_states, "n_features": mdp.n_features,
            "n_decisions": int(sum(len(a) for a in demos.actions)), "samplers": {}}
     configs = [("policywalk", dict(sampler="policywalk", samples=pw_samples, warmup=pw_samples // 3)),
@@ -53,8 +101,19 @@ def run_case(name: str, mdp, demos, theta_true, *, alpha: float, pw_samples: int
             "mean": res.reward.weights.tolist(),
             "sd": [s["weights"][n]["sd"] for n in mdp.feature_names]}
         print(name, label, {k: v for k, v in out["samplers"][label].items() if k not in ("mean", "sd")}, flush=True)
+    if nuts:
+        r = nuts_fit(mdp, demos, alpha=alpha, samples=hmc_samples, warmup=hmc_samples // 2)
+        th = r.pop("theta")
+        flat = th.reshape(-1, th.shape[-1])
+        out["samplers"]["nuts (nutpie)"] = {
+            "draws_per_chain": hmc_samples, "warmup": hmc_samples // 2, "seconds": r["seconds"],
+            "min_ess": r["min_ess"], "ess_per_second": r["min_ess"] / r["seconds"], "mdp_solves": r["mdp_solves"],
+            "linear_solves": r["evaluations"], "ess_per_1000_solves": 1000 * r["min_ess"] / max(r["mdp_solves"], 1),
+            "max_rhat": r["max_rhat"], "divergent": r["divergent"], "mean_tree_size": r["mean_tree_size"],
+            "step_size": r["step_size"], "mean": flat.mean(axis=0).tolist(), "sd": flat.std(axis=0, ddof=1).tolist()}
+        print(name, "nuts", r, flush=True)
     pw = out["samplers"]["policywalk"]
-    for label in ("hmc", "mala"):
+    for label in [k for k in out["samplers"] if k != "policywalk"]:
         g = out["samplers"][label]
         g["ratio_ess_per_second_vs_policywalk"] = g["ess_per_second"] / pw["ess_per_second"] if pw["ess_per_second"] else None
         # same posterior? difference of means in units of the posterior sd
@@ -83,23 +142,25 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--skip-driving", action="store_true")
     ap.add_argument("--scale", type=float, default=1.0, help="multiply every chain length (0.1 = --quick)")
+    ap.add_argument("--nuts", action="store_true", help="also nutpie's NUTS on the same posteriors (needs nutpie)")
+    ap.add_argument("--states", type=int, default=1000, help="states of the random MDP (default 1000)")
     args = ap.parse_args()
     f = 0.1 if args.quick else args.scale
     cases = []
     t0 = time.time()
-    mdp = random_mdp(1000, n_features=6, seed=5)
+    mdp = random_mdp(args.states, n_features=6, seed=5)
     rng = np.random.default_rng(5)
     theta = rng.normal(size=6)
     _, _, Q = optimal(mdp, mdp.reward(theta))
     demos = rollouts(mdp, boltzmann(Q, 2.0), n=args.demos, T=args.steps, seed=6)
-    cases.append(run_case("random-1000", mdp, demos, theta, alpha=2.0, pw_samples=int(1200 * f),
-                          hmc_samples=int(200 * f), mala_samples=int(800 * f)))
+    cases.append(run_case(f"random-{args.states}", mdp, demos, theta, alpha=2.0, pw_samples=int(1200 * f),
+                          hmc_samples=int(200 * f), mala_samples=int(800 * f), nuts=args.nuts))
     driving_note = ""
     if not args.skip_driving:
         try:
             dmdp, ddemos, w = driving_case(args)
             cases.append(run_case("driving-tiny", dmdp, ddemos, w, alpha=1.0, pw_samples=int(4000 * f),
-                                  hmc_samples=int(200 * f), mala_samples=int(800 * f)))
+                                  hmc_samples=int(200 * f), mala_samples=int(800 * f), nuts=args.nuts))
         except Exception as exc:  # highway-env missing or failing: say so, do not hide the random-MDP result
             driving_note = f"driving MDP skipped: {type(exc).__name__}: {exc}"
             print(driving_note)
@@ -117,10 +178,11 @@ def main() -> None:
     out = {"cases": cases, "driving_note": driving_note, "wall_seconds": time.time() - t0, "machine": machine(),
            "quick": args.quick}
     md = ("# Bayesian IRL samplers: effective samples per second\n\n"
-          f"`bench/bench_bayesian.py{' --quick' if args.quick else f' --scale {args.scale}'}` on {out['machine']['machine']} "
+          f"`bench/bench_bayesian.py{' --quick' if args.quick else f' --scale {args.scale}'}"
+          f"{' --nuts' if args.nuts else ''}{f' --states {args.states}' if args.states != 1000 else ''}` on {out['machine']['machine']} "
           f"({out['machine']['date']}, git {out['machine']['git']}); 2 chains each, times include warm-up.\n\n"
           + "\n".join(lines) + ("\n\n" + driving_note if driving_note else "") + "\n")
-    write_result("bench_bayesian", out, md)
+    write_result("bench_bayesian" + ("_nuts" if args.nuts else ""), out, md)
     print(md)
 
 

@@ -51,3 +51,14 @@ def test_03_route_prediction(tmp_path, monkeypatch):
     assert len(images) >= 2  # training curves, held-out metrics
     text = "".join(str(o.get("data", {}).get("text/plain", "")) for o in outputs)
     assert "exact_match" in text and "shortest" in text
+
+
+def test_04_bayesian_posteriors(tmp_path, monkeypatch):
+    import pytest
+
+    pytest.importorskip("arviz", reason="the 'bayes' extra (arviz) is not installed")
+    _, outputs, images = _run("04_bayesian_posteriors.ipynb", tmp_path, monkeypatch)
+    assert len(images) >= 2  # trace plot, forest plot
+    html = "".join(str(o.get("data", {}).get("text/html", "")) for o in outputs)
+    assert "ess_bulk" in html and "r_hat" in html  # az.summary
+    assert "elpd_loo" in html  # az.compare

@@ -22,7 +22,6 @@ import time
 import warnings
 
 import numpy as np
-
 from bayes_common import boltzmann, machine, optimal, random_mdp, rollouts, write_result
 
 from drive_irl.irl.bayes_arviz import require_arviz
@@ -60,8 +59,8 @@ def main() -> None:
         cmp = az.compare(idata, ic="loo")
         k_bad = {nm: int((az.loo(d, pointwise=True).pareto_k > 0.7).sum()) for nm, d in idata.items()}
     n_dec = int(sum(len(a) for a in demos.actions))
-    lines = ["| model | rank | elpd_loo | SE | elpd difference to best | SE of difference | p_loo | Pareto k > 0.7 | "
-             "max R-hat | min bulk ESS |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [("| model | rank | elpd_loo | SE | elpd difference to best | SE of difference | p_loo | Pareto k > 0.7 | "
+              "max R-hat | min bulk ESS |"), "|---|---|---|---|---|---|---|---|---|---|"]
     for name, r in cmp.iterrows():
         lines.append(f"| {name} | {int(r['rank'])} | {r['elpd_loo']:.1f} | {r['se']:.1f} | {r['elpd_diff']:.1f} | "
                      f"{r['dse']:.1f} | {r['p_loo']:.1f} | {k_bad[name]} | {rows[name]['max_rhat']:.3f} | "

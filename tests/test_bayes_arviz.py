@@ -5,10 +5,10 @@ import pytest
 
 az = pytest.importorskip("arviz", reason="the 'bayes' extra (arviz) is not installed")
 
-from drive_irl.irl.bayesian import ess, fit_bayesian, rhat  # noqa: E402
+import reference_diagnostics as own
+from test_bayesian import random_setup
 
-import reference_diagnostics as own  # noqa: E402
-from test_bayesian import random_setup  # noqa: E402
+from drive_irl.irl.bayesian import ess, fit_bayesian, rhat
 
 
 @pytest.fixture(scope="module")

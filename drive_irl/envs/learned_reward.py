@@ -28,7 +28,8 @@ Example
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -37,7 +38,7 @@ import pandas as pd
 from drive_irl.errors import DriveIRLError
 from drive_irl.reward import Reward, load_reward
 
-__all__ = ["LearnedReward", "RewardScorer", "make_learned_env", "env_factory", "EnvWrapperError"]
+__all__ = ["EnvWrapperError", "LearnedReward", "RewardScorer", "env_factory", "make_learned_env"]
 
 #: Row keys that ``Reward.score_state`` needs (see :meth:`drive_irl.reward.Reward.score_state`).
 _STATE_KEYS = ("speed", "lane", "lanes", "gap", "crashed", "accel")

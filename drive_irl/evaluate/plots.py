@@ -16,15 +16,16 @@ Example
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.schema import atomic_write
 
-__all__ = ["PlotError", "edge_shapes", "plot_network", "plot_route", "plot_match", "save_figure", "new_axes"]
+__all__ = ["PlotError", "edge_shapes", "new_axes", "plot_match", "plot_network", "plot_route", "save_figure"]
 
 Shapes = Mapping[str, np.ndarray]
 

@@ -15,13 +15,14 @@ Example
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from drive_irl.evaluate.plots import Shapes, plot_network, plot_route, save_figure, new_axes
+from drive_irl.evaluate.plots import Shapes, new_axes, plot_network, plot_route, save_figure
 
 __all__ = ["edge_cost_map", "plot_trip", "plot_trips"]
 

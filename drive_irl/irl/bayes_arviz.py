@@ -42,8 +42,15 @@ from drive_irl.schema import atomic_write
 if TYPE_CHECKING:  # pragma: no cover
     from drive_irl.irl.bayesian import BayesResult
 
-__all__ = ["MissingExtraError", "require_arviz", "to_inference_data", "write_netcdf", "ess_bulk", "ess_tail",
-           "rhat_rank"]
+__all__ = [
+    "MissingExtraError",
+    "ess_bulk",
+    "ess_tail",
+    "require_arviz",
+    "rhat_rank",
+    "to_inference_data",
+    "write_netcdf",
+]
 
 
 class MissingExtraError(DriveIRLError):
@@ -102,7 +109,7 @@ def rhat_rank(x: np.ndarray) -> np.ndarray:
     return _diagnostic(x, "rhat", "rank")
 
 
-def to_inference_data(result: "BayesResult") -> Any:
+def to_inference_data(result: BayesResult) -> Any:
     """The posterior of a Bayesian-IRL fit as an ``arviz.InferenceData`` (see the module docstring).
 
     Raises
@@ -153,7 +160,7 @@ def to_inference_data(result: "BayesResult") -> Any:
     return idata
 
 
-def write_netcdf(result: "BayesResult", path: str | Path, *, force: bool = True) -> Path:
+def write_netcdf(result: BayesResult, path: str | Path, *, force: bool = True) -> Path:
     """Write :func:`to_inference_data` of ``result`` as NetCDF (``.nc``), atomically.
 
     Raises

@@ -162,6 +162,7 @@ def _zoom(ax, pts: np.ndarray, margin: float = 0.15) -> None:
     """Limit the view to ``pts`` plus a margin (a route on a city network is a small part of the map)."""
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     pad = margin * max(float(np.max(hi - lo)), 50.0)
+    ax.set_adjustable("box")  # fixed limits: keep the aspect by resizing the box, not by moving the limits
     ax.set_xlim(lo[0] - pad, hi[0] + pad)
     ax.set_ylim(lo[1] - pad, hi[1] + pad)
 

@@ -1,8 +1,8 @@
 """Model comparison of Bayesian-IRL fits with ArviZ's PSIS-LOO (``az.compare``): two priors, two feature sets.
 
-One random 150-state MDP (4 actions, 3 successors per pair, 6 Gaussian state features; ``bayes_common``), 40
+One random 60-state MDP (4 actions, 3 successors per pair, 6 Gaussian state features; ``bayes_common``), 40
 Boltzmann demonstrations of 20 steps (alpha 2) by a reward that uses all six features. Four fits of the same
-decisions, alpha fixed at 2, HMC with integration time 2 (2 chains):
+decisions, alpha fixed at 2, HMC with 8 leapfrog steps (2 chains):
 
 * prior ``gaussian:0,1`` vs ``laplace:0,1`` on all six features;
 * all six features vs only the first three (the reward the demonstrator used cannot be expressed).
@@ -31,13 +31,13 @@ from drive_irl.mdp.tabular import TabularMDP
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="100 draws per chain (smoke test)")
-    ap.add_argument("--samples", type=int, default=400, help="kept draws per chain")
+    ap.add_argument("--quick", action="store_true", help="50 draws per chain (smoke test)")
+    ap.add_argument("--samples", type=int, default=200, help="kept draws per chain")
     args = ap.parse_args()
     az = require_arviz()
-    n = 100 if args.quick else args.samples
+    n = 50 if args.quick else args.samples
     t0 = time.time()
-    mdp = random_mdp(150, n_features=6, seed=5)
+    mdp = random_mdp(60, n_features=6, seed=5)
     rng = np.random.default_rng(5)
     theta = rng.normal(size=6)
     _, _, Q = optimal(mdp, mdp.reward(theta))
@@ -48,8 +48,8 @@ def main() -> None:
             "3 features, gaussian:0,1": (sub, "gaussian:0,1")}
     idata, rows = {}, {}
     for name, (m, prior) in fits.items():
-        res = fit_bayesian(m, demos, prior=prior, chains=2, samples=n, warmup=n // 2, alpha=2.0,
-                           trajectory_length=2.0, seed=1, compute_map=False)
+        res = fit_bayesian(m, demos, prior=prior, chains=2, samples=n, warmup=n // 2, alpha=2.0, n_leapfrog=8,
+                           seed=1, compute_map=False)
         idata[name] = res.to_inference_data()
         rows[name] = {"seconds": res.summary["seconds"], "max_rhat": res.summary["max_rhat"],
                       "min_ess": res.summary["min_ess"]}

@@ -17,7 +17,8 @@ log density with gradient through ``nutpie.compiled_pyfunc.from_pyfunc``) on the
 (:func:`drive_irl.irl.bayesian.log_posterior`, the target HMC samples), same chains, draws and seeds as HMC
 (warm-up = its tuning). nutpie runs the Python callback on threads of its own: those get an 64 MiB stack
 (``RUST_MIN_STACK``) because the library's dense LU solve overflows Rust's default 2 MiB thread stack.
-``--states N`` sizes the random MDP (default 1000).
+``--nuts`` needs ``pip install nutpie`` (not in any extra: it pulls zarr and obstore for a bench-only
+comparison). ``--states N`` sizes the random MDP (default 1000).
 
     nice .venv/bin/python bench/bench_bayesian.py [--quick] [--nuts] [--states N] [--skip-driving]
 

@@ -89,7 +89,13 @@ def _demo(a) -> int:
             from drive_irl.irl import bayesian  # noqa: F401
 
             bayes = hasattr(bayesian, "fit_bayesian")
+            from drive_irl.irl.bayes_arviz import require_arviz
+
+            require_arviz()  # the posterior diagnostics come from ArviZ (the 'bayes' extra)
         except ImportError:
+            bayes = False
+        except DriveIRLError as exc:
+            print(f"drive-irl demo: Bayesian section skipped: {exc}")
             bayes = False
     run_demo(a.out, scenario=a.scenario, styles=styles, episodes=a.episodes, heldout=a.heldout,
              explore_episodes=a.explore_episodes, seed=a.seed, transfer=transfer,
@@ -168,6 +174,9 @@ def _fit(a) -> int:
 
     kwargs: dict = {}
     if a.method == "bayesian":
+        from drive_irl.irl.bayes_arviz import require_arviz
+
+        require_arviz()  # the diagnostics and the NetCDF posterior need the 'bayes' extra: say so before any work
         kwargs = {"chains": a.chains, "samples": a.samples, "seed": a.seed, "prior": a.prior,
                   "trajectory_length": a.trajectory_length, "target_accept": a.target_accept}
     deep = a.method == "deep"
@@ -200,6 +209,9 @@ def _fit(a) -> int:
         if a.method == "bayesian" and getattr(f.result, "samples", None) is not None:
             samples = f.result.samples
             atomic_write(out / f"{safe}.samples.parquet", lambda tmp: samples.to_parquet(tmp), force=a.force)
+            # the posterior as ArviZ InferenceData (draws, sample stats, per-decision log-likelihood)
+            f.result.save_netcdf(out / f"{safe}.nc")
+            summary["groups"][name]["posterior_netcdf"] = f"{safe}.nc"
         if f.is_deep:
             loglik = f.result.diagnostics["loglik"]
             # the network as the reward file names it: no machine-dependent resolved path

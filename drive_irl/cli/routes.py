@@ -240,11 +240,21 @@ def _evaluate(args: argparse.Namespace) -> int:
         raise DriveIRLError("give --predicted ROUTES and/or --model MODEL.json to evaluate")
     if args.json:
         check_output(args.json, force=args.force, option="--json")
+    if args.plot_trips < 1:
+        raise DriveIRLError(f"--plot-trips must be >= 1, got {args.plot_trips}")
+    plot_dir = Path(args.plot) if args.plot else None
+    if plot_dir is not None:
+        if not args.net:
+            raise DriveIRLError("--plot draws the edge shapes of a SUMO network: give --net NET.net.xml")
+        if plot_dir.exists() and (not plot_dir.is_dir() or any(plot_dir.glob("trip-*.png"))) and not args.force:
+            raise DriveIRLError(f"--plot {plot_dir}: "
+                                f"{'is not a folder' if not plot_dir.is_dir() else 'holds trip plots already'}"
+                                "; choose another folder or pass --force")
     model = load_reward(args.model) if args.model else None
     net = _load_net(args, model=model)
     obs_t = read_routes(args.observed)
     demos = prepare_demos(net, obs_t, source=str(args.observed))
-    predicted = None
+    predicted, by_id = None, None
     if args.predicted:
         pred_t = read_routes(args.predicted)
         by_id = dict(zip(pred_t["id"], pred_t["edges"]))
@@ -273,6 +283,22 @@ def _evaluate(args: argparse.Namespace) -> int:
                   f"{m['trips_90pct']:7.3f}")
     if args.json:
         atomic_write(args.json, lambda tmp: Path(tmp).write_text(text), force=args.force)
+    if plot_dir is not None:
+        from drive_irl.evaluate.plots import edge_shapes
+        from drive_irl.evaluate.route_plots import edge_cost_map, plot_trips
+
+        obs_by_id = dict(zip(obs_t["id"], obs_t["edges"]))
+        trips = [(vid, str(obs_by_id[vid]).split(), by_id[vid].split() if by_id and isinstance(by_id.get(vid), str) else None)
+                 for vid in demos.ids]
+        if model is not None:
+            cost, label = edge_cost_map(model, net), "learned edge cost"
+        else:  # no model: colour by the free-flow travel time, the fastest-route baseline's cost
+            import pandas as pd
+
+            cost, label = pd.Series(net.free_flow_time, index=net.edge_ids), "free-flow time [s]"
+        paths = plot_trips(edge_shapes(args.net), trips, plot_dir, edge_cost=cost, cost_label=label,
+                           n=args.plot_trips, seed=args.seed)
+        print(f"wrote {len(paths)} trip plot(s) to {plot_dir}/")
     return 0
 
 
@@ -330,6 +356,10 @@ def register(reg: Any) -> None:
                    "accuracy of its most likely routes, beside the fastest and shortest paths")
     p.add_argument("--json", metavar="OUT", help="write the metrics as JSON")
     p.add_argument("--force", action="store_true", help="overwrite an existing --json file")
+    p.add_argument("--plot", metavar="DIR", help="draw a sample of trips (observed vs predicted route over the "
+                   "learned edge cost, or the free-flow time without --model) as DIR/trip-<id>.png")
+    p.add_argument("--plot-trips", type=int, default=6, metavar="N", help="trips to draw with --plot (default 6)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the --plot sample of trips")
     p.add_argument("--vclass", default=None, help="vehicle class (default: the model's, else passenger)")
-    p.add_argument("--edge-features", metavar="CSV")
+    p.add_argument("--edge-features", metavar="CSV", help="the per-edge CSV the model was fitted with")
     p.set_defaults(func=_evaluate)

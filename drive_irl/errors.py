@@ -5,3 +5,7 @@ from __future__ import annotations
 
 class DriveIRLError(ValueError):
     """Base class of every error drive_irl raises about bad input; the message names the file, field or row."""
+
+
+class DriveIRLWarning(UserWarning):
+    """A suspicious but usable input (e.g. speeds that look like km/h): the data is used, the user is told."""

@@ -35,6 +35,31 @@ right_lead_gap    float64   gap to the leader in the lane to the right [m]
 right_follow_gap  float64   gap to the follower in the lane to the right [m]
 ================  ========  ==================================================================================
 
+Bring your own table: :func:`complete` is the one place where missing columns are derived (``read_table`` calls
+it), so a table needs only ``vehicle, t, speed, lane`` and either ``gap`` or positions ``x, y``:
+
+============  =====================================================================================================
+column        derivation when missing
+============  =====================================================================================================
+episode       0 (one recording); non-integer ids (strings) become codes 0, 1, ... in sorted order, the originals
+              kept in the extra column ``episode_id``
+x, y          x: the distance driven (speed integrated over t per vehicle), y: ``lane * 3.5`` m -- not a map position;
+              only allowed with ``gap`` given
+accel         the time derivative of ``speed`` per vehicle (central differences, ``numpy.gradient``) [m/s^2]
+heading       ``atan2(dy/dt, dx/dt)`` of the positions per vehicle [rad]; missing when the positions are derived
+lanes         per ``edge`` when the table has edges, else per episode: the largest lane index seen + 1
+edge          missing
+gap,          from the positions: the nearest vehicle ahead in the same lane at the same ``t`` (same episode), along
+leader_speed  the episode's main direction of travel (:func:`road_frame`); gap = centre distance minus half of both
+              lengths (column ``length`` [m] if present, else 4.5 m each), clipped at 0; NaN without a leader
+crashed       False
+action        from consecutive rows of each vehicle (:func:`infer_actions`, the rule of the SUMO source)
+style         ``"recorded"``
+============  =====================================================================================================
+
+Speeds are checked for their unit: a 99th percentile above 50 m/s (180 km/h) warns (:class:`DriveIRLWarning`)
+that the column is probably in km/h or ft/s. The derived column names are listed in the metadata (``derived``).
+
 Metadata (for example the true weights of the experts that made the demonstrations) travels with the table in
 ``df.attrs["drive_irl"]`` and is stored in the Parquet schema metadata, or in a ``<file>.meta.json`` sidecar
 for CSV.
@@ -42,9 +67,10 @@ for CSV.
 
 from __future__ import annotations
 
-from drive_irl.errors import DriveIRLError
+from drive_irl.errors import DriveIRLError, DriveIRLWarning
 
 import json
+import warnings
 import os
 import tempfile
 from dataclasses import dataclass
@@ -63,6 +89,9 @@ __all__ = [
     "read_table",
     "write_table",
     "atomic_write",
+    "complete",
+    "infer_actions",
+    "road_frame",
 ]
 
 #: The five meta-actions of highway-env's ``DiscreteMetaAction``, in its index order.
@@ -352,7 +381,9 @@ def read_table(path: str | os.PathLike, *, check: bool = True) -> pd.DataFrame:
         if path.suffix == ".parquet":
             df = pd.read_parquet(path)
         elif path.suffix == ".csv":
-            dtypes = {c.name: ("string" if c.dtype == "str" else c.dtype) for c in COLUMNS if c.dtype not in ("bool",)}
+            # episode ids may be strings: complete() turns them into codes
+            dtypes = {c.name: ("string" if c.dtype == "str" else c.dtype) for c in COLUMNS
+                      if c.dtype not in ("bool",) and c.name != "episode"}
             head = pd.read_csv(path, nrows=0)
             df = pd.read_csv(path, dtype={k: v for k, v in dtypes.items() if k in head.columns}, keep_default_na=True)
             side = Path(str(path) + ".meta.json")
@@ -365,6 +396,8 @@ def read_table(path: str | os.PathLike, *, check: bool = True) -> pd.DataFrame:
     except Exception as exc:  # pyarrow / pandas parse errors have many types
         raise TrajectoryError(f"{path}: cannot read table: {exc}") from None
     attrs = dict(df.attrs)
+    df = complete(df, source=str(path))
+    attrs.update(df.attrs)
     df = coerce(df, source=str(path))
     df.attrs = attrs
     if check:
@@ -383,3 +416,280 @@ def set_meta(df: pd.DataFrame, **items: Any) -> pd.DataFrame:
     meta.update(items)
     df.attrs[META_KEY] = meta
     return df
+
+
+# --------------------------------------------------------------------------------------------------- derivations
+
+#: Columns a table must bring itself; with them, :func:`complete` derives the rest (``gap`` or ``x, y`` as well).
+REQUIRED_INPUT: tuple[str, ...] = ("vehicle", "t", "speed", "lane")
+NOMINAL_LENGTH = 4.5  # [m] vehicle length assumed for gaps when the table has no ``length`` column
+NOMINAL_LANE_WIDTH = 3.5  # [m] lateral spacing of derived ``y`` values
+SPEED_WARN = 50.0  # [m/s] 99th percentile above which a speed column looks like km/h or ft/s
+ACCEL_THRESHOLD = 0.5  # [m/s^2] mean acceleration over a step above which it is FASTER (below minus: SLOWER)
+DEFAULT_STYLE = "recorded"
+
+
+def complete(df: pd.DataFrame, *, source: str = "table", accel_threshold: float = ACCEL_THRESHOLD) -> pd.DataFrame:
+    """Derive the schema's missing columns of a user table (see the module docstring for each rule).
+
+    A table with every column is returned with its values unchanged (only non-integer ``episode`` ids are
+    turned into codes). Run :func:`coerce` and :func:`validate` afterwards (``read_table`` does).
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        One row per vehicle per time step; at least ``vehicle, t [s], speed [m/s], lane`` and ``gap [m]`` or
+        ``x, y [m]``.
+    accel_threshold : float
+        [m/s^2] threshold of :func:`infer_actions` when ``action`` is derived.
+
+    Returns
+    -------
+    pandas.DataFrame
+        A copy with every schema column present; ``df.attrs["drive_irl"]["derived"]`` lists the derived ones.
+
+    Raises
+    ------
+    TrajectoryError
+        If a required column is missing (the message says which are required and which derivable).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> t = complete(pd.DataFrame({"vehicle": [1, 1], "t": [0.0, 1.0], "speed": [20.0, 21.0], "lane": [0, 0],
+    ...                            "gap": [30.0, 29.0]}))
+    >>> t["action"].tolist(), t["lanes"].tolist()
+    (['FASTER', <NA>], [1, 1])
+    """
+    missing = [c for c in REQUIRED_INPUT if c not in df.columns]
+    has_pos = "x" in df.columns and "y" in df.columns
+    if not has_pos and "gap" not in df.columns:
+        missing.append("gap (or positions x, y)")
+    if missing:
+        raise TrajectoryError(
+            f"{source}: missing column(s) {missing}; a table needs {list(REQUIRED_INPUT)} and 'gap' or 'x, y'; "
+            f"derivable when missing: {[c.name for c in COLUMNS if c.name not in REQUIRED_INPUT]}")
+    if all(c.name in df.columns for c in COLUMNS) and pd.api.types.is_integer_dtype(df["episode"].dtype):
+        return df
+    out = df.copy()
+    out.attrs = dict(df.attrs)
+    derived: list[str] = []
+    if "episode" not in out.columns:
+        out["episode"] = np.zeros(len(out), dtype=np.int64)
+        derived.append("episode")
+    else:
+        ep = out["episode"]
+        if not pd.api.types.is_integer_dtype(ep.dtype):
+            num = pd.to_numeric(ep, errors="coerce")
+            if num.notna().all() and (num == np.round(num)).all():
+                out["episode"] = num.astype(np.int64)
+            else:
+                if ep.isna().any():
+                    row = int(np.flatnonzero(ep.isna().to_numpy())[0])
+                    raise TrajectoryError(f"{source}: column 'episode' row {row}: missing value in a required field")
+                codes, uniques = pd.factorize(ep.astype(str), sort=True)
+                out["episode_id"] = ep.astype(pd.StringDtype())
+                out["episode"] = codes.astype(np.int64)
+                derived.append("episode (codes of the ids in episode_id)")
+    for name in ("t", "speed"):
+        try:
+            out[name] = pd.to_numeric(out[name], errors="raise").astype(float)
+        except (ValueError, TypeError) as exc:
+            raise TrajectoryError(f"{source}: column '{name}' cannot be read as float64: {exc}") from None
+    out["vehicle"] = out["vehicle"].astype(str).astype(pd.StringDtype())
+    _check_speed_unit(out["speed"].to_numpy(float), source)
+    key = out["episode"].astype(str) + "\x00" + out["vehicle"].astype(str)
+    order = np.lexsort((out["t"].to_numpy(float), key.to_numpy()))
+    k_s = key.to_numpy()[order]
+    first = np.r_[True, k_s[1:] != k_s[:-1]]
+    group = np.cumsum(first) - 1
+    t_s = out["t"].to_numpy(float)[order]
+    v_s = out["speed"].to_numpy(float)[order]
+
+    def unsort(a: np.ndarray) -> np.ndarray:
+        res = np.empty_like(a)
+        res[order] = a
+        return res
+
+    if not has_pos:
+        dt = np.where(first, 0.0, np.diff(t_s, prepend=t_s[0]))
+        vm = np.where(first, 0.0, 0.5 * (v_s + np.roll(v_s, 1)))
+        step = dt * vm
+        cum = np.cumsum(step)
+        start = cum[np.flatnonzero(first)][group] - step[np.flatnonzero(first)][group]
+        out["x"] = unsort(cum - start)
+        out["y"] = pd.to_numeric(out["lane"], errors="coerce").astype(float).to_numpy() * NOMINAL_LANE_WIDTH
+        derived += ["x", "y"]
+    if "accel" not in out.columns:
+        out["accel"] = unsort(_grouped_gradient(v_s, t_s, group))
+        derived.append("accel")
+    if "heading" not in out.columns:
+        if has_pos:
+            x_s = pd.to_numeric(out["x"], errors="coerce").to_numpy(float)[order]
+            y_s = pd.to_numeric(out["y"], errors="coerce").to_numpy(float)[order]
+            out["heading"] = unsort(np.arctan2(_grouped_gradient(y_s, t_s, group), _grouped_gradient(x_s, t_s, group)))
+        else:
+            out["heading"] = np.nan
+        derived.append("heading")
+    if "edge" not in out.columns:
+        out["edge"] = pd.array([None] * len(out), dtype=pd.StringDtype())
+        derived.append("edge")
+    lane_f = pd.to_numeric(out["lane"], errors="coerce").astype(float)
+    if "lanes" not in out.columns:
+        by = out["edge"].astype(str) if out["edge"].notna().any() else out["episode"]
+        out["lanes"] = (lane_f.groupby(by).transform("max") + 1).astype("Int64")
+        derived.append("lanes")
+    need = [c for c in ("gap", "leader_speed") if c not in out.columns]
+    if need:
+        if has_pos:
+            gap, lspeed = _leaders(out)
+        else:
+            gap, lspeed = np.full(len(out), np.nan), np.full(len(out), np.nan)
+        for c, v in (("gap", gap), ("leader_speed", lspeed)):
+            if c in need:
+                out[c] = v
+                derived.append(c)
+    if "crashed" not in out.columns:
+        out["crashed"] = False
+        derived.append("crashed")
+    if "action" not in out.columns:
+        out["action"] = infer_actions(out, accel_threshold=accel_threshold)
+        derived.append("action")
+    if "style" not in out.columns:
+        out["style"] = DEFAULT_STYLE
+        derived.append("style")
+    if derived:
+        set_meta(out, derived=get_meta(out).get("derived", []) + derived)
+    return out
+
+
+def _check_speed_unit(speed: np.ndarray, source: str) -> None:
+    """Warn when speeds look like km/h or ft/s rather than m/s."""
+    if not len(speed) or not np.isfinite(speed).any():
+        return
+    p99 = float(np.nanpercentile(speed, 99))
+    if p99 > SPEED_WARN:
+        warnings.warn(f"{source}: column 'speed' has a 99th percentile of {p99:.1f}, implausible for m/s "
+                      f"(> {SPEED_WARN:g} m/s = {SPEED_WARN * 3.6:g} km/h): is it in km/h (divide by 3.6) or ft/s "
+                      f"(multiply by 0.3048)?", DriveIRLWarning, stacklevel=3)
+
+
+def _grouped_gradient(v: np.ndarray, t: np.ndarray, group: np.ndarray) -> np.ndarray:
+    """d v / d t within each group of consecutive rows (sorted by group, then t): central differences inside,
+    one-sided at the ends, NaN for one-row groups."""
+    out = np.full(len(v), np.nan)
+    if len(v) < 2:
+        return out
+    same = group[1:] == group[:-1]
+    dt = t[1:] - t[:-1]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        fwd = np.where(same, (v[1:] - v[:-1]) / np.where(dt > 0, dt, np.nan), np.nan)  # slope row i -> i+1
+    ahead = np.r_[fwd, np.nan]
+    behind = np.r_[np.nan, fwd]
+    both = ~np.isnan(ahead) & ~np.isnan(behind)
+    out = np.where(both, 0.5 * (ahead + behind), np.where(np.isnan(ahead), behind, ahead))
+    return out
+
+
+def road_frame(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
+    """Longitudinal and lateral coordinates [m] of every row in its episode's road frame.
+
+    The frame's axis is the episode's mean direction of travel (the sum of the vehicles' displacements per step;
+    on a straight road, the road), ``s`` the position along it, ``d`` across it (to the left); origin at the mean
+    position. Curved roads are not straightened.
+
+    Returns
+    -------
+    (s, d) : two arrays of shape (rows,)
+    """
+    x = df["x"].to_numpy(float)
+    y = df["y"].to_numpy(float)
+    s = np.full(len(df), np.nan)
+    d = np.full(len(df), np.nan)
+    ep = df["episode"].to_numpy()
+    veh = df["vehicle"].astype(str).to_numpy()
+    t = df["t"].to_numpy(float)
+    for e in pd.unique(ep):
+        m = np.flatnonzero(ep == e)
+        P = np.column_stack([x[m], y[m]])
+        c = P.mean(axis=0)
+        # the mean displacement per step of the vehicles: the direction of travel (not the positions' spread,
+        # which a short stretch with several lanes tilts)
+        o = np.lexsort((t[m], veh[m]))
+        same = veh[m][o][1:] == veh[m][o][:-1]
+        steps = np.diff(P[o], axis=0)[same]
+        u = steps.sum(axis=0) if len(steps) else np.zeros(2)
+        if np.hypot(*u) < 1e-9:
+            u = np.array([1.0, 0.0])
+        u = u / np.hypot(*u)
+        proj = (P - c) @ u
+        s[m] = proj
+        d[m] = (P - c) @ np.array([-u[1], u[0]])
+    return s, d
+
+
+def _leaders(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
+    """Gap [m] to and speed [m/s] of the leader of every row: the nearest vehicle ahead in the same lane at the
+    same time step (times matched to the millisecond) of the same episode."""
+    s, _ = road_frame(df)
+    n = len(df)
+    length = (pd.to_numeric(df["length"], errors="coerce").to_numpy(float) if "length" in df.columns
+              else np.full(n, NOMINAL_LENGTH))
+    length = np.where(np.isnan(length), NOMINAL_LENGTH, length)
+    lane = pd.to_numeric(df["lane"], errors="coerce").to_numpy(float)
+    tk = np.round(df["t"].to_numpy(float) * 1000).astype(np.int64)
+    ep = df["episode"].to_numpy()
+    order = np.lexsort((s, np.nan_to_num(lane, nan=-1), tk, ep))
+    same = ((ep[order][1:] == ep[order][:-1]) & (tk[order][1:] == tk[order][:-1])
+            & (lane[order][1:] == lane[order][:-1]))
+    gap_s = np.full(n, np.nan)
+    ls_s = np.full(n, np.nan)
+    so, lo, vo = s[order], length[order], df["speed"].to_numpy(float)[order]
+    g = so[1:] - so[:-1] - 0.5 * (lo[1:] + lo[:-1])
+    gap_s[:-1] = np.where(same, np.maximum(g, 0.0), np.nan)
+    ls_s[:-1] = np.where(same, vo[1:], np.nan)
+    gap = np.empty(n)
+    lsp = np.empty(n)
+    gap[order] = gap_s
+    lsp[order] = ls_s
+    return gap, lsp
+
+
+def infer_actions(df: pd.DataFrame, *, accel_threshold: float = ACCEL_THRESHOLD) -> pd.Series:
+    """The meta-action of each row from the vehicle's next row (the rule of :func:`drive_irl.sources.sumo.infer_actions`).
+
+    For consecutive rows of one vehicle (same ``episode`` and ``vehicle``, in ``t`` order): on the same edge (or
+    without edges) a lane index up is ``LANE_LEFT``, down ``LANE_RIGHT`` (lane 0 = rightmost); otherwise the mean
+    acceleration over the step ``(speed[t+1] - speed[t]) / (t[t+1] - t[t])`` above ``+accel_threshold`` [m/s^2] is
+    ``FASTER``, below ``-accel_threshold`` ``SLOWER``, else ``IDLE``. The last row of a vehicle gets NA.
+
+    Returns
+    -------
+    pandas.Series
+        string dtype, aligned with ``df.index``.
+    """
+    ep = df["episode"].astype(str).to_numpy()
+    veh = df["vehicle"].astype(str).to_numpy()
+    t = df["t"].to_numpy(dtype=float)
+    order = np.lexsort((t, veh, ep))
+    t = t[order]
+    v = df["speed"].to_numpy(dtype=float)[order]
+    lane = pd.to_numeric(df["lane"], errors="coerce").to_numpy(dtype=float, na_value=np.nan)[order]
+    edge = df["edge"].astype(str).to_numpy()[order] if "edge" in df.columns else np.full(len(df), "")
+    n = len(df)
+    codes = np.full(n, -1, dtype=np.int64)
+    if n > 1:
+        has_next = (ep[order][1:] == ep[order][:-1]) & (veh[order][1:] == veh[order][:-1])
+        dt = np.where(has_next, t[1:] - t[:-1], 1.0)
+        acc = (v[1:] - v[:-1]) / np.where(dt > 0, dt, 1.0)
+        dl = lane[1:] - lane[:-1]
+        same_edge = edge[1:] == edge[:-1]
+        A = {a: i for i, a in enumerate(ACTIONS)}
+        c = np.where(acc > accel_threshold, A["FASTER"], np.where(acc < -accel_threshold, A["SLOWER"], A["IDLE"]))
+        c = np.where(same_edge & (dl > 0), A["LANE_LEFT"], c)
+        c = np.where(same_edge & (dl < 0), A["LANE_RIGHT"], c)
+        codes[:-1] = np.where(has_next, c, -1)
+    res = np.full(n, -1, dtype=np.int64)
+    res[order] = codes
+    names = pd.array(list(ACTIONS) + [None], dtype="string")
+    return pd.Series(names.take(np.where(res < 0, len(ACTIONS), res)), index=df.index, name="action")

@@ -75,7 +75,7 @@ def test_read_errors_name_the_file(tmp_path):
     with pytest.raises(TrajectoryError, match="bad.parquet: cannot read"):
         read_table(bad)
     csv = tmp_path / "t.csv"
-    table().drop(columns=["gap"]).to_csv(csv, index=False)
+    table().drop(columns=["speed"]).to_csv(csv, index=False)
     with pytest.raises(TrajectoryError, match=r"t.csv: missing column"):
         read_table(csv)
 

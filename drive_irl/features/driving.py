@@ -15,6 +15,8 @@ gap           m         gap to the leader clipped to [0, 100] m, divided by 100;
 collision     --        1 while the vehicle is in a collision
 lane_change   --        1 on a step whose action changes lane (LANE_LEFT / LANE_RIGHT)
 accel         m/s^2     ``|accel|`` clipped to [0, 5] m/s^2, divided by 5
+jerk          m/s^3     ``|d accel / dt|`` clipped to [0, 10] m/s^3, divided by 10 (sampled-trajectory IRL)
+ttc           s         ``min(1, 2 s / TTC)`` when closing on the leader (TTC = gap / closing speed), else 0
 ============  ========  ================================================================================
 """
 
@@ -44,6 +46,8 @@ SPEED_SCALE = 40.0  # [m/s] speed that maps to feature value 1
 HEADWAY_CLIP = 4.0  # [s]
 GAP_CLIP = 100.0  # [m]
 ACCEL_CLIP = 5.0  # [m/s^2]
+JERK_CLIP = 10.0  # [m/s^3]
+TTC_REF = 2.0  # [s]
 
 DRIVING_FEATURES: dict[str, FeatureSpec] = {
     "speed": FeatureSpec("speed", "m/s", f"speed / {SPEED_SCALE:g}, clipped to [0, 1]", "ego speed"),
@@ -56,6 +60,9 @@ DRIVING_FEATURES: dict[str, FeatureSpec] = {
     "collision": FeatureSpec("collision", "", "1 while in a collision, else 0", "collision indicator"),
     "lane_change": FeatureSpec("lane_change", "", "1 on a lane-changing step, else 0", "lane change indicator"),
     "accel": FeatureSpec("accel", "m/s^2", f"min(|accel|, {ACCEL_CLIP:g}) / {ACCEL_CLIP:g}", "longitudinal acceleration magnitude"),
+    "jerk": FeatureSpec("jerk", "m/s^3", f"min(|jerk|, {JERK_CLIP:g}) / {JERK_CLIP:g}", "jerk magnitude"),
+    "ttc": FeatureSpec("ttc", "s", f"min(1, {TTC_REF:g} s / TTC) when closing on the leader, else 0",
+                       "inverse time to collision with the leader in the same lane"),
 }
 
 #: The features the driving MDP and the experts use unless told otherwise (``gap`` duplicates ``headway``).
@@ -109,6 +116,19 @@ def step_features(df: pd.DataFrame, names: Sequence[str] = DEFAULT_FEATURES) -> 
                 with np.errstate(invalid="ignore", divide="ignore"):
                     acc = np.where(np.isnan(acc), dv / dt, acc)
             out[n] = np.clip(np.abs(np.nan_to_num(acc)), 0.0, ACCEL_CLIP) / ACCEL_CLIP
+        elif n == "jerk":
+            key = [df["episode"], df["vehicle"]]
+            acc = df["accel"].to_numpy(dtype=float, na_value=np.nan)
+            da = pd.Series(acc, index=df.index).groupby(key, sort=False).diff(-1).to_numpy() * -1
+            dt = df.groupby(key, sort=False)["t"].diff(-1).to_numpy() * -1
+            with np.errstate(invalid="ignore", divide="ignore"):
+                j = np.abs(da / dt)
+            out[n] = np.clip(np.nan_to_num(j), 0.0, JERK_CLIP) / JERK_CLIP
+        elif n == "ttc":
+            ls = df["leader_speed"].to_numpy(dtype=float, na_value=np.nan)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                inv = np.where((speed - ls > 0) & ~np.isnan(gap), (speed - ls) / np.maximum(gap, 1e-3), 0.0)
+            out[n] = np.minimum(1.0, TTC_REF * np.nan_to_num(inv))
     return pd.DataFrame(out, index=df.index)
 
 

@@ -5,8 +5,17 @@ style, by default): discretise into the driving MDP, estimate its transitions, r
 
 Where the dynamics come from matters. Rows whose style is ``"explore"`` (exploratory runs that
 ``drive-irl collect highway`` records beside the demonstrations) or a separate ``dynamics`` table are used
-for the transitions only. Without them the transitions are estimated from the demonstrations themselves,
-which biases IRL: a demonstrator's own choices cover only the outcomes of the actions it likes.
+for the transitions only. Without them the transitions are estimated from every vehicle of the recording (all
+groups, one shared model), which biases IRL on *passive* recordings: the meta-actions are read off the drivers'
+own speed and lane changes, so a deceleration forced by the traffic ahead reads as a choice, and the model's
+transitions know nothing of what would have happened had the driver kept its speed. The fit's summary says where
+the transitions came from and carries a warning for passive data (:data:`PASSIVE_WARNING`).
+
+``method="sampled"`` (:mod:`drive_irl.irl.sampled`) needs no transitions: candidates are scored against the
+recorded motion of the surrounding vehicles.
+
+With ``test`` (a table of other vehicles) or ``holdout`` (a share of the vehicles, split by vehicle) every group
+is also measured on held-out drivers (:mod:`drive_irl.evaluate.heldout`), in ``GroupFit.extra["test"]``.
 """
 
 from __future__ import annotations
@@ -24,9 +33,18 @@ from drive_irl.mdp.driving import Discretisation, DrivingMDP, build_driving_mdp,
 from drive_irl.reward import Reward, cosine
 from drive_irl.schema import get_meta
 
-__all__ = ["GroupFit", "fit_table", "discretisation_for", "dynamics_model", "METHODS", "EXPLORE_STYLE"]
+__all__ = ["GroupFit", "fit_table", "discretisation_for", "dynamics_model", "METHODS", "EXPLORE_STYLE",
+           "PASSIVE_WARNING"]
 
 EXPLORE_STYLE = "explore"
+
+#: The warning of an MDP fit whose transitions come from a passive recording (no exploration rows, no dynamics table).
+PASSIVE_WARNING = (
+    "passive recording: the transitions were estimated from the recorded drivers' own choices (no exploration rows, "
+    "no --dynamics table). Their meta-actions are read off their speed changes, so braking forced by the traffic "
+    "ahead counts as a choice and the weights of speed and acceleration are confounded with the traffic (on the "
+    "SUMO motorway the speed weights come out in the reverse order of the vTypes' speed factors); the headway and "
+    "right-lane weights were ordered correctly there. Prefer --method sampled, which needs no transitions.")
 
 
 @dataclass
@@ -76,7 +94,13 @@ def dynamics_model(
     """The driving MDP for IRL, and a word on where its transitions came from."""
     explore = df[df["style"] == EXPLORE_STYLE]
     parts = [t for t in (dynamics, explore if len(explore) else None) if t is not None and len(t)]
-    source = "exploration rows" if parts else "the demonstrations themselves (biased: add exploration data)"
+    if parts:
+        source = " and ".join(n for n, t in (("the --dynamics table", dynamics), ("exploration rows", explore))
+                              if t is not None and len(t))
+    else:
+        n_veh = df.groupby(["episode", "vehicle"]).ngroups
+        source = (f"every vehicle of the recording ({n_veh} vehicles, all groups, one shared model; passive: "
+                  f"no exploration)")
     model = build_driving_mdp(parts or [df], disc=disc, features=features, discount=discount)
     return model, source
 
@@ -132,37 +156,59 @@ def fit_table(
     source: str = "table",
     progress: Callable[[str, dict], None] | None = None,
     model: DrivingMDP | None = None,
+    test: pd.DataFrame | None = None,
+    holdout: float | None = None,
+    seed: int = 0,
+    candidates: Any = None,
     **method_kwargs: Any,
-) -> tuple[dict[str, GroupFit], DrivingMDP]:
+) -> tuple[dict[str, GroupFit], DrivingMDP | None]:
     """Learn one reward per group of a trajectory table.
 
     Parameters
     ----------
     df : DataFrame
         Trajectory table (``drive_irl.schema``). Rows of style ``"explore"`` serve the dynamics only.
-    method : {"maxent", "bayesian", "deep"}
+    method : {"maxent", "bayesian", "deep", "sampled"}
         ``"deep"``: deep MaxEnt (``hidden``, ``n_iter``, ``seed`` as keyword arguments; ``l2`` is the network's
-        L2 penalty).
+        L2 penalty). ``"sampled"``: sampled-trajectory MaxEnt (no MDP; ``candidates`` a
+        :class:`~drive_irl.features.candidates.CandidateConfig`).
     group_by : str or None
         Column to group trajectories by (``None``: one reward for all).
     dynamics : DataFrame, optional
         Extra trajectories for the transition estimate.
     model : DrivingMDP, optional
         Use this MDP instead of estimating one (e.g. the scenario's world model).
+    test : DataFrame, optional
+        Held-out vehicles to measure prediction on (``GroupFit.extra["test"]``).
+    holdout : float, optional
+        Instead of ``test``: hold out this share of the vehicles (split by vehicle with ``seed``).
 
     Returns
     -------
-    (fits by group, the driving MDP used)
+    (fits by group, the driving MDP used; None for ``"sampled"``)
 
     Raises
     ------
     DriveIRLError
         Unknown method or group column, no demonstrations.
     """
-    if method not in METHODS:
-        raise DriveIRLError(f"unknown method '{method}'; known: {sorted(METHODS)}")
+    if method not in METHODS and method != "sampled":
+        raise DriveIRLError(f"unknown method '{method}'; known: {sorted(list(METHODS) + ['sampled'])}")
     if group_by is not None and group_by not in df.columns:
         raise DriveIRLError(f"{source}: --group-by column '{group_by}' is not in the table (columns: {list(df.columns)})")
+    if test is not None and holdout is not None:
+        raise DriveIRLError("give a test table or a holdout share, not both")
+    if (test is not None or holdout is not None) and method == "deep":
+        raise DriveIRLError("held-out evaluation (--test / --holdout) supports the linear methods maxent, bayesian "
+                            "and sampled, not deep")
+    full = df
+    if holdout is not None:
+        from drive_irl.evaluate.heldout import split_by_vehicle
+
+        df, test = split_by_vehicle(df, frac=holdout, seed=seed)
+    if method == "sampled":
+        return _fit_sampled_table(df, full if holdout is not None else None, test, group_by=group_by, l2=l2,
+                                  source=source, progress=progress, config=candidates), None
     demos_df = df[df["style"] != EXPLORE_STYLE]
     if demos_df.empty:
         raise DriveIRLError(f"{source}: no demonstrations (every row has style '{EXPLORE_STYLE}')")
@@ -184,4 +230,74 @@ def fit_table(
                                   "method": method})
         n_dec = int(sum((a >= 0).sum() for a in demos.actions))
         fits[name] = GroupFit(name, reward, curve, len(demos), n_dec, true.get(name), res)
+        fits[name].extra["dynamics_from"] = dyn_source
+        if dyn_source.startswith("every vehicle"):
+            fits[name].extra["warnings"] = [PASSIVE_WARNING]
+        if test is not None:
+            from drive_irl.evaluate.heldout import mdp_test_metrics
+            from drive_irl.mdp.tabular import soft_value_iteration
+
+            test_part = test[test["style"] != EXPLORE_STYLE]
+            if key is not None:
+                test_part = test_part[test_part[group_by].astype(str) == name]
+            if test_part.empty:
+                fits[name].extra["test"] = {"error": "no test vehicle in this group"}
+                continue
+            plan = soft_value_iteration(model.mdp, model.mdp.reward(reward.weights))
+            fits[name].extra["test"] = mdp_test_metrics(model, plan.log_pi, part, test_part)
     return fits, model
+
+
+def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.DataFrame | None, *,
+                       group_by: str | None, l2: float, source: str, progress: Callable | None,
+                       config: Any = None) -> dict[str, GroupFit]:
+    """``fit_table(method="sampled")``: candidates at every decision of every vehicle, one fit per group.
+
+    With a holdout split, ``full`` is the whole recording: the candidates of training and test vehicles are
+    generated against all the traffic around them, then split by vehicle.
+    """
+    from drive_irl.evaluate.heldout import sampled_test_metrics
+    from drive_irl.features.candidates import CandidateConfig, candidate_sets
+    from drive_irl.irl.sampled import fit_sampled
+
+    cfg = config or CandidateConfig()
+    base = (full if full is not None else df).reset_index(drop=True)
+    base = base[base["style"] != EXPLORE_STYLE].reset_index(drop=True)
+    cands = candidate_sets(base, config=cfg)
+    key = cands.rows["episode"].astype(str) + "\x00" + cands.rows["vehicle"].astype(str)
+    train_keys = set(df["episode"].astype(str) + "\x00" + df["vehicle"].astype(str))
+    in_train = key.isin(train_keys).to_numpy()
+    if full is not None:
+        test_cands, test_table = cands.subset(~in_train), base
+        cands = cands.subset(in_train)
+    elif test is not None:
+        test_table = test[test["style"] != EXPLORE_STYLE].reset_index(drop=True)
+        test_cands = candidate_sets(test_table, config=cfg)
+    meta = get_meta(df)
+    true = meta.get("true_weights") or {}
+    group_of = (lambda rows: np.full(len(rows), "all")) if group_by is None else (
+        lambda rows: base.loc[rows["row"].to_numpy(), group_by].astype(str).to_numpy())
+    names = sorted(set(group_of(cands.rows)))
+    fits: dict[str, GroupFit] = {}
+    for name in names:
+        sub = cands.subset(group_of(cands.rows) == name)
+        cb = (lambda entry, name=name: progress(name, entry)) if progress else None
+        res = fit_sampled(sub, l2=l2, progress=cb, provenance={"data": source, "method": "sampled",
+                                                              "group": {group_by: name} if group_by else None})
+        reward = res.reward
+        reward.mdp = {"type": "candidates", **cfg.to_dict(),
+                      "dynamics_from": "none: candidates scored against the recorded motion of the other vehicles"}
+        n_traj = int(sub.rows.groupby(["episode", "vehicle"]).ngroups)
+        fit = GroupFit(name, reward, res.curve, n_traj, len(sub), true.get(name), res)
+        fit.extra["dynamics_from"] = reward.mdp["dynamics_from"]
+        fit.extra["candidates"] = {"per_decision": int(cands.info["n_candidates"]),
+                                   "loglik_recorded": res.diagnostics["loglik"],
+                                   "loglik_uniform": res.diagnostics["uniform_loglik"]}
+        if test is not None:
+            tsub = test_cands.subset((group_of(test_cands.rows) if full is not None else (
+                np.full(len(test_cands), "all") if group_by is None
+                else test_table.loc[test_cands.rows["row"].to_numpy(), group_by].astype(str).to_numpy())) == name)
+            fit.extra["test"] = (sampled_test_metrics(reward.weights, sub, tsub, base, test_table) if len(tsub)
+                                 else {"error": "no test decision in this group"})
+        fits[name] = fit
+    return fits

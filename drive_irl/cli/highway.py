@@ -44,8 +44,19 @@ def register(reg) -> None:
     p = reg.top.add_parser("fit", help="learn rewards from a trajectory table")
     p.add_argument("--demos", required=True, help="trajectory table (.parquet or .csv)")
     p.add_argument("--group-by", default="style", help="column to group by (default style; 'none' for one group)")
-    p.add_argument("--method", default="maxent", choices=["maxent", "bayesian", "deep"],
-                   help="maxent (linear, default), bayesian (posterior) or deep (deep MaxEnt: an MLP reward)")
+    p.add_argument("--method", default="maxent", choices=["maxent", "bayesian", "deep", "sampled"],
+                   help="maxent (linear, default), bayesian (posterior), deep (deep MaxEnt: an MLP reward) or "
+                        "sampled (sampled-trajectory MaxEnt: candidates against the recorded traffic, no MDP; "
+                        "for passive recordings)")
+    p.add_argument("--test", default=None, metavar="TEST.parquet",
+                   help="held-out vehicles: write per group test log-likelihoods (learned / bc / marginal; "
+                        "sampled: also final displacement errors) into summary.json")
+    p.add_argument("--holdout", type=float, default=None, metavar="FRAC",
+                   help="instead of --test: hold out this share of the vehicles (split by vehicle with --seed)")
+    p.add_argument("--horizon", type=float, default=3.0, metavar="S",
+                   help="sampled: candidate horizon [s] (default 3)")
+    p.add_argument("--decision-every", type=float, default=1.0, metavar="S",
+                   help="sampled: seconds between a vehicle's decision points (default 1)")
     p.add_argument("--dynamics", default=None, help="extra trajectory table for the transition estimate")
     p.add_argument("--discount", type=float, default=0.9)
     p.add_argument("--l2", type=float, default=None,
@@ -125,8 +136,15 @@ def _fit(a) -> int:
     from drive_irl.reward import _jsonable
     from drive_irl.schema import atomic_write, read_table
 
+    if a.test and a.holdout is not None:
+        raise DriveIRLError("give --test or --holdout, not both")
+    if a.holdout is not None and not 0.0 < a.holdout < 1.0:
+        raise DriveIRLError(f"--holdout must be a share in (0, 1), got {a.holdout}")
+    if a.method == "sampled" and (a.horizon <= 0 or a.decision_every < 0):
+        raise DriveIRLError(f"--horizon must be > 0 and --decision-every >= 0, got {a.horizon}, {a.decision_every}")
     df = read_table(a.demos)
     dyn = read_table(a.dynamics) if a.dynamics else None
+    test = read_table(a.test) if a.test else None
     out = Path(a.out)
     group_by = None if a.group_by.lower() == "none" else a.group_by
     bars: dict[str, tqdm] = {}
@@ -152,12 +170,20 @@ def _fit(a) -> int:
             raise DriveIRLError(f"--hidden needs widths >= 1 and --iterations >= 1; got {a.hidden!r}, {a.iterations}")
         kwargs = {"hidden": hidden, "n_iter": a.iterations, "seed": a.seed}
     l2 = a.l2 if a.l2 is not None else (1e-2 if deep else 1e-3)
+    if a.method == "sampled":
+        from drive_irl.features.candidates import CandidateConfig
+
+        kwargs = {"candidates": CandidateConfig(horizon=a.horizon, decision_every=a.decision_every)}
     fits, model = fit_table(df, method=a.method, group_by=group_by, dynamics=dyn, discount=a.discount, l2=l2,
-                            source=str(a.demos), progress=progress, **kwargs)
+                            source=str(a.demos), progress=progress, test=test, holdout=a.holdout, seed=a.seed,
+                            **kwargs)
     for b in bars.values():
         b.close()
     out.mkdir(parents=True, exist_ok=True)
-    summary = {"demos": str(a.demos), "method": a.method, "group_by": group_by, "mdp": model.describe(), "groups": {}}
+    summary = {"demos": str(a.demos), "method": a.method, "group_by": group_by,
+               "mdp": model.describe() if model is not None else None, "groups": {}}
+    if a.test or a.holdout is not None:
+        summary["test"] = {"table": a.test} if a.test else {"holdout": a.holdout, "seed": a.seed, "split": "by vehicle"}
     for name, f in fits.items():
         safe = "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
         if f.is_deep:
@@ -168,7 +194,9 @@ def _fit(a) -> int:
             f.reward.save(out / f"{safe}.json")
         summary["groups"][name] = {"reward": f"{safe}.json", "weights": None if f.is_deep else f.reward.weight_dict(),
                                    "trajectories": f.n_trajectories, "decisions": f.n_decisions,
-                                   "true_weights": f.true_weights, "cosine": f.cosine}
+                                   "true_weights": f.true_weights, "cosine": f.cosine,
+                                   **{k: f.extra[k] for k in ("dynamics_from", "warnings", "candidates", "test")
+                                      if k in f.extra}}
         if a.method == "bayesian" and getattr(f.result, "samples", None) is not None:
             f.result.samples.to_parquet(out / f"{safe}.samples.parquet")
         if f.is_deep:
@@ -180,6 +208,18 @@ def _fit(a) -> int:
         cos = f"  cosine vs true {f.cosine:.3f}" if f.cosine is not None else ""
         w = ", ".join(f"{k}={v:+.2f}" for k, v in f.reward.weight_dict().items())
         print(f"{name}: {w}{cos}")
+        if "test" in f.extra and "loglik_per_decision" in f.extra["test"]:
+            ll = f.extra["test"]["loglik_per_decision"]
+            msg = "  test loglik/decision " + ", ".join(f"{k} {v:.3f}" for k, v in ll.items())
+            if "fde_m" in f.extra["test"]:
+                msg += "; FDE [m] " + ", ".join(f"{k} {v:.2f}" for k, v in f.extra["test"]["fde_m"].items()
+                                                if k != "horizon_s")
+            print(msg)
+    warned = sorted({w for f in fits.values() for w in f.extra.get("warnings", [])})
+    if warned:
+        summary["warnings"] = warned
+        for w in warned:
+            print(f"warning: {w}")
     text = json.dumps(_jsonable(summary), indent=2)
     atomic_write(out / "summary.json", lambda tmp: Path(tmp).write_text(text))
     print(f"wrote {len(fits)} reward(s) to {out}/")

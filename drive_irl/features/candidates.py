@@ -122,7 +122,13 @@ class CandidateSet:
     target_dv : numpy.ndarray, shape (D, C)
         Target speed minus current speed [m/s].
     rows : pandas.DataFrame
-        One row per decision: ``episode, vehicle, t, style`` and the row index into the source table (``row``).
+        One row per decision: ``episode, vehicle, t, style``, the row index into the source table (``row``), lane
+        and speed.
+    start : numpy.ndarray, shape (D, 4)
+        ``(s0, d0, v0, d'0)`` at the decision [m, m, m/s, m/s].
+    leader : numpy.ndarray, shape (D, 2, G)
+        Recorded ``s`` [m] and speed [m/s] over the horizon of the nearest vehicle ahead in the ego's lane at the
+        decision time (NaN: none); what a car-following model follows.
     """
 
     features: np.ndarray
@@ -132,6 +138,8 @@ class CandidateSet:
     lateral: np.ndarray
     target_dv: np.ndarray
     rows: pd.DataFrame
+    start: np.ndarray | None = None
+    leader: np.ndarray | None = None
     config: CandidateConfig = field(default_factory=CandidateConfig)
     info: dict = field(default_factory=dict)
 
@@ -142,7 +150,9 @@ class CandidateSet:
         """The decisions where ``mask`` (shape (D,)) is True."""
         m = np.asarray(mask, dtype=bool)
         return CandidateSet(self.features[m], self.valid[m], self.end[m], self.recorded_end[m], self.lateral[m],
-                            self.target_dv[m], self.rows[m].reset_index(drop=True), self.config, dict(self.info))
+                            self.target_dv[m], self.rows[m].reset_index(drop=True),
+                            None if self.start is None else self.start[m], None if self.leader is None else self.leader[m],
+                            self.config, dict(self.info))
 
     def meta_actions(self) -> np.ndarray:
         """Index into :data:`drive_irl.schema.ACTIONS` of each candidate, shape (D, C): a lane change to the left
@@ -365,6 +375,7 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
         lane_c = np.abs(D_c[..., None] - centres).argmin(axis=-1)
         lane_g = np.where(np.isnan(Dg), -1, np.abs(np.nan_to_num(Dg)[..., None] - centres).argmin(axis=-1))
         F = np.zeros((Dn, C, len(cfg.features)))
+        lead_track = np.full((Dn, 2, G), np.nan)
         K = min(MAX_NEIGHBOURS, max(V - 1, 1))
         for a in range(0, Dn, _CHUNK):
             b = slice(a, min(a + _CHUNK, Dn))
@@ -377,20 +388,28 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
             So = np.where(near[..., None], Sg[nb[..., None], cb[:, None, :]], np.nan)  # (chunk, K, G)
             Vo = Vg[nb[..., None], cb[:, None, :]]
             Lo = np.where(near[..., None], lane_g[nb[..., None], cb[:, None, :]], -1)
+            # the leader a car-following model would follow: nearest ahead in the ego's lane at the decision time
+            ahead = near & (Lo[:, :, 0] == lane0[b][:, None]) & (So[:, :, 0] > s_rec[b, :1])
+            dsa = np.where(ahead, So[:, :, 0] - s_rec[b, :1], np.inf)
+            j = dsa.argmin(axis=1)
+            got = np.isfinite(dsa[np.arange(len(j)), j])
+            lead_track[b, 0] = np.where(got[:, None], So[np.arange(len(j)), j], np.nan)
+            lead_track[b, 1] = np.where(got[:, None], Vo[np.arange(len(j)), j], np.nan)
             F[b] = _features(cfg.features, S_c[b], V_c[b], A_c[b], J_c[b], JD_c[b], lane_c[b], n_lanes, So, Vo, Lo,
                              lengths[nb], lengths[dv_i[b]], lat[b])
         F[~valid] = 0.0
         E = np.stack([S_c[:, :, -1], D_c[:, :, -1]], axis=-1)
         parts.append((F, valid, E, np.column_stack([s_rec[:, -1], d_rec[:, -1]]), np.where(valid, lat, 0),
-                      np.where(valid, vT - v0[:, None], 0.0)))
+                      np.where(valid, vT - v0[:, None], 0.0), np.column_stack([s_rec[:, 0], d_rec[:, 0], v0, d_dot]),
+                      lead_track))
         row_parts.append(pd.DataFrame({"episode": ep, "vehicle": vehs[dv_i], "t": t_all[rows],
                                        "style": df["style"].to_numpy()[rows], "row": rows, "lane": lane0,
                                        "speed": v0}))
     if not parts:
         raise DriveIRLError(f"no decision point: no vehicle is recorded for {T:g} s (the candidate horizon) after "
                             f"any of its rows; shorten the horizon")
-    cat = [np.concatenate([p[i] for p in parts]) for i in range(6)]
-    return CandidateSet(*cat, pd.concat(row_parts, ignore_index=True), cfg, {"n_candidates": C})
+    cat = [np.concatenate([p[i] for p in parts]) for i in range(8)]
+    return CandidateSet(*cat[:6], pd.concat(row_parts, ignore_index=True), cat[6], cat[7], cfg, {"n_candidates": C})
 
 
 def _features(names: Sequence[str], S: np.ndarray, V: np.ndarray, A: np.ndarray, J: np.ndarray, JD: np.ndarray,

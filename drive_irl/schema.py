@@ -675,7 +675,9 @@ def infer_actions(df: pd.DataFrame, *, accel_threshold: float = ACCEL_THRESHOLD)
     t = t[order]
     v = df["speed"].to_numpy(dtype=float)[order]
     lane = pd.to_numeric(df["lane"], errors="coerce").to_numpy(dtype=float, na_value=np.nan)[order]
-    edge = df["edge"].astype(str).to_numpy()[order] if "edge" in df.columns else np.full(len(df), "")
+    # missing edges compare equal ("" == ""): pandas 3 keeps NA through astype(str), and NaN != NaN
+    edge = (df["edge"].astype(object).where(df["edge"].notna(), "").astype(str).to_numpy()[order]
+            if "edge" in df.columns else np.full(len(df), ""))
     n = len(df)
     codes = np.full(n, -1, dtype=np.int64)
     if n > 1:

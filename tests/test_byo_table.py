@@ -130,3 +130,9 @@ def test_infer_actions_matches_sumo_rule():
                        "lane": pd.array(rng.integers(0, 2, n), dtype="Int64"),
                        "edge": pd.array(rng.choice(["e1", "e2"], n), dtype="string")}).sample(frac=1, random_state=1)
     assert infer_actions(df).fillna("NA").tolist() == sumo_infer(df).fillna("NA").tolist()
+
+
+def test_lane_changes_without_edges():
+    df = pd.DataFrame({"vehicle": ["a"] * 4, "t": [0.0, 1.0, 2.0, 3.0], "speed": [20.0] * 4,
+                       "lane": [0, 1, 1, 0], "gap": [np.nan] * 4})
+    assert complete(df)["action"].fillna("NA").tolist() == ["LANE_LEFT", "IDLE", "LANE_RIGHT", "NA"]

@@ -217,7 +217,9 @@ def lane_coordinates(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, dict]:
     """
     s, d = road_frame(df)
     lane = pd.to_numeric(df["lane"], errors="coerce").to_numpy(float)
-    edge = df["edge"].astype(str).to_numpy() if "edge" in df.columns else np.full(len(df), "")
+    # pandas 3 keeps NA through astype(str): missing edges become "" so that groupby does not drop them
+    edge = df["edge"].astype(object).where(df["edge"].notna(), "").astype(str).to_numpy() if "edge" in df.columns \
+        else np.full(len(df), "")
     key = pd.DataFrame({"episode": df["episode"].to_numpy(), "edge": edge, "lane": lane, "d": d})
     med = key.groupby(["episode", "edge", "lane"], dropna=False)["d"].transform("median").to_numpy()
     cen = key.groupby(["episode", "edge", "lane"], dropna=True)["d"].median().reset_index()
@@ -306,7 +308,7 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
             continue
         n_lanes = int(max(np.nanmax(lanes_all[idx]) if np.isfinite(lanes_all[idx]).any() else 1,
                           np.nanmax(lanes_here) + 1))
-        centres = np.arange(n_lanes) * widths[ep]
+        centres = np.arange(n_lanes) * widths.get(ep, 3.5)
         t_min = float(t_all[idx].min())
         n_grid = int(np.ceil((t_all[idx].max() - t_min) / dt + 1e-9)) + 1
         tg = t_min + np.arange(n_grid) * dt

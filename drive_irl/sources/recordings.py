@@ -6,7 +6,8 @@ meta-actions amplifies it. Every reader therefore
 
 1. smooths each vehicle's speed with a Savitzky-Golay filter (``scipy.signal.savgol_filter``, polynomial order 2,
    window ``smooth`` seconds, default 1 s: 11 frames at 10 Hz, 25 at 25 Hz) and takes the acceleration as the
-   filter's first derivative (same window), so both come from one local quadratic fit;
+   slope of a local straight-line fit over the same window (Savitzky-Golay order 1, first derivative: the
+   quadratic's derivative is twice as noisy at the ends of a track);
 2. resamples to the decision period (default 1 s): it keeps the frames whose time is a multiple of the period, so
    that all vehicles of a recording share the same time steps (the schema's leaders and gaps are derived per step);
 3. leaves the remaining derivations (leaders and gaps from the positions, lanes, meta-actions from consecutive
@@ -29,7 +30,7 @@ SMOOTH_WINDOW = 1.0  # [s]
 
 
 def smooth_speeds(df: pd.DataFrame, *, rate: float, window: float = SMOOTH_WINDOW) -> pd.DataFrame:
-    """Savitzky-Golay smoothed ``speed`` [m/s] and its derivative ``accel`` [m/s^2] per vehicle, in place.
+    """Savitzky-Golay smoothed ``speed`` [m/s] and its local slope ``accel`` [m/s^2] per vehicle, in place.
 
     Parameters
     ----------
@@ -54,7 +55,7 @@ def smooth_speeds(df: pd.DataFrame, *, rate: float, window: float = SMOOTH_WINDO
         v = speed[a:b]
         w = min(n_win, n if n % 2 else n - 1)
         if window > 0 and w >= 3:
-            accel[a:b] = savgol_filter(v, w, 2, deriv=1, delta=1.0 / rate)
+            accel[a:b] = savgol_filter(v, w, 1, deriv=1, delta=1.0 / rate)
             speed[a:b] = savgol_filter(v, w, 2)
         elif n >= 2:
             accel[a:b] = np.gradient(v, 1.0 / rate)

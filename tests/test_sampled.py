@@ -1,0 +1,140 @@
+"""Sampled-trajectory MaxEnt IRL: candidates, the fit, the acceptance on a passive SUMO recording, held-out metrics."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from drive_irl.cli import main
+from drive_irl.features.candidates import CandidateConfig, CandidateSet, _quartic, _quintic, candidate_sets
+from drive_irl.irl.sampled import candidate_loglik, fit_sampled
+from drive_irl.schema import complete, coerce, read_table
+
+DATA = Path(__file__).resolve().parent / "data"
+
+
+def test_polynomials_meet_their_end_conditions():
+    t = np.linspace(0, 4.0, 17)
+    s, v, a, j = _quartic(np.array([5.0]), np.array([20.0]), np.array([1.0]), np.array([24.0]), 4.0, t)
+    assert (s[0, 0], v[0, 0], a[0, 0]) == pytest.approx((5.0, 20.0, 1.0))
+    assert (v[0, -1], a[0, -1]) == pytest.approx((24.0, 0.0), abs=1e-9)
+    d, jd = _quintic(np.array([0.2]), np.array([0.1]), np.array([3.5]), 4.0, t)
+    assert d[0, 0] == pytest.approx(0.2) and d[0, -1] == pytest.approx(3.5)
+    assert np.gradient(d[0], t)[-1] == pytest.approx(0.0, abs=0.05)
+
+
+def scene() -> pd.DataFrame:
+    """Ego in lane 0 at 20 m/s, 30 m behind a slow leader (10 m/s) in lane 0; lane 1 empty."""
+    rows = []
+    for k in range(6):
+        rows.append({"vehicle": "ego", "t": float(k), "x": 20.0 * k, "y": 0.0, "speed": 20.0, "lane": 0})
+        rows.append({"vehicle": "slow", "t": float(k), "x": 30.0 + 10.0 * k, "y": 0.0, "speed": 10.0, "lane": 0})
+        rows.append({"vehicle": "far", "t": float(k), "x": -200.0 + 20 * k, "y": 3.5, "speed": 20.0, "lane": 1})
+    return coerce(complete(pd.DataFrame(rows)))
+
+
+def test_candidates_see_the_recorded_traffic():
+    cs = candidate_sets(scene(), config=CandidateConfig(horizon=3.0))
+    ego = (cs.rows["vehicle"] == "ego").to_numpy() & (cs.rows["t"] == 0).to_numpy()
+    c = cs.subset(ego)
+    assert len(c) == 1
+    names = list(c.config.features)
+    F = c.features[0]
+    lat = c.lateral[0]
+    keep_fast = (lat == 0) & (c.target_dv[0] == 0) & c.valid[0]
+    keep_fast[0] = False
+    change = (lat == 1) & (c.target_dv[0] == 0)
+    # the ego, recorded at 20 m/s, runs into the leader within 3 s (30 m at 10 m/s closing): collision
+    assert F[0, names.index("collision")] == 1.0
+    assert F[keep_fast][0, names.index("collision")] == 1.0
+    assert F[change][0, names.index("collision")] == 0.0
+    assert F[change][0, names.index("lane_change")] == 1.0
+    assert F[keep_fast][0, names.index("ttc")] > F[change][0, names.index("ttc")]
+    # no lane to the right of lane 0: those candidates are padding
+    assert not c.valid[0][lat == -1].any()
+    # the recorded end position is the recording's
+    assert c.recorded_end[0, 0] - c.start[0, 0] == pytest.approx(60.0)
+    assert c.leader[0, 1, 0] == pytest.approx(10.0)
+
+
+def test_fit_recovers_choice_weights():
+    # choices drawn from a known linear-logit model over random candidate features
+    rng = np.random.default_rng(0)
+    D, C, K = 3000, 12, 3
+    theta = np.array([2.0, -1.0, 0.5])
+    F = rng.normal(size=(D, C, K))
+    z = F @ theta
+    p = np.exp(z - z.max(axis=1, keepdims=True))
+    p /= p.sum(axis=1, keepdims=True)
+    pick = np.array([rng.choice(C, p=pi) for pi in p])
+    # the chosen candidate goes first
+    F[np.arange(D), [0] * D], F[np.arange(D), pick] = F[np.arange(D), pick].copy(), F[np.arange(D), [0] * D].copy()
+    cs = CandidateSet(F, np.ones((D, C), bool), np.zeros((D, C, 2)), np.zeros((D, 2)), np.zeros((D, C), int),
+                      np.zeros((D, C)), pd.DataFrame({"row": np.arange(D)}),
+                      config=CandidateConfig(features=("speed", "accel", "jerk")))
+    res = fit_sampled(cs, l2=0.0)
+    assert res.weights == pytest.approx(theta, abs=0.15)
+    # at the optimum the expected features match the recorded ones (MaxEnt's moment matching)
+    assert res.expected == pytest.approx(res.empirical, abs=1e-3)
+    assert candidate_loglik(cs, res.weights).mean() > candidate_loglik(cs, np.zeros(K)).mean()
+
+
+def test_sampled_orders_sumo_styles_as_their_vtypes():
+    """Acceptance on a passive SUMO recording (tiny_motorway, 21 vehicles, no exploration): speedy's speed weight
+    highest, cautious's headway weight highest, keep-right's right-lane weight highest."""
+    from drive_irl.fitting import fit_table
+
+    df = read_table(DATA / "tiny_motorway_sumo.parquet")
+    fits, model = fit_table(df, method="sampled", group_by="style")
+    assert model is None
+    w = {k: f.reward.weight_dict() for k, f in fits.items()}
+    assert w["speedy"]["speed"] > w["keep-right"]["speed"] > w["cautious"]["speed"]
+    assert w["cautious"]["headway"] > w["keep-right"]["headway"]
+    assert w["cautious"]["headway"] > w["speedy"]["headway"]
+    assert w["keep-right"]["right_lane"] > max(w["speedy"]["right_lane"], w["cautious"]["right_lane"])
+    assert fits["speedy"].reward.mdp["dynamics_from"].startswith("none")
+
+
+def test_mdp_fit_on_passive_data_says_so(tmp_path):
+    out = tmp_path / "fit"
+    assert main(["fit", "--demos", str(DATA / "tiny_motorway_sumo.parquet"), "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["warnings"] and "passive recording" in s["warnings"][0]
+    g = s["groups"]["speedy"]
+    assert g["dynamics_from"].startswith("every vehicle of the recording (21 vehicles, all groups")
+
+
+@pytest.mark.parametrize("method", ["sampled", "maxent"])
+def test_holdout_writes_test_metrics(tmp_path, method):
+    out = tmp_path / method
+    assert main(["fit", "--demos", str(DATA / "tiny_motorway_sumo.parquet"), "--method", method, "--group-by",
+                 "none", "--holdout", "0.3", "--seed", "1", "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    t = s["groups"]["all"]["test"]
+    ll = t["loglik_per_decision"]
+    assert set(ll) == {"learned", "bc", "marginal"}
+    assert all(v < 0 for v in ll.values())
+    assert t["vehicles"] == 6  # 30% of 21 vehicles
+    if method == "sampled":
+        assert set(t["fde_m"]) == {"learned", "constant_velocity", "idm", "horizon_s"}
+        assert all(v >= 0 for v in t["fde_m"].values())
+    assert s["test"] == {"holdout": 0.3, "seed": 1, "split": "by vehicle"}
+
+
+def test_test_table_and_option_errors(tmp_path, capsys):
+    df = read_table(DATA / "tiny_motorway_sumo.parquet")
+    veh = sorted(df["vehicle"].unique())
+    train, test = tmp_path / "train.parquet", tmp_path / "test.parquet"
+    df[~df["vehicle"].isin(veh[:5])].to_parquet(train)
+    df[df["vehicle"].isin(veh[:5])].to_parquet(test)
+    out = tmp_path / "fit"
+    assert main(["fit", "--demos", str(train), "--test", str(test), "--method", "sampled", "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert sum(g["test"].get("vehicles", 0) for g in s["groups"].values()) == 5
+    assert main(["fit", "--demos", str(train), "--holdout", "1.5", "--out", str(tmp_path / "x")]) == 2
+    assert "--holdout must be a share in (0, 1)" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()

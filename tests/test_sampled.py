@@ -99,20 +99,29 @@ def test_sampled_orders_sumo_styles_as_their_vtypes():
     assert fits["speedy"].reward.mdp["dynamics_from"].startswith("none")
 
 
-def test_mdp_fit_on_passive_data_says_so(tmp_path):
+@pytest.fixture
+def short_recording(tmp_path) -> Path:
+    """The first 80 s of the tiny motorway recording (all 21 vehicles have entered by then)."""
+    df = read_table(DATA / "tiny_motorway_sumo.parquet")
+    path = tmp_path / "short.parquet"
+    df[df["t"] < 80].to_parquet(path)
+    return path
+
+
+def test_mdp_fit_on_passive_data_says_so(tmp_path, short_recording):
     out = tmp_path / "fit"
-    assert main(["fit", "--demos", str(DATA / "tiny_motorway_sumo.parquet"), "--out", str(out)]) == 0
+    assert main(["fit", "--demos", str(short_recording), "--group-by", "none", "--out", str(out)]) == 0
     s = json.loads((out / "summary.json").read_text())
     assert s["warnings"] and "passive recording" in s["warnings"][0]
-    g = s["groups"]["speedy"]
+    g = s["groups"]["all"]
     assert g["dynamics_from"].startswith("every vehicle of the recording (21 vehicles, all groups")
 
 
 @pytest.mark.parametrize("method", ["sampled", "maxent"])
-def test_holdout_writes_test_metrics(tmp_path, method):
+def test_holdout_writes_test_metrics(tmp_path, method, short_recording):
     out = tmp_path / method
-    assert main(["fit", "--demos", str(DATA / "tiny_motorway_sumo.parquet"), "--method", method, "--group-by",
-                 "none", "--holdout", "0.3", "--seed", "1", "--out", str(out)]) == 0
+    assert main(["fit", "--demos", str(short_recording), "--method", method, "--group-by", "none", "--holdout",
+                 "0.3", "--seed", "1", "--decision-every", "2", "--out", str(out)]) == 0
     s = json.loads((out / "summary.json").read_text())
     t = s["groups"]["all"]["test"]
     ll = t["loglik_per_decision"]
@@ -125,14 +134,15 @@ def test_holdout_writes_test_metrics(tmp_path, method):
     assert s["test"] == {"holdout": 0.3, "seed": 1, "split": "by vehicle"}
 
 
-def test_test_table_and_option_errors(tmp_path, capsys):
-    df = read_table(DATA / "tiny_motorway_sumo.parquet")
+def test_test_table_and_option_errors(tmp_path, capsys, short_recording):
+    df = read_table(short_recording)
     veh = sorted(df["vehicle"].unique())
     train, test = tmp_path / "train.parquet", tmp_path / "test.parquet"
     df[~df["vehicle"].isin(veh[:5])].to_parquet(train)
     df[df["vehicle"].isin(veh[:5])].to_parquet(test)
     out = tmp_path / "fit"
-    assert main(["fit", "--demos", str(train), "--test", str(test), "--method", "sampled", "--out", str(out)]) == 0
+    assert main(["fit", "--demos", str(train), "--test", str(test), "--method", "sampled", "--decision-every", "2",
+                 "--out", str(out)]) == 0
     s = json.loads((out / "summary.json").read_text())
     assert sum(g["test"].get("vehicles", 0) for g in s["groups"].values()) == 5
     assert main(["fit", "--demos", str(train), "--holdout", "1.5", "--out", str(tmp_path / "x")]) == 2

@@ -261,7 +261,7 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
     df : pandas.DataFrame
         Trajectory table (``drive_irl.schema``) with positions ``x, y``; every vehicle of an episode is surrounding
         traffic for the others (the :data:`MAX_NEIGHBOURS` nearest within :data:`NEIGHBOUR_RANGE` at the decision
-        time). An optional ``length`` column [m] gives the vehicles' lengths (default 4.5 m).
+        time, and laterally on the map within the road's width plus a lane: a ramp beside the road is not a lane). An optional ``length`` column [m] gives the vehicles' lengths (default 4.5 m).
 
     Returns
     -------
@@ -289,6 +289,7 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
     C = 1 + 3 * len(offs)
     df = df.reset_index(drop=True)
     s_all, d_all, widths = lane_coordinates(df)
+    _, d_geo = road_frame(df)  # the map's lateral position: tells a parallel road (a ramp) from a lane
     length_all = (pd.to_numeric(df["length"], errors="coerce").to_numpy(float) if "length" in df.columns
                   else np.full(len(df), NOMINAL_LENGTH))
     length_all = np.where(np.isnan(length_all), NOMINAL_LENGTH, length_all)
@@ -314,7 +315,7 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
         tg = t_min + np.arange(n_grid) * dt
         vehs = pd.unique(veh_all[idx])
         V = len(vehs)
-        Sg, Dg, Vg = (np.full((V, n_grid), np.nan) for _ in range(3))
+        Sg, Dg, Vg, Gg = (np.full((V, n_grid), np.nan) for _ in range(4))
         lengths = np.zeros(V)
         dec: dict[str, list] = {k: [] for k in ("veh", "row", "k0", "lane_end")}
         order_v = {v: i for i, v in enumerate(vehs)}
@@ -323,7 +324,7 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
             m = idx[np.asarray(vi_rows[vi])]
             m = m[np.argsort(t_all[m], kind="stable")]
             tv = t_all[m]
-            Sg[vi], Dg[vi], Vg[vi] = _on_grid(tg, tv, (s_all[m], d_all[m], speed_all[m]))
+            Sg[vi], Dg[vi], Vg[vi], Gg[vi] = _on_grid(tg, tv, (s_all[m], d_all[m], speed_all[m], d_geo[m]))
             lengths[vi] = float(np.median(length_all[m]))
             ok = (tv + T <= tv[-1] + 1e-6) & ~crashed_all[m]
             if cfg.decision_every > 0:
@@ -386,6 +387,9 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
             dist[np.arange(dist.shape[0]), dv_i[b]] = np.inf
             nb = np.argsort(dist, axis=1)[:, :K] if V > 1 else np.zeros((dist.shape[0], 1), dtype=int)
             near = np.take_along_axis(dist, nb, axis=1) < NEIGHBOUR_RANGE if V > 1 else np.zeros(nb.shape, bool)
+            # not on this carriageway: laterally further away on the map than the road is wide (a ramp beside it)
+            lat_gap = np.abs(Gg[nb, k0[b][:, None]] - Gg[dv_i[b], k0[b]][:, None])
+            near &= ~(lat_gap > (n_lanes + 1) * widths.get(ep, 3.5))
             cb = cols[b]
             So = np.where(near[..., None], Sg[nb[..., None], cb[:, None, :]], np.nan)  # (chunk, K, G)
             Vo = Vg[nb[..., None], cb[:, None, :]]

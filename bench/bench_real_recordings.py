@@ -154,7 +154,7 @@ def part_real(quick: bool) -> dict:
     for method in ("sampled", "maxent"):
         rows = []
         for s in seeds:
-            fits, _ = fit_table(df, method=method, group_by=None, holdout=0.3, seed=s)
+            fits, _ = fit_table(df, method=method, group_by=None, holdout=0.3, split_seed=s)
             t = fits["all"].extra["test"]
             row = {"seed": s, "decisions": t["decisions"], "vehicles": t["vehicles"],
                    **{f"ll_{k}": v for k, v in t["loglik_per_decision"].items()}}

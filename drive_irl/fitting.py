@@ -158,7 +158,7 @@ def fit_table(
     model: DrivingMDP | None = None,
     test: pd.DataFrame | None = None,
     holdout: float | None = None,
-    seed: int = 0,
+    split_seed: int = 0,
     candidates: Any = None,
     **method_kwargs: Any,
 ) -> tuple[dict[str, GroupFit], DrivingMDP | None]:
@@ -181,7 +181,7 @@ def fit_table(
     test : DataFrame, optional
         Held-out vehicles to measure prediction on (``GroupFit.extra["test"]``).
     holdout : float, optional
-        Instead of ``test``: hold out this share of the vehicles (split by vehicle with ``seed``).
+        Instead of ``test``: hold out this share of the vehicles (split by vehicle with ``split_seed``).
 
     Returns
     -------
@@ -205,7 +205,7 @@ def fit_table(
     if holdout is not None:
         from drive_irl.evaluate.heldout import split_by_vehicle
 
-        df, test = split_by_vehicle(df, frac=holdout, seed=seed)
+        df, test = split_by_vehicle(df, frac=holdout, seed=split_seed)
     if method == "sampled":
         return _fit_sampled_table(df, full if holdout is not None else None, test, group_by=group_by, l2=l2,
                                   source=source, progress=progress, config=candidates), None

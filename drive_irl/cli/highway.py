@@ -175,7 +175,7 @@ def _fit(a) -> int:
 
         kwargs = {"candidates": CandidateConfig(horizon=a.horizon, decision_every=a.decision_every)}
     fits, model = fit_table(df, method=a.method, group_by=group_by, dynamics=dyn, discount=a.discount, l2=l2,
-                            source=str(a.demos), progress=progress, test=test, holdout=a.holdout, seed=a.seed,
+                            source=str(a.demos), progress=progress, test=test, holdout=a.holdout, split_seed=a.seed,
                             **kwargs)
     for b in bars.values():
         b.close()

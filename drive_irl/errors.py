@@ -9,3 +9,7 @@ class DriveIRLError(ValueError):
 
 class RewardFormatError(DriveIRLError):
     """A reward file is malformed, truncated, of an unknown (newer) version, or names unknown features."""
+
+
+class DriveIRLWarning(UserWarning):
+    """A suspicious but usable input (e.g. speeds that look like km/h): the data is used, the user is told."""

@@ -146,5 +146,5 @@ def test_test_table_and_option_errors(tmp_path, capsys, short_recording):
     s = json.loads((out / "summary.json").read_text())
     assert sum(g["test"].get("vehicles", 0) for g in s["groups"].values()) == 5
     assert main(["fit", "--demos", str(train), "--holdout", "1.5", "--out", str(tmp_path / "x")]) == 2
-    assert "--holdout must be a share in (0, 1)" in capsys.readouterr().err
+    assert "--holdout: expected a finite number > 0.0 and < 1.0" in capsys.readouterr().err
     assert not (tmp_path / "x").exists()

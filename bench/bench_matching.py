@@ -19,7 +19,8 @@ DistanceMatcher gets ``max_dist`` 50 m, ``obs_noise`` 10 m, non-emitting states 
 Columns: mean edge-set Jaccard, exact-route share, Newson & Krumm's route mismatch fraction ((length added +
 length missed) / true length), rejected (traces with no route), traces per second (matching only; building
 the matcher's network is timed apart, ``build s``). A trace a matcher rejects or fails on counts as Jaccard 0,
-mismatch 1; so does a peer taking longer than ``--peer-timeout`` seconds on one trace (counted apart as
+mismatch 1; so does a peer taking longer on one trace than the larger of ``--peer-timeout`` seconds and
+``--peer-per-fix`` seconds per fix (counted apart as
 "timeouts": sumolib's path search is pure Python and slow on the 70,000-edge Beijing graph).
 
     nice .venv/bin/python bench/bench_matching.py [--quick] [--no-leuven] [--no-sumolib]
@@ -106,12 +107,16 @@ def beijing_cases(data: Path, quick: bool, every: list[int]) -> list[dict]:
 
 # --------------------------------------------------------------------------------------------------- matchers
 
-PEER_TIMEOUT = [30]  # [s] per trace for the pure-Python peers (set by --peer-timeout); a timeout is a rejection
+PEER_TIMEOUT = [30.0, 0.15]  # [s] per trace, and [s] per fix, for the pure-Python peers (the larger applies)
 TIMEOUTS: dict[str, int] = {}
 
 
 class _Timeout(Exception):
     pass
+
+
+def _limit(n_fixes: int) -> int:
+    return int(max(PEER_TIMEOUT[0], PEER_TIMEOUT[1] * n_fixes))
 
 
 @contextlib.contextmanager
@@ -163,7 +168,7 @@ def run_sumolib(case: dict, cache: dict, tmp: Path) -> tuple[dict, float, float]
     for tid, g in case["traces"].groupby("trace", sort=False):
         pts = list(zip(g["x"].to_numpy(), g["y"].to_numpy()))
         try:
-            with contextlib.redirect_stdout(io.StringIO()), _time_limit(PEER_TIMEOUT[0]):
+            with contextlib.redirect_stdout(io.StringIO()), _time_limit(_limit(len(pts))):
                 edges = mapTrace(pts, net, 50.0, fillGaps=5000.0)
         except _Timeout:
             TIMEOUTS[case["set"] + "|sumolib mapTrace"] = TIMEOUTS.get(case["set"] + "|sumolib mapTrace", 0) + 1
@@ -202,7 +207,7 @@ def run_leuven(case: dict, cache: dict) -> tuple[dict, float, float]:
         matcher = DistanceMatcher(m, max_dist=50, obs_noise=10, obs_noise_ne=10, non_emitting_states=True,
                                   max_lattice_width=8)
         try:
-            with _time_limit(PEER_TIMEOUT[0]):
+            with _time_limit(_limit(len(path))):
                 matcher.match(path)
                 nodes = matcher.path_pred_onlynodes
         except _Timeout:
@@ -226,10 +231,12 @@ def main() -> None:
     ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data" / "real"), help="real data folder")
     ap.add_argument("--no-leuven", action="store_true", help="leave leuvenmapmatching out")
     ap.add_argument("--no-sumolib", action="store_true", help="leave sumolib's mapTrace out")
-    ap.add_argument("--peer-timeout", type=int, default=60, help="seconds per trace for the peers (default 60)")
+    ap.add_argument("--peer-timeout", type=float, default=30.0,
+                    help="peers' time limit per trace [s] (default 30), or --peer-per-fix times its fixes if more")
+    ap.add_argument("--peer-per-fix", type=float, default=0.15, help="peers' time limit per fix [s] (default 0.15)")
     ap.add_argument("--out", default="bench_matching", help="result name under bench/results")
     args = ap.parse_args()
-    PEER_TIMEOUT[0] = args.peer_timeout
+    PEER_TIMEOUT[:] = [args.peer_timeout, args.peer_per_fix]
     data = Path(args.data)
     if not data.is_dir():
         data = Path("/work/shared/data/real")
@@ -283,7 +290,8 @@ def main() -> None:
         lines.append(f"| {r.set} | {r.matcher} | {r.traces} | {r.jaccard:.3f} | {r.exact:.2f} | {r.mismatch:.3f} | "
                      f"{r.rejected} ({r.timeouts}) | {r.traces_per_s:.2f} | {r.build_s:.1f} |")
     cmd = "bench/bench_matching.py" + (" --quick" if args.quick else "")
-    md = "\n".join([f"Command: `nice .venv/bin/python {cmd}` (peer time limit {args.peer_timeout} s per trace)",
+    md = "\n".join([f"Command: `nice .venv/bin/python {cmd}` (peer time limit per trace: the larger of "
+                    f"{args.peer_timeout:g} s and {args.peer_per_fix:g} s per fix)",
                     "", *lines, ""])
     print(md)
     res = ROOT / "bench" / "results"

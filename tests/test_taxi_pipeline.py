@@ -42,7 +42,7 @@ def test_beijing_slice_gps_to_predicted_routes(tmp_path):
     costs = network_costs(fit.reward, net)
     pred, errors = predict_table(net, costs, routes)
     assert errors.empty and len(pred) == len(routes)
-    enc = lambda tab: [net.encode_route(e.split())[0] for e in tab["edges"]]  # noqa: E731
+    enc = lambda tab: [net.encode_route(e.split())[0] for e in tab["edges"]]
     m = route_metrics(net, enc(routes), enc(pred))
     base, _ = predict_table(net, baseline_costs(net, "shortest"), routes)
     b = route_metrics(net, enc(routes), enc(base))

@@ -217,8 +217,7 @@ def write_sumo_net(links: pd.DataFrame, nodes: pd.DataFrame, path, *, speed: flo
         nx, ex = Path(tmp) / "n.nod.xml", Path(tmp) / "e.edg.xml"
         with open(nx, "w", encoding="utf-8") as fh:
             fh.write("<nodes>\n")
-            for i, x, y in zip(nodes["id"].astype(str), nodes["x"].astype(float), nodes["y"].astype(float)):
-                fh.write(f'  <node id={quoteattr(i)} x="{x:.3f}" y="{y:.3f}"/>\n')
+            fh.writelines(f'  <node id={quoteattr(i)} x="{x:.3f}" y="{y:.3f}"/>\n' for i, x, y in zip(nodes["id"].astype(str), nodes["x"].astype(float), nodes["y"].astype(float)))
             fh.write("</nodes>\n")
         sp_ = links["speed"].astype(float) if "speed" in links.columns else pd.Series(speed, index=links.index)
         with open(ex, "w", encoding="utf-8") as fh:
@@ -233,7 +232,7 @@ def write_sumo_net(links: pd.DataFrame, nodes: pd.DataFrame, path, *, speed: flo
         def build(tmp_out: str) -> None:
             r = subprocess.run([str(exe), "-n", str(nx), "-e", str(ex), "-o", tmp_out, "--offset.disable-normalization",
                                 "--no-internal-links", "--no-warnings", "--junctions.join", "false"],
-                               capture_output=True, text=True)
+                               capture_output=True, text=True, check=False)
             if r.returncode != 0:
                 raise NetworkTableError(f"{name}: netconvert failed: {r.stderr.strip()[-500:]}")
 

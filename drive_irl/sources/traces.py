@@ -880,7 +880,7 @@ class MapMatcher:
             cols = np.arange(len(eb))
             return score[best, cols] - 0.5 * (db / sigma) ** 2, best, gap[best, cols]
 
-        emis = lambda j: -0.5 * (cands[j][1] / sigma) ** 2  # noqa: E731
+        emis = lambda j: -0.5 * (cands[j][1] / sigma) ** 2
         budget = self.max_dropped if self.max_dropped >= 1 else int(self.max_dropped * len(live))
         dropped = bridged = 0
         # chains: list of [kept positions, deltas, backs, gaps]; a new chain starts at an unmendable break.

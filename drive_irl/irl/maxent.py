@@ -154,28 +154,31 @@ def reward_gradient(
     """
     plan = soft_value_iteration(mdp, reward, horizon=horizon, V0=V0 if horizon is None else None)
     W_sa, W_s = demos.weights(mdp, horizon)
-    lp = np.where(W_sa > 0, plan.log_pi, 0.0)
-    value = float((W_sa * lp).sum())
     g = mdp.discount
-    pi = plan.pi
     if horizon is None:
+        value = float((W_sa * np.where(W_sa > 0, plan.log_pi, 0.0)).sum())
+        pi = plan.pi
         source = g * (mdp.PT @ W_sa.ravel()) - W_s
         if mdp.terminal is not None:
             source = np.where(mdp.terminal, 0.0, source)
         # D is the (signed) expected visitation with a minus sign folded in: grad = W_sa + D
         grad = W_sa + occupancy(mdp, pi, p0=source)
     else:
-        # time-indexed adjoint: z_0 = W_s[0], z_t = W_s[t] - g P^T W_sa[t-1] + g P_pi^T z_{t-1}
+        # time-indexed adjoint: z_0 = W_s[0], z_t = W_s[t] - g P^T W_sa[t-1] + g P_pi^T z_{t-1}; the plan's
+        # log-policy is streamed one step at a time (memory O(S*A), not H x S x A)
         H = horizon
         keep = None if mdp.terminal is None else ~mdp.terminal
         z = np.zeros(mdp.n_states)
         grad = W_sa.sum(axis=0)
         prev_sa = np.zeros_like(W_sa[0])
+        value = 0.0
         for t in range(H):
+            lp_t = plan.step_log_pi(t)
+            value += float((W_sa[t] * np.where(W_sa[t] > 0, lp_t, 0.0)).sum())
             z = W_s[t] - g * (mdp.PT @ prev_sa.ravel()) + g * z
             if keep is not None:
                 z = z * keep
-            sa = z[:, None] * pi[t]
+            sa = z[:, None] * np.exp(lp_t)
             grad = grad - sa
             z = mdp.PT @ sa.ravel()
             prev_sa = W_sa[t]
@@ -218,7 +221,7 @@ def ziebart_gradient(
     ``horizon`` steps). Returns ``(gradient (K,), D (S, A))``.
     """
     plan = _plan(mdp, theta, horizon, None)
-    D = occupancy(mdp, plan.pi, horizon=horizon, p0=p0)
+    D = occupancy(mdp, plan, horizon=horizon, p0=p0)  # streams a finite-horizon plan
     return empirical - np.einsum("sa,sak->k", D, mdp.features), D
 
 

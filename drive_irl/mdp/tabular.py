@@ -24,7 +24,7 @@ from __future__ import annotations
 from drive_irl.errors import DriveIRLError
 
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Callable
 
 import numpy as np
 import scipy.sparse as sp
@@ -144,21 +144,75 @@ class TabularMDP:
         return out.reshape((self.n_states, self.n_actions) + np.shape(V)[1:])
 
 
-class SoftPlan(NamedTuple):
+class SoftPlan:
     """Result of :func:`soft_value_iteration`.
 
     ``V`` is indexed ``V[s]`` (discounted) or ``V[t, s]`` (finite horizon, t = 0..H-1), ``Q`` likewise with a
     trailing action axis, ``log_pi`` has the shape of ``Q``. ``iterations`` is the number of sweeps done.
+
+    A finite-horizon plan keeps only ``V`` (shape (H, S)): the per-step ``Q[t]`` and ``log_pi[t]`` (shape
+    (S, A)) are recomputed from ``V[t + 1]`` by :meth:`step_log_pi` / :meth:`step_pi` with the very operations
+    of the backward pass, so they are bit-identical to storing them, while the plan's memory is H x S instead of
+    3 x H x S x A doubles (the forward pass, :func:`occupancy`, streams them one step at a time). The full
+    (H, S, A) arrays ``Q``, ``log_pi`` and ``pi`` are built on first access (and cached) for callers that
+    want them whole.
     """
 
-    V: np.ndarray
-    Q: np.ndarray
-    log_pi: np.ndarray
-    iterations: int
+    def __init__(self, V: np.ndarray, Q: np.ndarray | None, log_pi: np.ndarray | None, iterations: int, *,
+                 backup: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None,
+                 temperature: float = 1.0) -> None:
+        self.V = V
+        self.iterations = iterations
+        self._Q = Q
+        self._log_pi = log_pi
+        self._pi: np.ndarray | None = None
+        self._backup = backup
+        self._temperature = temperature
+
+    @property
+    def horizon(self) -> int | None:
+        """H for a time-indexed plan, None for a stationary (discounted) one."""
+        return self.V.shape[0] if self.V.ndim == 2 else None
+
+    def step_Q(self, t: int) -> np.ndarray:
+        """``Q[t]``, shape (S, A) (the stationary ``Q`` for a discounted plan)."""
+        if self._Q is not None:
+            return self._Q if self.horizon is None else self._Q[t]
+        assert self._backup is not None
+        H = self.V.shape[0]
+        Vn = self.V[t + 1] if t + 1 < H else np.zeros(self.V.shape[1])
+        return self._backup(Vn)[1]
+
+    def step_log_pi(self, t: int) -> np.ndarray:
+        """``log_pi[t] = (Q[t] - V[t]) / T``, shape (S, A) (the stationary one for a discounted plan)."""
+        if self._log_pi is not None:
+            return self._log_pi if self.horizon is None else self._log_pi[t]
+        lp = self.step_Q(t) - self.V[t][:, None]
+        return lp if self._temperature == 1.0 else lp / self._temperature
+
+    def step_pi(self, t: int) -> np.ndarray:
+        """``pi[t] = exp(log_pi[t])``, shape (S, A)."""
+        if self._pi is not None:
+            return self._pi if self.horizon is None else self._pi[t]
+        return np.exp(self.step_log_pi(t))
+
+    @property
+    def Q(self) -> np.ndarray:
+        if self._Q is None:
+            self._Q = np.stack([self.step_Q(t) for t in range(self.V.shape[0])])
+        return self._Q
+
+    @property
+    def log_pi(self) -> np.ndarray:
+        if self._log_pi is None:
+            self._log_pi = np.stack([self.step_log_pi(t) for t in range(self.V.shape[0])])
+        return self._log_pi
 
     @property
     def pi(self) -> np.ndarray:
-        return np.exp(self.log_pi)
+        if self._pi is None:
+            self._pi = np.exp(self.log_pi)
+        return self._pi
 
 
 def _masked(mdp: TabularMDP, Q: np.ndarray) -> np.ndarray:
@@ -173,9 +227,23 @@ def _logsumexp_rows(Q: np.ndarray) -> np.ndarray:
     Same values as ``scipy.special.logsumexp(Q, axis=-1)`` at a fraction of its per-call overhead (the backward
     pass calls it once per sweep, hundreds of times per gradient). Every row has a finite entry (the action
     mask allows at least one action per state).
+
+    The max and the sum run as a loop over the (few) actions: numpy's reductions along a short last axis cost
+    4-5x more than A whole-column operations (measured at S = 4096, A = 5), and the left-to-right column sum
+    is the order numpy uses for fewer than 8 terms, so the values are bit-identical.
     """
-    m = Q.max(axis=-1)
-    return m + np.log(np.exp(Q - m[..., None]).sum(axis=-1))
+    A = Q.shape[-1]
+    if A > 16:
+        m = Q.max(axis=-1)
+        return m + np.log(np.exp(Q - m[..., None]).sum(axis=-1))
+    m = Q[..., 0].copy()
+    for a in range(1, A):
+        np.maximum(m, Q[..., a], out=m)
+    E = np.exp(Q - m[..., None])
+    tot = E[..., 0].copy()
+    for a in range(1, A):
+        tot += E[..., a]
+    return m + np.log(tot)
 
 
 def soft_value_iteration(
@@ -220,22 +288,23 @@ def soft_value_iteration(
     def backup(Vn: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         if term is not None:
             Vn = np.where(term, 0.0, Vn)
-        Q = _masked(mdp, r + g * mdp.expected_next(Vn))
-        V = temperature * _logsumexp_rows(Q / temperature)
+        Q = _masked(mdp, r + (mdp.expected_next(Vn) if g == 1.0 else g * mdp.expected_next(Vn)))
+        # x * 1.0 and x / 1.0 are exact: skipping them changes no value, only saves two passes over (S, A)
+        V = _logsumexp_rows(Q) if temperature == 1.0 else temperature * _logsumexp_rows(Q / temperature)
         if term is not None:
             V = np.where(term, 0.0, V)
         return V, Q
 
     if horizon is not None:
         H = int(horizon)
+        # Only V is kept (H x S): Q[t] and log_pi[t] are recomputed from V[t + 1] when the forward pass needs
+        # them (see SoftPlan), instead of holding three (H, S, A) arrays (4 GB at 256x256 states, H = 512).
         Vs = np.empty((H, S))
-        Qs = np.empty((H, S, A))
         Vn = np.zeros(S)
         for t in range(H - 1, -1, -1):
-            Vn, Q = backup(Vn)
-            Vs[t], Qs[t] = Vn, Q
-        log_pi = (Qs - Vs[:, :, None]) / temperature
-        return SoftPlan(Vs, Qs, log_pi, H)
+            Vn, _ = backup(Vn)
+            Vs[t] = Vn
+        return SoftPlan(Vs, None, None, H, backup=backup, temperature=temperature)
     if g >= 1.0:
         raise MDPError("discounted soft value iteration needs mdp.discount < 1 (or give a horizon)")
     V = np.zeros(S) if V0 is None else np.asarray(V0, dtype=float).copy()
@@ -245,7 +314,7 @@ def soft_value_iteration(
         V = Vn
         if delta < tol:
             break
-    return SoftPlan(V, Q, (Q - V[:, None]) / temperature, it)
+    return SoftPlan(V, Q, (Q - V[:, None]) / temperature, it, temperature=temperature)
 
 
 def occupancy(
@@ -266,8 +335,9 @@ def occupancy(
 
     Parameters
     ----------
-    pi : numpy.ndarray, shape (S, A) or (H, S, A)
-        Stationary or time-indexed policy.
+    pi : numpy.ndarray, shape (S, A) or (H, S, A), or SoftPlan
+        Stationary or time-indexed policy. A finite-horizon :class:`SoftPlan` is streamed: its per-step policy
+        is recomputed one step at a time (memory O(S*A) beyond the plan's V), with the same values.
     p0 : numpy.ndarray, shape (S,), optional
         Start distribution; defaults to ``mdp.p0``.
     per_step : bool
@@ -281,21 +351,25 @@ def occupancy(
     S, A = mdp.n_states, mdp.n_actions
     g = mdp.discount
     d = (mdp.p0 if p0 is None else np.asarray(p0, dtype=float)).copy()
-    timed = np.ndim(pi) == 3
+    plan = pi if isinstance(pi, SoftPlan) else None
+    if plan is not None and plan.horizon is None:  # stationary plan: its (S, A) policy
+        pi, plan = plan.pi, None
+    timed = plan is not None or np.ndim(pi) == 3
+    n_steps = plan.horizon if plan is not None else (pi.shape[0] if timed else 0)
     if horizon is None:
         if timed:
-            horizon = pi.shape[0]
+            horizon = n_steps
         elif g >= 1.0:
             raise MDPError("occupancy needs a horizon when the MDP is undiscounted")
     H = horizon if horizon is not None else max_iter
-    if timed and pi.shape[0] < H:
-        raise MDPError(f"time-indexed policy has {pi.shape[0]} steps, horizon {H}")
+    if timed and n_steps < H:
+        raise MDPError(f"time-indexed policy has {n_steps} steps, horizon {H}")
     keep = None if mdp.terminal is None else ~mdp.terminal
     D = np.zeros((S, A))
     steps = [] if per_step else None
     w = 1.0
     for t in range(H):
-        p = pi[t] if timed else pi
+        p = plan.step_pi(t) if plan is not None else (pi[t] if timed else pi)
         if steps is not None:
             steps.append(d.copy())
         if keep is not None:

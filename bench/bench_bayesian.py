@@ -12,17 +12,26 @@ Every sampler runs 2 chains from the same prior draws; time counts warm-up and s
 ESS is the smallest bulk ESS over the weights (rank-normalised, split chains). The ratio is gradient sampler
 ESS/s over PolicyWalk ESS/s, measured in this one run on this machine.
 
-    nice .venv/bin/python bench/bench_bayesian.py [--quick]
+    nice .venv/bin/python bench/bench_bayesian.py [--quick] [--part samplers|parallel|all]
 
-Writes bench/results/bench_bayesian.{json,md}.
+Parallel chains (``--part parallel``, issue 21): the random-1000 posterior, HMC, 2 chains, run with
+``workers=1`` (one after the other) and ``workers=2`` (two processes), interleaved and repeated; wall seconds
+(pool start-up included), the speed-up, whether the draws are identical, and the worst ESS per second.
+
+Writes bench/results/bench_bayesian.{json,md} (samplers), bench/results/bayes_parallel.{json,md} (parallel), or
+only bench/results/quick/bayesian.json with ``--quick``.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from bayes_common import boltzmann, machine, optimal, random_mdp, rollouts, write_result
 
@@ -76,6 +85,45 @@ def driving_case(args) -> tuple:
     return mdp, demos, w
 
 
+def parallel_case(samples: int, repeats: int, demos: int, steps: int) -> dict:
+    """Wall time of 2 HMC chains serially and in 2 processes, interleaved; identical draws checked."""
+    mdp = random_mdp(1000, n_features=6, seed=5)
+    rng = np.random.default_rng(5)
+    theta = rng.normal(size=6)
+    _, _, Q = optimal(mdp, mdp.reward(theta))
+    dem = rollouts(mdp, boltzmann(Q, 2.0), n=demos, T=steps, seed=6)
+    kw = dict(prior="gaussian:0,1", chains=2, alpha=2.0, seed=11, compute_map=False, sampler="hmc",
+              samples=samples, warmup=samples // 2, n_leapfrog=8)
+    walls: dict[int, list[float]] = {1: [], 2: []}
+    res = {}
+    for _ in range(repeats):
+        for w in (1, 2):
+            t = time.perf_counter()
+            res[w] = fit_bayesian(mdp, dem, workers=w, **kw)
+            walls[w].append(time.perf_counter() - t)
+            print(f"workers={w}: {walls[w][-1]:.1f} s wall", flush=True)
+    s1, s2 = min(walls[1]), min(walls[2])
+    ess = res[2].summary["min_ess"] or 0.0
+    same = bool(res[1].samples.equals(res[2].samples))
+    return {"case": "random-1000 hmc", "draws_per_chain": samples, "warmup": samples // 2, "repeats": repeats,
+            "serial_wall_s": walls[1], "parallel_wall_s": walls[2], "speedup": s1 / s2, "identical_draws": same,
+            "min_ess": ess, "ess_per_s_serial": ess / s1, "ess_per_s_parallel": ess / s2,
+            "chain_seconds": [c["seconds"] for c in res[2].summary["chain_info"]]}
+
+
+def parallel_md(r: dict, m: dict) -> str:
+    return ("# Bayesian IRL: 2 chains one after the other vs in 2 processes\n\n"
+            f"`bench/bench_bayesian.py --part parallel` on {m['machine']} ({m['date']}, git {m['git']}), "
+            f"{r['case']}, {r['draws_per_chain']} draws + {r['warmup']} warm-up per chain, best of {r['repeats']} "
+            "interleaved runs (wall time includes the process pool's start-up).\n\n"
+            "| workers | wall [s] (each run) | speed-up | identical draws | worst bulk ESS | worst ESS / s |\n"
+            "|---|---|---|---|---|---|\n"
+            f"| 1 | {', '.join(f'{x:.1f}' for x in r['serial_wall_s'])} | 1.00x | - | {r['min_ess']:.1f} | "
+            f"{r['ess_per_s_serial']:.2f} |\n"
+            f"| 2 | {', '.join(f'{x:.1f}' for x in r['parallel_wall_s'])} | {r['speedup']:.2f}x | "
+            f"{'yes' if r['identical_draws'] else 'NO'} | {r['min_ess']:.1f} | {r['ess_per_s_parallel']:.2f} |\n")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="short chains (smoke test)")
@@ -83,8 +131,27 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--skip-driving", action="store_true")
     ap.add_argument("--scale", type=float, default=1.0, help="multiply every chain length (0.1 = --quick)")
+    ap.add_argument("--part", choices=["samplers", "parallel", "all"], default="all",
+                    help="samplers: ESS/s of PolicyWalk, HMC, MALA; parallel: 2 chains serial vs 2 processes")
+    ap.add_argument("--repeats", type=int, default=2, help="parallel part: interleaved repetitions")
     args = ap.parse_args()
-    f = 0.1 if args.quick else args.scale
+    if args.quick:
+        from quick import write_quick
+
+        r = parallel_case(40, 1, args.demos, args.steps)
+        print(parallel_md(r, machine()))
+        write_quick("bayesian", {"serial_wall_s": min(r["serial_wall_s"]), "parallel_wall_s": min(r["parallel_wall_s"]),
+                                 "speedup": r["speedup"], "identical_draws": float(r["identical_draws"])},
+                    lower_is_better={"speedup": False, "identical_draws": False})
+        return
+    if args.part in ("parallel", "all"):
+        r = parallel_case(int(200 * args.scale), args.repeats, args.demos, args.steps)
+        m = machine()
+        write_result("bayes_parallel", dict(r, machine=m), parallel_md(r, m))
+        print(parallel_md(r, m))
+        if args.part == "parallel":
+            return
+    f = args.scale
     cases = []
     t0 = time.time()
     mdp = random_mdp(1000, n_features=6, seed=5)

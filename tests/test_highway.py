@@ -119,6 +119,8 @@ def test_cli_collect_then_fit(tmp_path, capsys):
     rc = main(["fit", "--demos", str(out), "--group-by", "style", "--method", "bayesian", "--samples", "20",
                "--trajectory-length", "1.0", "--target-accept", "0.9", "--out", str(tmp_path / "bayes")])
     assert rc == 0
+    printed = capsys.readouterr().out
+    assert "2 chains in " in printed and "effective samples per second" in printed  # wall time, worst ESS/s
     b = load_reward(tmp_path / "bayes" / "cautious.json")
     assert b.provenance["settings"]["trajectory_length"] == 1.0 and b.provenance["settings"]["target_accept"] == 0.9
     for info in b.posterior["chain_info"]:

@@ -60,6 +60,9 @@ def register(reg) -> None:
                         "8 steps; about 2 for posteriors over hundreds of per-state rewards")
     p.add_argument("--target-accept", type=float, default=0.75,
                    help="bayesian: HMC step-size target acceptance (raise to 0.9 if chains report divergences)")
+    p.add_argument("--workers", type=int, default=0,
+                   help="bayesian: run the chains in up to this many processes (default 0: one per chain, at most "
+                        "the number of CPUs; 1: one after the other here); the draws are the same either way")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, help="output folder: one reward JSON per group + summary.json")
     p.set_defaults(func=_fit)
@@ -140,8 +143,13 @@ def _fit(a) -> int:
 
     kwargs: dict = {}
     if a.method == "bayesian":
+        if a.workers < 0:
+            raise DriveIRLError(f"--workers must be >= 0 (0: one process per chain), got {a.workers}")
+        import os
+
+        workers = a.workers or max(1, min(a.chains, os.cpu_count() or 1))
         kwargs = {"chains": a.chains, "samples": a.samples, "seed": a.seed, "prior": a.prior,
-                  "trajectory_length": a.trajectory_length, "target_accept": a.target_accept}
+                  "trajectory_length": a.trajectory_length, "target_accept": a.target_accept, "workers": workers}
     deep = a.method == "deep"
     if deep:
         try:
@@ -177,6 +185,14 @@ def _fit(a) -> int:
             print(f"{name}: deep MaxEnt, log-likelihood per demonstration {loglik:.4f} "
                   f"({len(f.curve)} evaluations); network in {f.reward.network['path']}")
             continue
+        if a.method == "bayesian" and getattr(f.result, "summary", None) is not None:
+            bs = f.result.summary
+            secs, worst = float(bs["seconds"]), bs.get("min_ess")
+            per_s = f"{worst / secs:.2f}" if worst is not None and secs > 0 else "n/a"
+            worst_s = f"{worst:.1f}" if worst is not None else "n/a"
+            print(f"{name}: {bs['chains']} chains in {secs:.1f} s wall ({bs.get('workers', 1)} process(es)); "
+                  f"worst bulk ESS {worst_s}, {per_s} effective samples per second")
+            summary["groups"][name].update(wall_seconds=secs, min_ess=worst)
         cos = f"  cosine vs true {f.cosine:.3f}" if f.cosine is not None else ""
         w = ", ".join(f"{k}={v:+.2f}" for k, v in f.reward.weight_dict().items())
         print(f"{name}: {w}{cos}")

@@ -1131,6 +1131,86 @@ class BayesResult:
         return self.reward.save(out / f"{name}.json"), samples
 
 
+def _run_chain(model: BoltzmannModel, *, sampler: str, samples: int, warmup: int, delta: float | None,
+               n_leapfrog: int, step_size: float | None, trajectory_length: float | None, target_accept: float,
+               seed: int, chain: int, theta0: np.ndarray, alpha0: float | None,
+               progress: Progress | None = None) -> ChainResult:
+    """One chain from a fresh adjoint warm start, drawing from ``default_rng([seed, chain])``."""
+    crng = np.random.default_rng([seed, chain])
+    model._lam = None
+    if sampler == "policywalk":
+        return policy_walk(model, n_samples=samples, n_warmup=warmup, delta=delta, theta0=theta0, alpha0=alpha0,
+                           rng=crng, chain=chain, progress=progress)
+    return hmc(model, n_samples=samples, n_warmup=warmup, theta0=theta0, alpha0=alpha0,
+               n_leapfrog=1 if sampler == "mala" else n_leapfrog, step_size=step_size,
+               trajectory_length=trajectory_length, target_accept=target_accept, rng=crng, chain=chain,
+               progress=progress)
+
+
+_WORKER_QUEUE: Any = None  # a worker process's progress queue (set by the pool initializer)
+
+
+def _worker_init(queue: Any) -> None:
+    global _WORKER_QUEUE
+    _WORKER_QUEUE = queue
+
+
+def _chain_in_worker(model: BoltzmannModel, kw: dict[str, Any], report: bool) -> ChainResult:
+    """Process-pool task: one chain with one BLAS thread (as in the parent), progress sent back by queue."""
+    q = _WORKER_QUEUE
+    with _one_blas_thread():
+        return _run_chain(model, **kw, progress=q.put if (report and q is not None) else None)
+
+
+def run_chains(model: BoltzmannModel, calls: Sequence[dict[str, Any]], *, workers: int = 1, client: Any = None,
+               progress: Progress | None = None) -> list[ChainResult]:
+    """Run one chain per entry of ``calls`` (keyword arguments of ``_run_chain``), results in order.
+
+    Serially here (``workers=1``), in a process pool (``workers > 1``) or on a Dask ``client``. Each chain gets
+    its own copy of ``model`` and its own generator, so the draws do not depend on where it runs. ``progress``
+    receives the chains' reports in the parent (from the workers through a queue; not with Dask).
+    """
+    if client is not None:
+        from drive_irl.parallel import run_calls
+
+        return run_calls(_run_chain, [dict(kw, model=model) for kw in calls], client)
+    n = min(workers, len(calls))
+    if n <= 1:
+        return [_run_chain(model, **kw, progress=progress) for kw in calls]
+    import concurrent.futures as cf
+    import multiprocessing as mp
+    import queue as queue_mod
+
+    if "forkserver" in mp.get_all_start_methods():
+        # the fork server imports this module once; every worker is then a cheap fork of it (a spawned worker
+        # re-imports numpy/scipy/pandas: seconds each on a loaded machine)
+        ctx = mp.get_context("forkserver")
+        ctx.set_forkserver_preload([__name__])
+    else:  # pragma: no cover - Windows / macOS without forkserver
+        ctx = mp.get_context("spawn")
+    q = ctx.Queue() if progress is not None else None
+
+    def drain() -> None:
+        while q is not None:
+            try:
+                progress(q.get_nowait())  # type: ignore[misc]
+            except queue_mod.Empty:
+                return
+
+    with cf.ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=_worker_init, initargs=(q,)) as pool:
+        futures = [pool.submit(_chain_in_worker, model, kw, progress is not None) for kw in calls]
+        pending = set(futures)
+        while pending:
+            _, pending = cf.wait(pending, timeout=0.2)
+            drain()
+        out = [f.result() for f in futures]
+    drain()
+    for r in out:  # the workers' counters stayed in their copies of the model
+        model.n_solves += r.solves
+        model.n_evaluations += r.evaluations
+    return out
+
+
 def _default_kind(specs: Sequence[FeatureSpec]) -> str:
     """``"driving"`` when every feature is one of drive_irl's driving features (so the JSON loads back as a
     driving reward), else ``"tabular"`` (features named by their MDP)."""
@@ -1189,6 +1269,8 @@ def fit_bayesian(
     feature_specs: Sequence[FeatureSpec] | None = None,
     provenance: dict[str, Any] | None = None,
     kind: str | None = None,
+    workers: int = 1,
+    client: Any = None,
 ) -> BayesResult:
     """Sample the Bayesian-IRL posterior over reward weights and summarise it.
 
@@ -1243,6 +1325,14 @@ def fit_bayesian(
     kind : str, optional
         Reward kind; default ``"tabular"`` for per-state rewards, ``"driving"`` when every feature is a known
         driving feature, else ``"tabular"``.
+    workers : int
+        Run the chains in up to this many separate processes (``concurrent.futures.ProcessPoolExecutor``, the
+        ``forkserver`` start method where the platform has it, else ``spawn``); 1 (default) runs them one after
+        the other here. The draws are the same either way: chain ``c`` draws from its own generator seeded
+        ``[seed, c]`` and starts from a fresh copy of the model. A process costs about a second to start
+        (imports), so it pays for chains of more than a few seconds.
+    client : dask.distributed.Client, optional
+        Run the chains as tasks on this Dask cluster instead (``workers`` is then ignored); same draws.
 
     Returns
     -------
@@ -1262,6 +1352,7 @@ def fit_bayesian(
     chains = _check_int("chains", chains, 1)
     samples = _check_int("samples", samples, 1)
     warmup = samples // 2 if warmup is None else _check_int("warmup", warmup, 0)
+    workers = _check_int("workers", workers, 1)
     if require_rhat and chains < 2:
         raise BayesianError(f"R-hat needs at least 2 chains, got chains={chains} (pass require_rhat=False to run one)")
     if sampler not in ("hmc", "mala", "policywalk"):
@@ -1327,7 +1418,7 @@ def fit_bayesian(
                     step_size=step_size, trajectory_length=trajectory_length, target_accept=target_accept,
                     interval=interval, starts=starts, alpha_starts=alpha_starts,
                     compute_map=compute_map, seed=seed, progress=progress, feature_specs=feature_specs,
-                    provenance=provenance, kind=kind)
+                    provenance=provenance, kind=kind, workers=workers, client=client)
 
 
 def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstrations, *, names: list[str], chains: int,
@@ -1335,28 +1426,21 @@ def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstration
          n_leapfrog: int, step_size: float | None, trajectory_length: float | None, target_accept: float,
          interval: float, starts: list[np.ndarray], alpha_starts: list[float | None], compute_map: bool, seed: int,
          progress: Progress | None, feature_specs: Sequence[FeatureSpec] | None, provenance: dict[str, Any] | None,
-         kind: str | None) -> BayesResult:
-    results: list[ChainResult] = []
+         kind: str | None, workers: int = 1, client: Any = None) -> BayesResult:
     t_start = time.perf_counter()
     if sampler == "policywalk" and delta is None:
         delta = auto_delta(model)
-    for c in range(chains):
-        crng = np.random.default_rng([seed, c])
-        model._lam = None
-        if sampler == "policywalk":
-            res = policy_walk(model, n_samples=samples, n_warmup=warmup, delta=delta, theta0=starts[c],
-                              alpha0=alpha_starts[c], rng=crng, chain=c, progress=progress)
-        else:
-            res = hmc(model, n_samples=samples, n_warmup=warmup, theta0=starts[c], alpha0=alpha_starts[c],
-                      n_leapfrog=1 if sampler == "mala" else n_leapfrog, step_size=step_size,
-                      trajectory_length=trajectory_length, target_accept=target_accept, rng=crng, chain=c,
-                      progress=progress)
+    settings = dict(sampler=sampler, samples=samples, warmup=warmup, delta=delta, n_leapfrog=n_leapfrog,
+                    step_size=step_size, trajectory_length=trajectory_length, target_accept=target_accept,
+                    seed=seed)
+    calls = [dict(settings, chain=c, theta0=starts[c], alpha0=alpha_starts[c]) for c in range(chains)]
+    results = run_chains(model, calls, workers=workers, client=client, progress=progress)
+    for c, res in enumerate(results):
         problem = res.problem()
         if problem:
             warnings.warn(f"Bayesian IRL: chain {c} {problem}; it is excluded from the summary", RuntimeWarning)
             if progress is not None:
                 progress({"chain": c, "problem": problem})
-        results.append(res)
     seconds = time.perf_counter() - t_start
     good = [c for c in results if not c.problem()]
 
@@ -1383,7 +1467,7 @@ def _fit(model: BoltzmannModel, pr: Prior, mdp: TabularMDP, demos: Demonstration
         "parameterization": parameterization, "q": model.q, "samples_per_chain": samples, "warmup": warmup,
         "mdp_solves": int(sum(c.solves for c in results)),
         "evaluations": int(sum(c.evaluations for c in results)),
-        "seconds": seconds, "seed": seed,
+        "seconds": seconds, "seed": seed, "workers": min(max(1, workers), chains) if client is None else "dask",
         "chain_info": [dict(c.info, solves=c.solves, evaluations=c.evaluations, seconds=c.seconds)
                        for c in results],
     })

@@ -4,7 +4,7 @@ Rollouts dominate the run time of the demo and of the transfer evaluation, and t
 each episode's traffic and the policy's random draws are seeded by the episode's own seed
 (:func:`drive_irl.sources.highway.rollout`), so splitting a batch of episodes into chunks and running them on
 several workers gives the same table as running them in one loop. Without a client everything runs here, in
-order, exactly as before.
+order, exactly as before -- or, with ``workers > 1``, in a local process pool (no Dask needed).
 """
 
 from __future__ import annotations
@@ -15,7 +15,8 @@ import pandas as pd
 
 from drive_irl.errors import DriveIRLError
 
-__all__ = ["dask_client", "close_client", "local_client", "run_calls", "collect_chunked"]
+__all__ = ["dask_client", "close_client", "local_client", "run_calls", "collect_chunked", "process_pool",
+           "run_calls_in_processes"]
 
 
 def dask_client(scheduler: str | None = None, *, workers: int = 2, processes: bool = True) -> Any:
@@ -81,10 +82,44 @@ def run_calls(fn: Callable[..., Any], calls: Sequence[dict[str, Any]], client: A
     return client.gather(futures)
 
 
+def process_pool(workers: int, preload: Sequence[str] = ()) -> Any:
+    """A ``concurrent.futures.ProcessPoolExecutor`` of ``workers`` processes started by ``forkserver`` (where the
+    platform has it, with the modules ``preload`` imported once in the server so that each worker is a cheap
+    fork), else ``spawn``. Never plain ``fork``: the parent may hold threads (BLAS, tqdm, dask)."""
+    import concurrent.futures as cf
+    import multiprocessing as mp
+
+    if "forkserver" in mp.get_all_start_methods():
+        ctx = mp.get_context("forkserver")
+        if preload:
+            ctx.set_forkserver_preload(list(preload))
+    else:  # pragma: no cover - Windows / macOS without forkserver
+        ctx = mp.get_context("spawn")
+    return cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+
+
+def run_calls_in_processes(fn: Callable[..., Any], calls: Sequence[dict[str, Any]], *, workers: int,
+                           preload: Sequence[str] = (), done: Callable[[int], None] | None = None) -> list[Any]:
+    """``[fn(**kw) for kw in calls]`` on a :func:`process_pool` of ``workers``; results in the order of ``calls``.
+
+    ``fn`` and the arguments must be picklable (module-level functions, no lambdas).
+    """
+    import concurrent.futures as cf
+
+    with process_pool(min(workers, max(1, len(calls))), preload) as pool:
+        futures = [pool.submit(fn, **kw) for kw in calls]
+        index = {f: i for i, f in enumerate(futures)}
+        for f in cf.as_completed(futures):
+            if done:
+                done(index[f])
+        return [f.result() for f in futures]
+
+
 def collect_chunked(scenario: Any, policy: Any, *, episodes: int, seed: int = 0, style: str = "expert",
                     first_episode: int = 0, client: Any = None, chunk: int = 10,
-                    progress: Callable[[int], None] | None = None) -> pd.DataFrame:
-    """:func:`drive_irl.sources.highway.collect` split into chunks of ``chunk`` episodes run on ``client``.
+                    progress: Callable[[int], None] | None = None, workers: int = 1) -> pd.DataFrame:
+    """:func:`drive_irl.sources.highway.collect` split into chunks of ``chunk`` episodes run on ``client``, or
+    on ``workers`` local processes (:func:`process_pool`) when there is no client and ``workers > 1``.
 
     Episode ``first_episode + i`` uses traffic seed ``seed + i`` in every chunk, so the table equals that of
     one ``collect`` call (same rows, order and metadata).
@@ -92,13 +127,20 @@ def collect_chunked(scenario: Any, policy: Any, *, episodes: int, seed: int = 0,
     from drive_irl.schema import coerce, set_meta
     from drive_irl.sources.highway import collect
 
-    if client is None:
+    if client is None and (workers <= 1 or episodes <= 1):
         return collect(scenario, policy, episodes=episodes, seed=seed, style=style, first_episode=first_episode,
                        progress=progress)
+    if client is None:  # at least one chunk per worker
+        chunk = max(1, min(chunk, -(-episodes // workers)))
     starts = list(range(0, episodes, chunk))
     calls = [dict(scenario=scenario, policy=policy, episodes=min(chunk, episodes - k), seed=seed + k, style=style,
                   first_episode=first_episode + k) for k in starts]
-    parts = run_calls(collect, calls, client, done=(lambda i: progress(calls[i]["episodes"])) if progress else None)
+    done = (lambda i: progress(calls[i]["episodes"])) if progress else None
+    if client is None:
+        parts = run_calls_in_processes(collect, calls, workers=workers, preload=["drive_irl.sources.highway"],
+                                       done=done)
+    else:
+        parts = run_calls(collect, calls, client, done=done)
     df = coerce(pd.concat(parts, ignore_index=True))
     df.attrs = {}
     return set_meta(df, scenario=scenario.to_dict(), seed=seed, episodes=episodes)

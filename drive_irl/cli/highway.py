@@ -38,6 +38,8 @@ def register(reg) -> None:
                    help="exploratory episodes for the world model (default: the scenario's)")
     p.add_argument("--no-dynamics", action="store_true",
                    help="do not add the exploratory rows (style 'explore') that `fit` uses for the dynamics")
+    p.add_argument("--workers", type=int, default=1,
+                   help="roll the episodes out in this many local processes (default 1); same table either way")
     p.add_argument("--out", required=True, help="output table (.parquet or .csv)")
     p.set_defaults(func=_collect)
 
@@ -97,13 +99,16 @@ def _collect(a) -> int:
     from tqdm.auto import tqdm
 
     from drive_irl.schema import coerce, set_meta, write_table
-    from drive_irl.sources.highway import ExpertPolicy, collect, load_scenario, load_style, world_model
+    from drive_irl.parallel import collect_chunked
+    from drive_irl.sources.highway import ExpertPolicy, load_scenario, load_style, world_model
 
     out = Path(a.out)
     if out.suffix not in (".parquet", ".csv"):
         raise DriveIRLError(f"{out}: output must end in .parquet or .csv")
     if a.episodes < 1:
         raise DriveIRLError(f"--episodes must be >= 1, got {a.episodes}")
+    if a.workers < 1:
+        raise DriveIRLError(f"--workers must be >= 1, got {a.workers}")
     sc = load_scenario(a.scenario)
     styles = [load_style(s) for s in a.style.split(",") if s]
     with tqdm(desc="world model", total=(a.explore_episodes or sc.explore_episodes) + 8 * len(styles)) as bar:
@@ -111,8 +116,9 @@ def _collect(a) -> int:
     parts = [] if a.no_dynamics else [explore_df]
     for j, st in enumerate(styles):
         with tqdm(desc=st.name, total=a.episodes) as bar:
-            parts.append(collect(sc, ExpertPolicy(model, st.weights), episodes=a.episodes, seed=a.seed + 1000 * j,
-                                 style=st.name, first_episode=1000 * j, progress=bar.update))
+            parts.append(collect_chunked(sc, ExpertPolicy(model, st.weights), episodes=a.episodes,
+                                         seed=a.seed + 1000 * j, style=st.name, first_episode=1000 * j,
+                                         progress=bar.update, workers=a.workers))
     df = coerce(pd.concat(parts, ignore_index=True))
     df.attrs = {}
     set_meta(df, scenario=sc.to_dict(), true_weights={st.name: st.weights for st in styles}, seed=a.seed)

@@ -325,15 +325,46 @@ def observe(env) -> dict[str, Any]:
 Policy = Callable[[dict[str, Any], np.random.Generator], int]
 
 
+class _UnusedObservation:
+    """Stands in for highway-env's own observation while :func:`rollout` drives: drive_irl reads the ego's state
+    from the simulator (:func:`observe`) and throws the env's observation away, yet highway-env computes it on
+    every step -- the default Kinematics observation builds pandas frames per step and took 70 % of
+    ``env.step`` in the profile (``bench/bench_rollouts.py``). Returns a constant array of the right space."""
+
+    def __init__(self, original: Any) -> None:
+        self._space = original.space()
+        self._obs = np.zeros(self._space.shape, dtype=self._space.dtype)
+
+    def space(self) -> Any:
+        return self._space
+
+    def observe(self) -> np.ndarray:
+        return self._obs.copy()  # a new array per step, as gymnasium's checker asks (a few bytes)
+
+
+def _skip_env_observation(env: Any) -> None:
+    """Replace the env's observation by :class:`_UnusedObservation` where computing it draws no random numbers
+    (so the traffic, and the table, are exactly those of the full env): Kinematics sorted by distance, Lidar."""
+    u = env.unwrapped
+    ot = getattr(u, "observation_type", None)
+    name = type(ot).__name__
+    if (name == "KinematicObservation" and getattr(ot, "order", "sorted") == "sorted") or name == "LidarObservation":
+        u.observation_type = _UnusedObservation(ot)
+
+
 def rollout(env, policy: Policy, *, seed: int, episode: int, style: str, max_steps: int | None = None,
-            action_seed: int = 0) -> list[dict]:
+            action_seed: int = 0, env_observation: bool = False) -> list[dict]:
     """Run one episode; return its rows (the last one without an action).
 
     ``seed`` fixes the traffic; the policy's random draws come from a generator seeded by ``seed`` and
-    ``action_seed`` (change the latter to re-drive the same traffic with other draws).
+    ``action_seed`` (change the latter to re-drive the same traffic with other draws). ``env_observation=True``
+    keeps highway-env computing its own (unused) observation every step; by default it is skipped where that
+    cannot change the run (see :func:`_skip_env_observation`): same rows, 2-3x fewer seconds per step.
     """
     u = env.unwrapped
     env.reset(seed=seed)
+    if not env_observation:
+        _skip_env_observation(env)  # after reset: reset builds a new observation object
     rng = np.random.default_rng([seed, 1_000_003, action_seed])
     dt = 1.0 / float(u.config.get("policy_frequency", 1))
     rows: list[dict] = []

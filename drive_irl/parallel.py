@@ -16,7 +16,7 @@ import pandas as pd
 from drive_irl.errors import DriveIRLError
 
 __all__ = ["dask_client", "close_client", "local_client", "run_calls", "collect_chunked", "process_pool",
-           "run_calls_in_processes"]
+           "run_calls_in_processes", "shutdown_pools"]
 
 
 def dask_client(scheduler: str | None = None, *, workers: int = 2, processes: bool = True) -> Any:
@@ -98,21 +98,47 @@ def process_pool(workers: int, preload: Sequence[str] = ()) -> Any:
     return cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
 
 
+_POOLS: dict[tuple[int, tuple[str, ...]], Any] = {}
+
+
+def _shared_pool(workers: int, preload: Sequence[str]) -> Any:
+    """One pool per (size, preload), kept for the life of the process: a pool costs seconds to start (a fork
+    server, then the workers' imports), so the demo's several styles, or a benchmark's rounds, pay it once. Shut
+    down at exit."""
+    key = (workers, tuple(preload))
+    pool = _POOLS.get(key)
+    if pool is None or getattr(pool, "_broken", False):
+        if not _POOLS:
+            import atexit
+
+            atexit.register(shutdown_pools)
+        pool = _POOLS[key] = process_pool(workers, preload)
+    return pool
+
+
+def shutdown_pools() -> None:
+    """Stop the worker processes of :func:`run_calls_in_processes` (also done at interpreter exit)."""
+    while _POOLS:
+        _, pool = _POOLS.popitem()
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
 def run_calls_in_processes(fn: Callable[..., Any], calls: Sequence[dict[str, Any]], *, workers: int,
                            preload: Sequence[str] = (), done: Callable[[int], None] | None = None) -> list[Any]:
-    """``[fn(**kw) for kw in calls]`` on a :func:`process_pool` of ``workers``; results in the order of ``calls``.
+    """``[fn(**kw) for kw in calls]`` on a shared :func:`process_pool` of ``workers``; results in call order.
 
-    ``fn`` and the arguments must be picklable (module-level functions, no lambdas).
+    ``fn`` and the arguments must be picklable (module-level functions, no lambdas). The pool stays up for the
+    next call (:func:`shutdown_pools` stops it).
     """
     import concurrent.futures as cf
 
-    with process_pool(min(workers, max(1, len(calls))), preload) as pool:
-        futures = [pool.submit(fn, **kw) for kw in calls]
-        index = {f: i for i, f in enumerate(futures)}
-        for f in cf.as_completed(futures):
-            if done:
-                done(index[f])
-        return [f.result() for f in futures]
+    pool = _shared_pool(workers, preload)
+    futures = [pool.submit(fn, **kw) for kw in calls]
+    index = {f: i for i, f in enumerate(futures)}
+    for f in cf.as_completed(futures):
+        if done:
+            done(index[f])
+    return [f.result() for f in futures]
 
 
 def collect_chunked(scenario: Any, policy: Any, *, episodes: int, seed: int = 0, style: str = "expert",
@@ -137,8 +163,8 @@ def collect_chunked(scenario: Any, policy: Any, *, episodes: int, seed: int = 0,
                   first_episode=first_episode + k) for k in starts]
     done = (lambda i: progress(calls[i]["episodes"])) if progress else None
     if client is None:
-        parts = run_calls_in_processes(collect, calls, workers=workers, preload=["drive_irl.sources.highway"],
-                                       done=done)
+        parts = run_calls_in_processes(collect, calls, workers=workers,
+                                       preload=["drive_irl.sources.highway", "highway_env"], done=done)
     else:
         parts = run_calls(collect, calls, client, done=done)
     df = coerce(pd.concat(parts, ignore_index=True))

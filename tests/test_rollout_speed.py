@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from drive_irl.parallel import collect_chunked
+from drive_irl.parallel import collect_chunked, shutdown_pools
 from drive_irl.schema import get_meta
 from drive_irl.sources.highway import (
     ExpertPolicy,
@@ -47,8 +47,11 @@ def test_collect_in_two_processes_equals_one_loop(tiny):
     pol = ExpertPolicy(model, load_style("cautious").weights)
     one = collect(tiny, pol, episodes=3, seed=5, style="cautious", first_episode=10)
     seen = []
-    two = collect_chunked(tiny, pol, episodes=3, seed=5, style="cautious", first_episode=10, workers=2,
-                          progress=seen.append)
+    try:
+        two = collect_chunked(tiny, pol, episodes=3, seed=5, style="cautious", first_episode=10, workers=2,
+                              progress=seen.append)
+    finally:
+        shutdown_pools()  # no worker processes outlive the test
     pd.testing.assert_frame_equal(two, one)
     assert get_meta(two) == get_meta(one)
     assert sum(seen) == 3 and np.unique(two["episode"]).tolist() == [10, 11, 12]

@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench venv clean
+.PHONY: demo test bench bench-quick venv clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -23,6 +23,10 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python bench/run_all.py
+
+# every benchmark's --quick mode (a few minutes): JSON in bench/results/quick/, ratios against the previous run
+bench-quick: $(STAMP)
+	$(BIN)/python bench/run_quick.py
 
 clean:
 	rm -rf runs .pytest_cache

@@ -1,0 +1,115 @@
+"""``make bench-quick``: every benchmark's ``--quick`` mode, JSON results, and ratios against the previous run.
+
+For each ``bench/bench_*.py`` whose command line has ``--quick``: run it (``nice``, one at a time, with a time
+limit), record its wall time, and collect the metrics it wrote to ``bench/results/quick/<name>.json``
+(:func:`quick.write_quick`). Before running, the current files are the *previous* run; at the end a table prints
+every metric's ratio new / previous, marking those that got worse by more than ``--flag`` (default 1.3x) in
+their bad direction. Benchmarks without a quick mode are listed, not run. Everything the run measured is also
+written to ``bench/results/quick/_run.json`` (the previous one to ``_run.previous.json``).
+
+Run: ``python bench/run_quick.py [--only maxent,rollouts] [--timeout 600] [--flag 1.3]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+QUICK = HERE / "results" / "quick"
+
+
+def has_quick(script: Path) -> bool:
+    return bool(re.search(r"""add_argument\(\s*["']--quick["']""", script.read_text()))
+
+
+def load(path: Path) -> dict:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--only", default="", help="comma-separated script names (without bench_ / .py) to run")
+    ap.add_argument("--timeout", type=float, default=600, help="seconds per benchmark before it is stopped")
+    ap.add_argument("--flag", type=float, default=1.3, help="mark ratios worse than this (>= 1)")
+    args = ap.parse_args()
+    if args.flag < 1 or args.timeout <= 0:
+        ap.error("--flag must be >= 1 and --timeout > 0")
+    scripts = sorted(HERE.glob("bench_*.py"))
+    only = {s.strip() for s in args.only.split(",") if s.strip()}
+    if only:
+        unknown = only - {s.stem.removeprefix("bench_") for s in scripts}
+        if unknown:
+            ap.error(f"--only: no bench/bench_NAME.py for {sorted(unknown)}")
+        scripts = [s for s in scripts if s.stem.removeprefix("bench_") in only]
+    QUICK.mkdir(parents=True, exist_ok=True)
+    previous = {p.stem: load(p) for p in QUICK.glob("*.json") if not p.stem.startswith("_")}
+    prev_run = load(QUICK / "_run.json")
+    run: dict = {"time": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "load_avg_at_start": os.getloadavg(),
+                 "benchmarks": {}}
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(HERE.parent), os.environ.get("PYTHONPATH", "")]))
+    for script in scripts:
+        name = script.stem
+        if not has_quick(script):
+            print(f"== {name}: no --quick mode, not run", flush=True)
+            run["benchmarks"][name] = {"status": "no quick mode"}
+            continue
+        print(f"== {name} --quick", flush=True)
+        t0 = time.perf_counter()
+        cmd = ["nice", sys.executable, str(script), "--quick"]
+        try:
+            rc = subprocess.run(cmd, env=env, timeout=args.timeout).returncode
+            status = "ok" if rc == 0 else f"failed (exit {rc})"
+        except subprocess.TimeoutExpired:
+            status = f"stopped after {args.timeout:.0f} s"
+        wall = time.perf_counter() - t0
+        written = sorted(p.stem for p in QUICK.glob("*.json")
+                         if not p.stem.startswith("_") and p.stat().st_mtime >= time.time() - wall - 1)
+        run["benchmarks"][name] = {"status": status, "wall_s": wall, "results": written}
+        print(f"   {status} in {wall:.1f} s; wrote {written or 'no quick JSON'}", flush=True)
+    if (QUICK / "_run.json").exists():
+        (QUICK / "_run.previous.json").write_text((QUICK / "_run.json").read_text())
+    (QUICK / "_run.json").write_text(json.dumps(run, indent=2))
+
+    # ---- ratios against the previous run
+    rows = []
+    for name, info in run["benchmarks"].items():
+        old_wall = prev_run.get("benchmarks", {}).get(name, {}).get("wall_s")
+        if "wall_s" in info:
+            rows.append((name, "wall_s", old_wall, info["wall_s"], True))
+        for res in info.get("results", []):
+            new, old = load(QUICK / f"{res}.json"), previous.get(res, {})
+            for k, v in new.get("metrics", {}).items():
+                rows.append((res, k, old.get("metrics", {}).get(k), v, new.get("lower_is_better", {}).get(k, True)))
+    print(f"\n{'benchmark':<22} {'metric':<44} {'previous':>12} {'now':>12} {'now/prev':>9}")
+    worse = 0
+    for bench, k, old, new, low in rows:
+        if old in (None, 0):
+            ratio, mark = "", "(new)" if old is None else ""
+        else:
+            r = new / old
+            bad = r > args.flag if low else r < 1 / args.flag
+            worse += bad
+            ratio, mark = f"{r:8.2f}x", ("WORSE" if bad else "")
+        olds = "-" if old is None else f"{old:.4g}"
+        print(f"{bench:<22} {k:<44} {olds:>12} {new:>12.4g} {ratio:>9} {mark}")
+    failed = [n for n, i in run["benchmarks"].items() if i["status"] not in ("ok", "no quick mode")]
+    print(f"\n{len(rows)} metrics, {worse} worse than {args.flag}x (lower_is_better marks the direction); "
+          f"load average at start {run['load_avg_at_start'][0]:.1f} (a shared machine's timings are noisy)")
+    if failed:
+        print(f"failed: {failed}")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

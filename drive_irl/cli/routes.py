@@ -45,7 +45,7 @@ def _add_backend(p: argparse.ArgumentParser) -> None:
 
 def _load_net(path: str, *, vclass: str | None, edge_csv: str | None, model: Any = None):
     """The network with the model's road classes; ``vclass`` None means the model's (else passenger)."""
-    from drive_irl.mdp.roads import road_network
+    from drive_irl.mdp.road_cache import cached_road_network
 
     kw: dict[str, Any] = {}
     vc: str | None = "passenger" if vclass is None else _vclass(vclass)
@@ -53,7 +53,8 @@ def _load_net(path: str, *, vclass: str | None, edge_csv: str | None, model: Any
         kw = {"classes": model.mdp.get("classes"), "junction_types": model.mdp.get("junction_types")}
         if vclass is None:
             vc = model.mdp.get("vclass")
-    return road_network(path, vclass=vc, edge_csv=edge_csv, **kw)
+    # parsed once per file content, then loaded from $DRIVE_IRL_CACHE/roads (arrays, no pickle)
+    return cached_road_network(path, vclass=vc, edge_csv=edge_csv, **kw)
 
 
 def _vclass(s: str) -> str | None:

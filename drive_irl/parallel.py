@@ -9,11 +9,12 @@ order, exactly as before -- or, with ``workers > 1``, in a local process pool (n
 
 from __future__ import annotations
 
-from typing import Any, Callable, Sequence
-
-import pandas as pd
+from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 from drive_irl.errors import DriveIRLError
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd  # imported where used: the CLI imports this module for every command
 
 __all__ = ["dask_client", "close_client", "local_client", "run_calls", "collect_chunked", "process_pool",
            "run_calls_in_processes", "shutdown_pools"]
@@ -167,6 +168,8 @@ def collect_chunked(scenario: Any, policy: Any, *, episodes: int, seed: int = 0,
                                        preload=["drive_irl.sources.highway", "highway_env"], done=done)
     else:
         parts = run_calls(collect, calls, client, done=done)
+    import pandas as pd
+
     df = coerce(pd.concat(parts, ignore_index=True))
     df.attrs = {}
     return set_meta(df, scenario=scenario.to_dict(), seed=seed, episodes=episodes)

@@ -69,3 +69,20 @@ def test_missing_file_raises_the_readers_error(tmp_path):
 
     with pytest.raises(NetworkError, match="no such network file"):
         cached_road_network(tmp_path / "nope.net.xml")
+
+
+def test_cli_start_up_imports_no_pandas():
+    """Building the drive-irl parser (every command does) imports neither pandas nor the experiments."""
+    import subprocess
+    import sys
+
+    code = ("import sys; from drive_irl.cli import build_parser; build_parser(); "
+            "print(sorted(m for m in ('pandas', 'scipy', 'drive_irl.reproduce', 'drive_irl.reward') if m in sys.modules))")
+    root = Path(__file__).resolve().parents[1]
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=root,
+                         env={"PYTHONPATH": str(root), "PATH": ""}).stdout.strip()
+    assert out == "[]"
+    from drive_irl.cli.reproduce import EXPERIMENT_NAMES
+    from drive_irl.reproduce import EXPERIMENTS
+
+    assert tuple(sorted(EXPERIMENTS)) == EXPERIMENT_NAMES

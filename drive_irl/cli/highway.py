@@ -6,8 +6,6 @@ import argparse
 import json
 from pathlib import Path
 
-import pandas as pd
-
 from drive_irl.errors import DriveIRLError
 
 
@@ -119,6 +117,8 @@ def _collect(a) -> int:
             parts.append(collect_chunked(sc, ExpertPolicy(model, st.weights), episodes=a.episodes,
                                          seed=a.seed + 1000 * j, style=st.name, first_episode=1000 * j,
                                          progress=bar.update, workers=a.workers))
+    import pandas as pd  # here, not at the top: every drive-irl command imports this module to build its parser
+
     df = coerce(pd.concat(parts, ignore_index=True))
     df.attrs = {}
     set_meta(df, scenario=sc.to_dict(), true_weights={st.name: st.weights for st in styles}, seed=a.seed)

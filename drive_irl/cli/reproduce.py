@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from drive_irl.reproduce import EXPERIMENTS, format_table, run_experiment
+#: The experiments of :data:`drive_irl.reproduce.EXPERIMENTS`, named here so that building the parser -- which every
+#: drive-irl command does -- does not import the experiments (numpy, pandas, the IRL code); a test keeps the two equal.
+EXPERIMENT_NAMES = ("apprenticeship", "binaryworld", "gridworld-lp", "objectworld")
 
 
 def _ints(text: str) -> tuple[int, ...]:
@@ -19,7 +21,7 @@ def register(reg) -> None:
     p = reg.top.add_parser(
         "reproduce", help="reproduce a classic IRL experiment (LP gridworld, Objectworld, Binaryworld, apprenticeship)",
         description="Run one of the classic experiments; write results.json and PNG figures to --out; print a table.")
-    p.add_argument("name", choices=sorted(EXPERIMENTS), help="experiment")
+    p.add_argument("name", choices=EXPERIMENT_NAMES, help="experiment")
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--quick", action="store_true", help="small settings (seconds): for tests and notebooks")
     p.add_argument("--force", action="store_true", help="overwrite an existing results.json")
@@ -68,6 +70,8 @@ def _run(args: argparse.Namespace) -> int:
 
     def progress(msg: str) -> None:
         print(msg, file=sys.stderr, flush=True)
+
+    from drive_irl.reproduce import format_table, run_experiment
 
     results = run_experiment(args.name, args.out, quick=args.quick, force=args.force, progress=progress, **overrides)
     print(format_table(results))

@@ -416,6 +416,36 @@ def _schema() -> dict[str, Any]:
     return json.loads(SCHEMA_PATH.read_text())
 
 
+#: Optional format-checking libraries that ``jsonschema`` imports when it finds them (``jsonschema._format``).
+_JSONSCHEMA_FORMAT_MODULES = ("rfc3987_syntax", "isoduration", "webcolors", "uri_template", "jsonpointer",
+                              "rfc3339_validator", "rfc3986_validator", "rfc3987", "fqdn", "idna")
+
+
+def _jsonschema() -> Any:
+    """``import jsonschema`` without its optional format-checking libraries.
+
+    jsonschema imports every format checker it finds; ``rfc3987_syntax`` alone compiles 38 lark grammars at
+    import (5 CPU-seconds), ``isoduration`` pulls in ``arrow``'s locales -- most of a ``drive-irl routes predict``
+    run's start-up (issue 21, ``python -X importtime``). The reward schema uses no ``format`` keyword and the
+    validator checks none, so those modules are hidden for that one import (and importable normally afterwards).
+    """
+    import sys
+
+    if "jsonschema" in sys.modules:
+        import jsonschema
+
+        return jsonschema
+    hidden = [m for m in _JSONSCHEMA_FORMAT_MODULES if m not in sys.modules]
+    for m in hidden:
+        sys.modules[m] = None  # type: ignore[assignment]  # makes `import m` raise ImportError
+    try:
+        import jsonschema
+    finally:
+        for m in hidden:
+            del sys.modules[m]
+    return jsonschema
+
+
 def validate_reward_dict(d: dict[str, Any], *, source: str = "reward") -> None:
     """Check a current-version reward dict against the JSON Schema; the error names the first bad field.
 
@@ -424,8 +454,7 @@ def validate_reward_dict(d: dict[str, Any], *, source: str = "reward") -> None:
     RewardFormatError
         ``"<source>: field 'features[2].unit': 3 is not of type 'string'"`` and the like.
     """
-    import jsonschema
-
+    jsonschema = _jsonschema()
     validator = jsonschema.Draft202012Validator(_schema())
     errors = sorted(validator.iter_errors(d), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:

@@ -31,7 +31,6 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import minimize
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError, rhip_backward, rhip_forward
@@ -268,6 +267,8 @@ def fit_routes(
     obj0, g0 = fun(w)
     rows.append({"iteration": 0, "loss": state["last"][0], "objective": obj0, "grad_norm": float(np.linalg.norm(g0)),
                  "seconds": time.perf_counter() - t0})
+    from scipy.optimize import minimize  # here: importing scipy.optimize costs `routes predict` a second
+
     res = minimize(fun, w, jac=True, method="L-BFGS-B", bounds=[(0.0, None)] * len(w), callback=callback,
                    options={"maxiter": max_iter, "ftol": tol, "gtol": 1e-6})
     w = res.x

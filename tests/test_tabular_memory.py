@@ -111,3 +111,12 @@ def test_discounted_plan_is_stationary():
     assert plan.horizon is None and plan.pi.shape == (6, 2)
     np.testing.assert_array_equal(plan.step_pi(3), plan.pi)
     np.testing.assert_allclose(occupancy(mdp, plan, horizon=20), occupancy(mdp, plan.pi, horizon=20), atol=0)
+
+
+def test_finite_horizon_plan_pickles():
+    import pickle
+
+    mdp = random_mdp(S=5, A=2, discount=1.0)
+    plan = soft_value_iteration(mdp, mdp.reward(np.ones(4)), horizon=6)
+    back = pickle.loads(pickle.dumps(plan))
+    np.testing.assert_array_equal(back.step_pi(2), plan.step_pi(2))

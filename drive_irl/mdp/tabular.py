@@ -24,7 +24,6 @@ from __future__ import annotations
 from drive_irl.errors import DriveIRLError
 
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 import scipy.sparse as sp
@@ -159,14 +158,14 @@ class SoftPlan:
     """
 
     def __init__(self, V: np.ndarray, Q: np.ndarray | None, log_pi: np.ndarray | None, iterations: int, *,
-                 backup: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None,
-                 temperature: float = 1.0) -> None:
+                 mdp: TabularMDP | None = None, reward: np.ndarray | None = None, temperature: float = 1.0) -> None:
         self.V = V
         self.iterations = iterations
         self._Q = Q
         self._log_pi = log_pi
         self._pi: np.ndarray | None = None
-        self._backup = backup
+        self._mdp = mdp  # what a finite-horizon plan recomputes Q[t] from (plain data: the plan pickles)
+        self._reward = reward
         self._temperature = temperature
 
     @property
@@ -178,10 +177,10 @@ class SoftPlan:
         """``Q[t]``, shape (S, A) (the stationary ``Q`` for a discounted plan)."""
         if self._Q is not None:
             return self._Q if self.horizon is None else self._Q[t]
-        assert self._backup is not None
+        assert self._mdp is not None and self._reward is not None
         H = self.V.shape[0]
         Vn = self.V[t + 1] if t + 1 < H else np.zeros(self.V.shape[1])
-        return self._backup(Vn)[1]
+        return _soft_backup(self._mdp, self._reward, Vn, self._temperature)[1]
 
     def step_log_pi(self, t: int) -> np.ndarray:
         """``log_pi[t] = (Q[t] - V[t]) / T``, shape (S, A) (the stationary one for a discounted plan)."""
@@ -246,6 +245,19 @@ def _logsumexp_rows(Q: np.ndarray) -> np.ndarray:
     return m + np.log(tot)
 
 
+def _soft_backup(mdp: TabularMDP, r: np.ndarray, Vn: np.ndarray, temperature: float) -> tuple[np.ndarray, np.ndarray]:
+    """One soft Bellman backup: ``(V[s], Q[s, a])`` from the next step's values ``Vn[s]``."""
+    term, g = mdp.terminal, mdp.discount
+    if term is not None:
+        Vn = np.where(term, 0.0, Vn)
+    Q = _masked(mdp, r + (mdp.expected_next(Vn) if g == 1.0 else g * mdp.expected_next(Vn)))
+    # x * 1.0 and x / 1.0 are exact: skipping them changes no value, only saves two passes over (S, A)
+    V = _logsumexp_rows(Q) if temperature == 1.0 else temperature * _logsumexp_rows(Q / temperature)
+    if term is not None:
+        V = np.where(term, 0.0, V)
+    return V, Q
+
+
 def soft_value_iteration(
     mdp: TabularMDP,
     reward: np.ndarray,
@@ -283,17 +295,9 @@ def soft_value_iteration(
     if r.shape != (S, A):
         raise MDPError(f"Malformed reward: shape {r.shape}, expected (S, A) = ({S}, {A})")
     g = mdp.discount
-    term = mdp.terminal
 
     def backup(Vn: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        if term is not None:
-            Vn = np.where(term, 0.0, Vn)
-        Q = _masked(mdp, r + (mdp.expected_next(Vn) if g == 1.0 else g * mdp.expected_next(Vn)))
-        # x * 1.0 and x / 1.0 are exact: skipping them changes no value, only saves two passes over (S, A)
-        V = _logsumexp_rows(Q) if temperature == 1.0 else temperature * _logsumexp_rows(Q / temperature)
-        if term is not None:
-            V = np.where(term, 0.0, V)
-        return V, Q
+        return _soft_backup(mdp, r, Vn, temperature)
 
     if horizon is not None:
         H = int(horizon)
@@ -304,7 +308,7 @@ def soft_value_iteration(
         for t in range(H - 1, -1, -1):
             Vn, _ = backup(Vn)
             Vs[t] = Vn
-        return SoftPlan(Vs, None, None, H, backup=backup, temperature=temperature)
+        return SoftPlan(Vs, None, None, H, mdp=mdp, reward=r, temperature=temperature)
     if g >= 1.0:
         raise MDPError("discounted soft value iteration needs mdp.discount < 1 (or give a horizon)")
     V = np.zeros(S) if V0 is None else np.asarray(V0, dtype=float).copy()

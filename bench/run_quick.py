@@ -67,7 +67,7 @@ def main() -> int:
         t0 = time.perf_counter()
         cmd = ["nice", sys.executable, str(script), "--quick"]
         try:
-            rc = subprocess.run(cmd, env=env, timeout=args.timeout).returncode
+            rc = subprocess.run(cmd, env=env, timeout=args.timeout, check=False).returncode
             status = "ok" if rc == 0 else f"failed (exit {rc})"
         except subprocess.TimeoutExpired:
             status = f"stopped after {args.timeout:.0f} s"

@@ -6,7 +6,6 @@ here, and only here (and in ``bench/bench_maxent.py``), as the reference.
 
 import numpy as np
 import pytest
-import scipy.sparse as sp
 from random_mdps import random_mdp
 
 from drive_irl.irl.maxent import Demonstrations, reward_gradient, ziebart_gradient

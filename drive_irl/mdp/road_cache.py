@@ -21,7 +21,7 @@ import numpy as np
 
 from drive_irl.mdp.roads import RoadNetwork, road_network
 
-__all__ = ["cached_road_network", "network_cache_dir", "file_digest"]
+__all__ = ["cached_road_network", "file_digest", "network_cache_dir"]
 
 #: Bump when RoadNetwork's fields or the SUMO reader change meaning: old cache files are then not used.
 CACHE_VERSION = 1
@@ -123,7 +123,7 @@ def cached_road_network(
                 net = _from_arrays(z)
             net.meta["net"] = str(p)  # the same content may sit at another path
             return net
-        except Exception:  # noqa: BLE001 - a truncated or foreign file: parse again and overwrite it
+        except Exception:  # noqa: BLE001, S110 - a truncated or foreign file: parse again and overwrite it
             pass
     net = road_network(p, **opts)
     try:

@@ -12,7 +12,7 @@ implementation against the old one (three full (H, S, A) float64 arrays: Q, log 
 run without tracemalloc). The old implementation is skipped where its three arrays would not fit
 (``--old-max-gb``).
 
-Run: ``python bench/bench_maxent.py [--part speed|memory|all] [--sizes 16 64 128] [--mem-sizes 64 128 256 512]
+Run: ``python bench/bench_maxent.py [--part speed|memory|all] [--sizes 16 64 128] [--mem-sizes 64 128 256]
 [--repeats 3] [--quick]``; writes bench/results/maxent.json and .md (``--part speed``), maxent_memory.json and .md
 (``--part memory``), or only bench/results/quick/maxent.json with ``--quick``.
 """
@@ -183,8 +183,8 @@ def main() -> None:
     ap.add_argument("--dense-max-gb", type=float, default=2.0, help="skip the dense reference above this size")
     ap.add_argument("--part", choices=["speed", "memory", "all"], default="all",
                     help="speed: sparse vs dense reference; memory: streaming vs old full-array pass")
-    ap.add_argument("--mem-sizes", type=int, nargs="+", default=[64, 128, 256, 512],
-                    help="grid side lengths of the memory part (H = 2 n)")
+    ap.add_argument("--mem-sizes", type=int, nargs="+", default=[64, 128, 256],
+                    help="grid side lengths of the memory part (H = 2 n; add 512 for the 2 GB, 15-minute case)")
     ap.add_argument("--old-max-gb", type=float, default=6.0,
                     help="skip the old implementation where its three (H, S, A) arrays exceed this [GiB]")
     ap.add_argument("--quick", action="store_true",

@@ -6,8 +6,6 @@ import argparse
 import json
 from pathlib import Path
 
-import pandas as pd
-
 from drive_irl.errors import DriveIRLError
 
 
@@ -38,6 +36,8 @@ def register(reg) -> None:
                    help="exploratory episodes for the world model (default: the scenario's)")
     p.add_argument("--no-dynamics", action="store_true",
                    help="do not add the exploratory rows (style 'explore') that `fit` uses for the dynamics")
+    p.add_argument("--workers", type=int, default=1,
+                   help="roll the episodes out in this many local processes (default 1); same table either way")
     p.add_argument("--out", required=True, help="output table (.parquet or .csv)")
     p.add_argument("--force", action="store_true", help="overwrite an existing output table")
     p.set_defaults(func=_collect)
@@ -72,6 +72,9 @@ def register(reg) -> None:
                         "8 steps; about 2 for posteriors over hundreds of per-state rewards")
     p.add_argument("--target-accept", type=float, default=0.75,
                    help="bayesian: HMC step-size target acceptance (raise to 0.9 if chains report divergences)")
+    p.add_argument("--workers", type=int, default=0,
+                   help="bayesian: run the chains in up to this many processes (default 0: one per chain, at most "
+                        "the number of CPUs; 1: one after the other here); the draws are the same either way")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, help="output folder: one reward JSON per group + summary.json")
     p.add_argument("--force", action="store_true", help="write into an existing, non-empty --out folder")
@@ -117,14 +120,16 @@ def _demo(a) -> int:
 def _collect(a) -> int:
     from tqdm.auto import tqdm
 
+    from drive_irl.parallel import collect_chunked
     from drive_irl.schema import coerce, set_meta, write_table
-    from drive_irl.sources.highway import ExpertPolicy, collect, load_scenario, load_style, world_model
+    from drive_irl.sources.highway import ExpertPolicy, load_scenario, load_style, world_model
     from drive_irl.validate import check_output, nonneg_int, optional, positive_int
 
     out = Path(a.out)
     if out.suffix not in (".parquet", ".csv"):
         raise DriveIRLError(f"{out}: output must end in .parquet or .csv")
     positive_int("--episodes", a.episodes)
+    positive_int("--workers", a.workers)
     nonneg_int("--seed", a.seed)
     optional(positive_int, "--explore-episodes", a.explore_episodes)
     check_output(out, force=a.force)
@@ -135,8 +140,11 @@ def _collect(a) -> int:
     parts = [] if a.no_dynamics else [explore_df]
     for j, st in enumerate(styles):
         with tqdm(desc=st.name, total=a.episodes) as bar:
-            parts.append(collect(sc, ExpertPolicy(model, st.weights), episodes=a.episodes, seed=a.seed + 1000 * j,
-                                 style=st.name, first_episode=1000 * j, progress=bar.update))
+            parts.append(collect_chunked(sc, ExpertPolicy(model, st.weights), episodes=a.episodes,
+                                         seed=a.seed + 1000 * j, style=st.name, first_episode=1000 * j,
+                                         progress=bar.update, workers=a.workers))
+    import pandas as pd  # here, not at the top: every drive-irl command imports this module to build its parser
+
     df = coerce(pd.concat(parts, ignore_index=True))
     df.attrs = {}
     set_meta(df, scenario=sc.to_dict(), true_weights={st.name: st.weights for st in styles}, seed=a.seed)
@@ -196,8 +204,13 @@ def _fit(a) -> int:
         from drive_irl.irl.bayes_arviz import require_arviz
 
         require_arviz()  # the diagnostics and the NetCDF posterior need the 'bayes' extra: say so before any work
+        if a.workers < 0:
+            raise DriveIRLError(f"--workers must be >= 0 (0: one process per chain), got {a.workers}")
+        import os
+
+        workers = a.workers or max(1, min(a.chains, os.cpu_count() or 1))
         kwargs = {"chains": a.chains, "samples": a.samples, "seed": a.seed, "prior": a.prior,
-                  "trajectory_length": a.trajectory_length, "target_accept": a.target_accept}
+                  "trajectory_length": a.trajectory_length, "target_accept": a.target_accept, "workers": workers}
     deep = a.method == "deep"
     if deep:
         try:
@@ -249,6 +262,14 @@ def _fit(a) -> int:
             print(f"{name}: deep MaxEnt, log-likelihood per demonstration {loglik:.4f} "
                   f"({len(f.curve)} evaluations); network in {f.reward.network['path']}")
             continue
+        if a.method == "bayesian" and getattr(f.result, "summary", None) is not None:
+            bs = f.result.summary
+            secs, worst = float(bs["seconds"]), bs.get("min_ess")
+            per_s = f"{worst / secs:.2f}" if worst is not None and secs > 0 else "n/a"
+            worst_s = f"{worst:.1f}" if worst is not None else "n/a"
+            print(f"{name}: {bs['chains']} chains in {secs:.1f} s wall ({bs.get('workers', 1)} process(es)); "
+                  f"worst bulk ESS {worst_s}, {per_s} effective samples per second")
+            summary["groups"][name].update(wall_seconds=secs, min_ess=worst)
         cos = f"  cosine vs true {f.cosine:.3f}" if f.cosine is not None else ""
         w = ", ".join(f"{k}={v:+.2f}" for k, v in f.reward.weight_dict().items())
         print(f"{name}: {w}{cos}")

@@ -43,7 +43,8 @@ def network_label(args: argparse.Namespace) -> str:
 
 def load_network(args: argparse.Namespace, *, model: Any = None) -> Any:
     """The :class:`~drive_irl.mdp.roads.RoadNetwork` of the options (a table network takes the model's features)."""
-    from drive_irl.mdp.roads import road_network, road_network_from_tables
+    from drive_irl.mdp.road_cache import cached_road_network
+    from drive_irl.mdp.roads import road_network_from_tables
 
     check_network_options(args)
     if args.links:
@@ -58,4 +59,5 @@ def load_network(args: argparse.Namespace, *, model: Any = None) -> Any:
         kw = {"classes": model.mdp.get("classes"), "junction_types": model.mdp.get("junction_types")}
         if vclass is None:
             vc = model.mdp.get("vclass")
-    return road_network(args.net, vclass=vc, edge_csv=getattr(args, "edge_features", None), **kw)
+    # parsed once per file content, then loaded from $DRIVE_IRL_CACHE/roads (arrays, no pickle)
+    return cached_road_network(args.net, vclass=vc, edge_csv=getattr(args, "edge_features", None), **kw)

@@ -31,7 +31,6 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import minimize
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.features.road_tables import LINK_SIZE_SPEC
@@ -361,6 +360,8 @@ def fit_routes(
     state["initial_doublings"] = doubling
     rows.append({"iteration": 0, "loss": state["last"][0], "objective": obj0, "grad_norm": float(np.linalg.norm(g0)),
                  "seconds": time.perf_counter() - t0})
+    from scipy.optimize import minimize  # here: importing scipy.optimize costs `routes predict` a second
+
     res = minimize(fun, w, jac=True, method="L-BFGS-B", bounds=[(0.0, None)] * len(w), callback=callback,
                    options={"maxiter": max_iter, "ftol": tol, "gtol": 1e-6})
     w = res.x
@@ -458,6 +459,8 @@ def link_size_costs(reward: Reward, net: RoadNetwork, origins: np.ndarray, dests
 def _fit_link_size(net: RoadNetwork, demos: RouteDemos, *, l2: float, max_iter: int, tol: float,
                    w0: np.ndarray | None, progress: Callable[[int, float], None] | None) -> RouteFit:
     """MaxEnt with the link-size attribute: one factorisation per destination (costs depend on it)."""
+    from scipy.optimize import minimize  # lazily, as in fit_routes
+
     X = net.features
     K = X.shape[1]
     base_w = _initial_weights(net)

@@ -80,7 +80,7 @@ def _cpu() -> float:
 def bare_run(cfg: Path) -> tuple[Clock, int, int]:
     """SUMO stepping alone through libsumo: (clock, vehicle-steps, peak vehicles). Counting the vehicles
     costs one call per step, nothing per vehicle."""
-    ts = S._backend()
+    ts = S.sumo_backend()
     ts.start([S.sumo_binary("sumo"), "-c", str(cfg)])
     sim = ts.simulation
     end = sim.getEndTime()
@@ -196,7 +196,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=2, help="recording runs per variant (min kept)")
     args = ap.parse_args()
     with contextlib.redirect_stdout(io.StringIO()):
-        S._backend()  # libsumo's import-time pyarrow notice
+        S.sumo_backend()  # libsumo's import-time pyarrow notice
     RESULTS.mkdir(parents=True, exist_ok=True)
     sfx = "_quick" if args.quick else ""
     cmd = "nice .venv/bin/python bench/bench_sumo.py" + (" --quick" if args.quick else "")

@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import scipy.sparse as sp
+from random_mdps import random_mdp
 from scipy.special import expit, log_expit
 
 from drive_irl.errors import DriveIRLError
@@ -30,17 +31,15 @@ from drive_irl.irl.bayesian import (
     ess,
     fit_bayesian,
     map_estimate,
-    soft_policy_iteration,
     parse_prior,
     policy_walk,
     rhat,
+    soft_policy_iteration,
     summarize,
 )
 from drive_irl.irl.maxent import Demonstrations
 from drive_irl.mdp.tabular import TabularMDP, soft_value_iteration, value_iteration
 from drive_irl.reward import load_reward
-
-from random_mdps import random_mdp
 
 G = 0.5  # discount of the hand-built MDP
 N0, N1 = 7, 3  # decisions "go to s0" and "go to s1"
@@ -418,7 +417,7 @@ def test_highway_demonstrations_pair_with_the_experts_states():
     """
     from drive_irl.mdp.driving import Discretisation, to_demonstrations
     from drive_irl.schema import ACTIONS
-    from drive_irl.sources.highway import _to_table
+    from drive_irl.sources.highway import rollout_table
 
     disc = Discretisation(side_lanes=True)
     rng = np.random.default_rng(3)
@@ -445,7 +444,7 @@ def test_highway_demonstrations_pair_with_the_experts_states():
                          "action": None if a is None else ACTIONS[a]})
             if last:
                 break
-    demos = to_demonstrations(_to_table(rows), disc)
+    demos = to_demonstrations(rollout_table(rows), disc)
     recorded = [(int(s), int(a)) for ss, aa in zip(demos.states, demos.actions) for s, a in zip(ss, aa) if a >= 0]
     assert recorded == live
     assert demos.states[1][-1] == disc.crashed and demos.actions[1][-1] == -1

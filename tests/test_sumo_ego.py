@@ -14,12 +14,12 @@ from drive_irl.schema import ACTIONS, SIDE_COLUMNS, validate
 from drive_irl.sources.highway import ScenarioError
 from drive_irl.sources.sumo_ego import (
     SumoEgo,
-    _to_table,
     collect_sumo,
     drive_sumo,
     is_sumo_scenario,
     load_sumo_scenario,
     rollout_sumo,
+    rollout_table,
 )
 
 A = {a: i for i, a in enumerate(ACTIONS)}
@@ -65,7 +65,7 @@ def test_lane_left_changes_lane_and_a_change_towards_no_lane_is_ignored():
 def test_rows_validate_with_side_gaps_in_traffic():
     sc = dataclasses.replace(load_sumo_scenario("sumo:motorway"), duration=10.0)
     rows = _run(sc, ["IDLE"], seed=3)
-    df = validate(_to_table(rows), source="test")
+    df = validate(rollout_table(rows), source="test")
     for c in SIDE_COLUMNS:
         assert c.name in df.columns
     side = df[[c.name for c in SIDE_COLUMNS]].to_numpy(float)

@@ -161,9 +161,9 @@ def _sample(args: argparse.Namespace) -> int:
     else:
         df = _run(args, heading=False, actions=False)
     if args.net is None and args.sumocfg:
-        from drive_irl.sources.sumo import _config_files, check_xml
+        from drive_irl.sources.sumo import check_xml, config_files
 
-        nets = [p for kind, p in _config_files(check_xml(args.sumocfg)) if kind == "network"]
+        nets = [p for kind, p in config_files(check_xml(args.sumocfg)) if kind == "network"]
         args.net = str(nets[0]) if nets else None
     if args.coords in ("lonlat", "both") and args.net is None:
         raise TraceError("lon/lat needs the network: give --net")

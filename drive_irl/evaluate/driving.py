@@ -167,7 +167,7 @@ def drive(
         column ``driver``. ``records``: ``{driver, style, seed, episode, status ("ok" | "failed"), error,
         rows}``; a failed episode keeps the rows recorded before the failure.
     """
-    from drive_irl.sources.highway import _to_table
+    from drive_irl.sources.highway import rollout_table
 
     env = make_env(scenario)
     u = env.unwrapped
@@ -222,7 +222,7 @@ def drive(
     finally:
         env.close()
     if rows:
-        table = _to_table(rows)
+        table = rollout_table(rows)
     else:
         from drive_irl.schema import empty_table
 

@@ -56,8 +56,8 @@ from drive_irl.features.driving import (
     SPEED_SCALE,
     TTC_REF,
 )
-from drive_irl.reward import FeatureSpec
 from drive_irl.schema import ACTIONS, NOMINAL_LENGTH, road_frame
+from drive_irl.specs import FeatureSpec
 
 __all__ = ["CANDIDATE_FEATURES", "CandidateConfig", "CandidateSet", "candidate_sets", "JERK_CLIP", "TTC_REF",
            "candidate_specs"]

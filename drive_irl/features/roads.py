@@ -279,7 +279,7 @@ def cost_features(
         FeatureSpec("length", "km", "edge length / 1000", "length of the edge entered"),
         FeatureSpec("free_flow_time", "min", "length / speed limit / 60", "free-flow travel time of the edge entered"),
     ]
-    cls = _road_class(edges)
+    cls = road_class(edges)
     if classes is None:
         classes = sorted(set(cls))
     for c in classes:
@@ -309,7 +309,7 @@ def cost_features(
     return CostFeatures(np.column_stack(ecols), np.column_stack(tcols) if tcols else np.zeros((len(turns), 0)), especs, tspecs)
 
 
-def _road_class(edges: pd.DataFrame) -> np.ndarray:
+def road_class(edges: pd.DataFrame) -> np.ndarray:
     t = edges["type"].fillna("").astype(str).to_numpy()
     pr = edges["priority"].astype(str).to_numpy()
     return np.where(t == "", np.char.add("priority_", pr.astype(str)), t).astype(object)

@@ -32,15 +32,12 @@ from __future__ import annotations
 
 import warnings
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.schema import atomic_write
-
-if TYPE_CHECKING:  # pragma: no cover
-    from drive_irl.irl.bayesian import BayesResult
 
 __all__ = [
     "MissingExtraError",
@@ -109,7 +106,7 @@ def rhat_rank(x: np.ndarray) -> np.ndarray:
     return _diagnostic(x, "rhat", "rank")
 
 
-def to_inference_data(result: BayesResult) -> Any:
+def to_inference_data(result: Any) -> Any:
     """The posterior of a Bayesian-IRL fit as an ``arviz.InferenceData`` (see the module docstring).
 
     Raises
@@ -160,7 +157,7 @@ def to_inference_data(result: BayesResult) -> Any:
     return idata
 
 
-def write_netcdf(result: BayesResult, path: str | Path, *, force: bool = True) -> Path:
+def write_netcdf(result: Any, path: str | Path, *, force: bool = True) -> Path:
     """Write :func:`to_inference_data` of ``result`` as NetCDF (``.nc``), atomically.
 
     Raises

@@ -66,7 +66,7 @@ from scipy.special import expit
 from drive_irl.errors import DriveIRLError
 from drive_irl.irl.maxent import Demonstrations
 from drive_irl.mdp.tabular import (
-    _DENSE_MAX_STATES,
+    DENSE_MAX_STATES,
     TabularMDP,
     policy_evaluation,
     policy_iteration,
@@ -332,7 +332,7 @@ def soft_policy_iteration(mdp: TabularMDP, r: np.ndarray, *, V0: np.ndarray | No
     caller then falls back to soft value iteration.
     """
     S, A = mdp.n_states, mdp.n_actions
-    if S > _DENSE_MAX_STATES:
+    if S > DENSE_MAX_STATES:
         return None
     g = mdp.discount
     P3 = mdp.dense_P().reshape(S, A, S)
@@ -504,7 +504,7 @@ class BoltzmannModel:
         if self.keep is not None:
             b = b * self.keep
         lam = None
-        if S <= _DENSE_MAX_STATES:  # dense LU, as policy_evaluation does for small MDPs
+        if S <= DENSE_MAX_STATES:  # dense LU, as policy_evaluation does for small MDPs
             if sol.policy.ndim == 2:  # soft policy: P_pi = sum_a pi(a|s) P(.|s, a)
                 P_pi = np.einsum("sa,sat->st", sol.policy, mdp.dense_P().reshape(S, A, S))
             else:

@@ -79,7 +79,7 @@ def _to_arrays(net: RoadNetwork) -> dict[str, np.ndarray]:
 
 
 def _from_arrays(z: Any) -> RoadNetwork:
-    from drive_irl.reward import FeatureSpec
+    from drive_irl.specs import FeatureSpec
 
     return RoadNetwork(
         edge_ids=z["edge_ids"].tolist(), turn_from=z["turn_from"], turn_to=z["turn_to"], features=z["features"],

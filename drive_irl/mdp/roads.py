@@ -272,10 +272,10 @@ def road_network(
 
 def _from_tables(edges: pd.DataFrame, turns: pd.DataFrame, *, classes, junction_types, meta) -> RoadNetwork:
     """The SUMO front door: SUMO-style edge / turn tables -> road-class cost features -> :func:`_build`."""
-    from drive_irl.features.roads import _road_class, cost_features
+    from drive_irl.features.roads import cost_features, road_class
 
     if classes is None:
-        classes = sorted(set(_road_class(edges)))
+        classes = sorted(set(road_class(edges)))
     if junction_types is None:
         junction_types = sorted(set(turns["junction_type"]) - {"priority", "traffic_light", "dead_end", ""})
     cf = cost_features(edges, turns, classes=classes, junction_types=junction_types)

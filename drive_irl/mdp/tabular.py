@@ -417,7 +417,7 @@ def greedy_policy(Q: np.ndarray, *, tie_tol: float = 1e-9) -> np.ndarray:
 
 
 #: Up to this many states :func:`policy_evaluation` solves densely.
-_DENSE_MAX_STATES = 400
+DENSE_MAX_STATES = 400
 
 
 def policy_evaluation(
@@ -440,7 +440,7 @@ def policy_evaluation(
             raise MDPError(f"policy has shape {pol.shape}, expected ({S},): one action for every state")
         pol = pol.astype(int)
         r_pi = r[np.arange(S), pol]
-        if S <= _DENSE_MAX_STATES:  # small systems: a dense LU beats any sparse or iterative solver's overhead
+        if S <= DENSE_MAX_STATES:  # small systems: a dense LU beats any sparse or iterative solver's overhead
             P_pi = mdp.dense_P()[np.arange(S) * A + pol]
             if mdp.terminal is not None:
                 keep = (~mdp.terminal).astype(float)
@@ -461,7 +461,7 @@ def policy_evaluation(
         r_pi = np.where(mdp.terminal, 0.0, r_pi)
     from scipy.sparse.linalg import bicgstab, spsolve
 
-    if S <= _DENSE_MAX_STATES:
+    if S <= DENSE_MAX_STATES:
         return np.linalg.solve(M.toarray(), r_pi)
     if V0 is not None:
         x, info = bicgstab(sp.csr_matrix(M), r_pi, x0=np.asarray(V0, dtype=float), rtol=1e-12, atol=0.0)

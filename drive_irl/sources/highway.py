@@ -437,7 +437,7 @@ def rollout(env, policy: Policy, *, seed: int, episode: int, style: str, max_ste
     return rows
 
 
-def _to_table(rows: list[dict]) -> pd.DataFrame:
+def rollout_table(rows: list[dict]) -> pd.DataFrame:
     df = pd.DataFrame(rows)
     df["edge"] = None
     df = df.sort_values(["episode", "vehicle", "t"], kind="stable").reset_index(drop=True)
@@ -512,7 +512,7 @@ def collect(
                 progress(1)
     finally:
         env.close()
-    df = _to_table(rows)
+    df = rollout_table(rows)
     return set_meta(df, scenario=scenario.to_dict(), seed=seed, episodes=episodes)
 
 

@@ -92,7 +92,7 @@ def network_from_tables(
         A missing column, a node without coordinates (row and id named), a link naming an unknown node, a
         duplicate link id, or no links.
     """
-    from drive_irl.sources.traces import Network
+    from drive_irl.sources.match_network import Network
 
     for tab, need in (("links", ("id", "from_node", "to_node")), ("nodes", ("id",))):
         df = links if tab == "links" else nodes
@@ -207,7 +207,7 @@ def write_sumo_net(links: pd.DataFrame, nodes: pd.DataFrame, path, *, speed: flo
     from xml.sax.saxutils import quoteattr
 
     from drive_irl.schema import atomic_write
-    from drive_irl.sources.sumo import sumo_home
+    from drive_irl.sources.sumo_base import sumo_home
 
     if not {"x", "y"} <= set(nodes.columns):
         raise NetworkTableError(f"{name}: netconvert needs node columns x, y [m]; got {list(nodes.columns)}")

@@ -47,8 +47,8 @@ import numpy as np
 import pandas as pd
 
 from drive_irl import schema
-from drive_irl.errors import DriveIRLError
 from drive_irl.safe_files import iterparse_xml, parse_xml
+from drive_irl.sources.sumo_base import SumoError, check_xml, sumo_home
 
 __all__ = [
     "ACCEL_THRESHOLD",
@@ -70,33 +70,7 @@ ACCEL_THRESHOLD = 0.5
 LEADER_LOOKAHEAD = 150.0
 
 
-class SumoError(DriveIRLError):
-    """SUMO could not load or run a scenario, or a SUMO file is malformed (the message names the file)."""
-
-
 # --------------------------------------------------------------------------------------------------- setup
-
-
-def sumo_home() -> Path:
-    """SUMO's installation folder (``$SUMO_HOME``, else the ``eclipse-sumo`` package's), with PROJ set up.
-
-    SUMO's binaries need ``PROJ_LIB`` pointing at SUMO's own proj data for georeferenced networks; it is set
-    here (unless the user set it) so that every entry point gets it.
-    """
-    home = os.environ.get("SUMO_HOME")
-    if not home:
-        try:
-            import sumo  # the eclipse-sumo wheel
-
-            home = sumo.SUMO_HOME
-        except ImportError:  # pragma: no cover - eclipse-sumo is a dependency
-            raise SumoError("SUMO is not installed: set SUMO_HOME or `pip install eclipse-sumo`") from None
-        os.environ["SUMO_HOME"] = str(home)
-    proj = Path(home) / "data" / "proj"
-    if proj.is_dir():
-        os.environ.setdefault("PROJ_LIB", str(proj))
-        os.environ.setdefault("PROJ_DATA", str(proj))
-    return Path(home)
 
 
 def sumo_binary(name: str = "sumo") -> str:
@@ -107,7 +81,7 @@ def sumo_binary(name: str = "sumo") -> str:
     return str(path)
 
 
-def _backend() -> Any:
+def sumo_backend() -> Any:
     """libsumo if importable, else traci. libsumo's pyarrow version warning (a version-string check only) is
     swallowed."""
     sumo_home()
@@ -122,32 +96,7 @@ def _backend() -> Any:
 
 
 #: Root element each kind of SUMO input has (a route file given as --net is caught before SUMO starts).
-_ROOTS = {"network": ("net",), "route file": ("routes",), "SUMO config": ("configuration", "sumoConfiguration")}
-
-
-def check_xml(path: str | os.PathLike, *, what: str = "file") -> Path:
-    """Check that ``path`` exists and is well-formed XML; return it as a Path.
-
-    Raises
-    ------
-    SumoError
-        ``"<path>: no such <what>"`` or ``"<path>: invalid XML at line L, column C: ..."``.
-    """
-    p = Path(path)
-    if not p.exists():
-        raise SumoError(f"{p}: no such {what}")
-    if p.is_dir():
-        raise SumoError(f"{p}: is a folder, expected a {what}")
-    root = None
-    for _, el in iterparse_xml(p, ("start",), error=SumoError):
-        root = el.tag if root is None else root
-    expect = _ROOTS.get(what)
-    if expect and root not in expect:
-        raise SumoError(f"{p}: not a {what}: its root element is <{root}>, expected <{expect[0]}>")
-    return p
-
-
-def _config_files(cfg: Path) -> list[tuple[str, Path]]:
+def config_files(cfg: Path) -> list[tuple[str, Path]]:
     """(kind, path) of the net, route and additional files named in a ``.sumocfg``, resolved against it."""
     root = parse_xml(cfg, error=SumoError)
     out = []
@@ -238,7 +187,7 @@ def run_sumo(
     if sumocfg is not None:
         cfg = check_xml(sumocfg, what="SUMO config")
         cmd += ["-c", str(cfg)]
-        files += _config_files(cfg)
+        files += config_files(cfg)
     elif net is None or routes is None:
         raise SumoError("give a .sumocfg, or a network and route file(s)")
     if net is not None:
@@ -277,11 +226,11 @@ def run_sumo(
             i = cmd.index("-r")
             del cmd[i:i + 2]
         cmd += ["-r", ",".join(str(c) for c in clean)]  # overrides the config's route-files
-    ts = _backend()
+    ts = sumo_backend()
     fd, log_path = tempfile.mkstemp(prefix="drive_irl_sumo_", suffix=".log")
     os.close(fd)
     try:
-        _start(ts, cmd, log_path)
+        start_sumo(ts, cmd, log_path)
         try:
             cols = _record(ts, keep_ids, keep_types, heading)
         except SumoError:
@@ -325,7 +274,7 @@ def run_sumo(
     return df
 
 
-def _start(ts: Any, cmd: list[str], log_path: str) -> None:
+def start_sumo(ts: Any, cmd: list[str], log_path: str) -> None:
     """Start SUMO with its warnings and errors going to ``log_path``; turn load failures into SumoError."""
     try:
         ts.start(cmd + ["--error-log", log_path])
@@ -350,9 +299,9 @@ def _filter_routes(route_files: list[Path], net: Path, out_dir: Path) -> tuple[l
         The filtered files in ``out_dir``, and ``[{"vehicle", "file", "reason"}]``.
     """
     from drive_irl.route_table import successor_map
-    from drive_irl.sources.traces import _read_sumolib
+    from drive_irl.sources.sumo_base import read_sumolib_net
 
-    succ = successor_map(_read_sumolib(net, internal=False), vclass=None)
+    succ = successor_map(read_sumolib_net(net, internal=False), vclass=None)
     skipped: list[dict[str, str]] = []
     out: list[Path] = []
 
@@ -724,7 +673,7 @@ def read_fcd(
     lane = pd.to_numeric(lane_id.str.rsplit("_", n=1).str[1], errors="coerce").astype("Int64")
     num = lambda c: pd.to_numeric(rows[c], errors="coerce").astype(float) if c in rows.columns else np.nan
     if net is not None:
-        counts = _lane_counts(net)
+        counts = lane_counts(net)
         lanes = pd.array([counts.get(e) for e in edge], dtype="Int64")
     else:
         lanes = pd.array([None] * len(rows), dtype="Int64")
@@ -767,7 +716,7 @@ def _open_maybe_gz(p: Path) -> Any:
     return open(p, "rb")
 
 
-def _lane_counts(net: str | os.PathLike) -> dict[str, int]:
+def lane_counts(net: str | os.PathLike) -> dict[str, int]:
     """Lane count per edge id (internal edges included) from a .net.xml, without sumolib's full net build."""
     p = check_xml(net, what="network")
     counts: dict[str, int] = {}

@@ -70,11 +70,11 @@ from drive_irl.sources.highway import (
 )
 from drive_irl.sources.sumo import (
     SumoError,
-    _backend,
-    _config_files,
-    _lane_counts,
-    _start,
     check_xml,
+    config_files,
+    lane_counts,
+    start_sumo,
+    sumo_backend,
     sumo_binary,
 )
 
@@ -164,7 +164,7 @@ class SumoScenario:
         """Hash of the settings and the content of the SUMO files (a rebuilt scenario gets new world models)."""
         h = hashlib.sha1(json.dumps({"cfg": self.config, "disc": self.disc.to_dict()}, sort_keys=True).encode())
         cfg = Path(self.sumocfg)
-        for p in [cfg] + [p for _, p in _config_files(cfg)]:
+        for p in [cfg] + [p for _, p in config_files(cfg)]:
             with contextlib.suppress(OSError):
                 h.update(p.read_bytes())
         return h.hexdigest()[:12]
@@ -229,7 +229,7 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
     cfg = (p.parent / d["sumocfg"]).resolve()
     try:
         check_xml(cfg, what="SUMO config")
-        files = _config_files(cfg)
+        files = config_files(cfg)
         for kind, f in files:
             check_xml(f, what=kind)
     except SumoError as exc:
@@ -237,7 +237,7 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
     nets = [f for kind, f in files if kind == "network"]
     if not nets:
         raise ScenarioError(f"{p}: {cfg} names no network (net-file)")
-    lanes_of = _lane_counts(nets[0])
+    lanes_of = lane_counts(nets[0])
     e = dict(d.get("ego", {}))
     route = e.get("route")
     if not isinstance(route, list) or not route or not all(isinstance(x, str) for x in route):
@@ -284,7 +284,7 @@ class SumoEgo:
     def __init__(self, scenario: SumoScenario, *, default_driver: bool = False):
         self.sc = scenario
         self.default_driver = default_driver
-        self.ts = _backend()
+        self.ts = sumo_backend()
         self.running = False
         self.target = 0
         self.t = 0.0
@@ -309,7 +309,7 @@ class SumoEgo:
         fd, log = tempfile.mkstemp(prefix="drive_irl_ego_", suffix=".log")
         os.close(fd)
         try:
-            _start(ts, cmd, log)
+            start_sumo(ts, cmd, log)
         except SumoError as exc:
             raise SumoError(f"{sc.path or sc.name}: {exc}") from None
         finally:
@@ -481,7 +481,7 @@ def rollout_sumo(ego: SumoEgo, policy: Policy | None, *, seed: int, episode: int
     return rows
 
 
-def _to_table(rows: list[dict]) -> pd.DataFrame:
+def rollout_table(rows: list[dict]) -> pd.DataFrame:
     if not rows:
         return empty_table()
     df = pd.DataFrame(rows)
@@ -510,7 +510,7 @@ def collect_sumo(scenario: SumoScenario, policy: Policy, *, episodes: int, seed:
                 progress(1)
     finally:
         ego.close()
-    return set_meta(_to_table(rows), scenario=scenario.to_dict(), seed=seed, episodes=episodes)
+    return set_meta(rollout_table(rows), scenario=scenario.to_dict(), seed=seed, episodes=episodes)
 
 
 def explore_sumo(scenario: SumoScenario, *, episodes: int | None = None, seed: int = 10_000,
@@ -581,6 +581,6 @@ def drive_sumo(
                 progress(1)
     finally:
         ego.close()
-    table = _to_table(rows)
+    table = rollout_table(rows)
     table["driver"] = driver
     return table, records

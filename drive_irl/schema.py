@@ -153,14 +153,14 @@ def coerce(df: pd.DataFrame, *, source: str = "table") -> pd.DataFrame:
                 s = pd.to_numeric(s, errors="raise").astype(c.dtype)
         except TrajectoryError:
             raise
-        except (ValueError, TypeError) as exc:
+        except (ValueError, TypeError, OverflowError) as exc:
             raise TrajectoryError(f"{source}: column '{c.name}' cannot be read as {c.dtype}: {exc}") from None
         out[c.name] = s
     for c in OPTIONAL_COLUMNS:
         if c.name in df.columns:
             try:
                 out[c.name] = pd.to_numeric(df[c.name], errors="raise").astype(c.dtype)
-            except (ValueError, TypeError) as exc:
+            except (ValueError, TypeError, OverflowError) as exc:
                 raise TrajectoryError(f"{source}: column '{c.name}' cannot be read as {c.dtype}: {exc}") from None
     extra = [k for k in df.columns if k not in _BY_NAME and k not in _OPTIONAL]
     res = pd.DataFrame(out, index=df.index)

@@ -45,6 +45,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import math
 import os
 import tempfile
 import tomllib
@@ -263,6 +264,11 @@ def load_sumo_scenario(name_or_path: str | os.PathLike) -> SumoScenario:
             path=str(p))
     except (TypeError, ValueError) as exc:
         raise ScenarioError(f"{p}: a value in [ego] or at the top level has the wrong type: {exc}") from None
+    nums = {"depart": sc.depart, "depart_speed": sc.depart_speed, "duration": sc.duration,
+            "insert_timeout": sc.insert_timeout, **{k: v for k, v in ego.items() if isinstance(v, float)}}
+    bad = [k for k, v in nums.items() if not math.isfinite(v)]
+    if bad or sc.explore_episodes < 1:
+        raise ScenarioError(f"{p}: [ego] {bad or 'explore_episodes'}: expected finite numbers (explore_episodes >= 1)")
     if sc.duration <= 0 or sc.depart < 0 or disc.decision_period <= 0:
         raise ScenarioError(f"{p}: [ego] duration and [discretisation] decision_period must be > 0, depart >= 0")
     return sc

@@ -21,12 +21,13 @@ import json
 import math
 import os
 import re
+from collections.abc import Iterator
 from pathlib import Path
-from typing import IO, Any, Iterator
+from typing import IO, Any
 
 from drive_irl.errors import DriveIRLError
 
-__all__ = ["MAX_JSON_DEPTH", "read_json", "parse_json", "check_json_tree", "parse_xml", "iterparse_xml"]
+__all__ = ["MAX_JSON_DEPTH", "check_json_tree", "iterparse_xml", "parse_json", "parse_xml", "read_json"]
 
 #: Deepest nesting of objects / arrays a JSON file may have (reward files need 4).
 MAX_JSON_DEPTH = 64

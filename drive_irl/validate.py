@@ -23,22 +23,23 @@ from __future__ import annotations
 import math
 import numbers
 import os
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable, TypeVar
+from typing import Any, TypeVar
 
 from drive_irl.errors import DriveIRLError
 
 __all__ = [
     "OptionError",
     "OutputExistsError",
-    "positive_int",
-    "nonneg_int",
-    "int_range",
-    "finite_float",
-    "positive_float",
-    "optional",
     "check_output",
     "check_output_dir",
+    "finite_float",
+    "int_range",
+    "nonneg_int",
+    "optional",
+    "positive_float",
+    "positive_int",
 ]
 
 T = TypeVar("T")

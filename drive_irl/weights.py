@@ -22,7 +22,7 @@ from typing import Any
 from drive_irl.errors import DriveIRLError
 from drive_irl.schema import atomic_write
 
-__all__ = ["WeightsError", "state_dict_bytes", "save_state_dict", "load_state_dict"]
+__all__ = ["WeightsError", "load_state_dict", "save_state_dict", "state_dict_bytes"]
 
 
 class WeightsError(DriveIRLError):

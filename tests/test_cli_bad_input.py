@@ -171,7 +171,7 @@ ROWS = [
      ["runs code", "--trust-code"], []),
     ("network-path-escape", "export --reward {d}/escape.json --format json --out {o}/r.json",
      ["escape.json", "network.path", "'../secret.txt'"], []),
-    ("xml-undefined-entity", f"export --reward {{d}}/route.json --format sumo-weights --net {{d}}/entity.net.xml "
+    ("xml-undefined-entity", "export --reward {d}/route.json --format sumo-weights --net {d}/entity.net.xml "
      "--out {o}/w.xml", ["entity.net.xml", "undefined entity"], []),
     # one overwrite policy: an existing output is refused without --force, and left as it was
     ("overwrite-fit", FIT, ["exists", "--force"], ["fit/old.json"]),

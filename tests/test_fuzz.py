@@ -15,9 +15,10 @@ import json
 import math
 import os
 import tempfile
+from collections.abc import Callable
 from datetime import timedelta
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -48,7 +49,7 @@ def _warm_imports():
     import gymnasium  # noqa: F401
     import highway_env  # noqa: F401
 
-    import drive_irl.export  # noqa: F401
+    import drive_irl.export
     import drive_irl.irl.deep  # noqa: F401
     from tests.test_reward_format import table
 

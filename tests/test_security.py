@@ -17,14 +17,19 @@ import json
 import os
 import warnings
 from pathlib import Path
-from typing import Tuple
 
 import numpy as np
 import pytest
 import torch
 
 from drive_irl.cli import main
-from drive_irl.export import ExportError, export_json, export_torchscript, load_network_module, save_deep_reward
+from drive_irl.export import (
+    ExportError,
+    export_json,
+    export_torchscript,
+    load_network_module,
+    save_deep_reward,
+)
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_specs
 from drive_irl.irl.deep import RewardNet
 from drive_irl.reward import Reward, RewardFormatError, load_reward
@@ -274,7 +279,7 @@ def test_weights_files_are_byte_identical_for_the_same_tensors(tmp_path):
 
 
 def _bomb(root: str, levels: int = 8) -> str:
-    ents = ['<!ENTITY e0 "aaaaaaaaaa">'] + [f'<!ENTITY e{i} "{("&e%d;" % (i - 1)) * 10}">' for i in range(1, levels)]
+    ents = ['<!ENTITY e0 "aaaaaaaaaa">'] + [f"<!ENTITY e{i} \"{f'&e{i - 1};' * 10}\">" for i in range(1, levels)]
     return f'<?xml version="1.0"?>\n<!DOCTYPE x [{"".join(ents)}]>\n<{root}><edge id="&e{levels - 1};"/></{root}>\n'
 
 

@@ -137,6 +137,8 @@ ROWS = [
     ("sample-every-0", "traces sample --table {d}/demos.csv --every 0 --out {o}/tr.csv", ["--every"], []),
     ("sumo-end-negative", SUMO + " --end -5", ["--end", ">= 0"], []),
     ("sumo-end-before-begin", SUMO + " --begin 50 --end 10", ["--end", "after --begin"], []),
+    ("export-end-nan", f"export --reward {{d}}/route.json --format sumo-weights --net {TINY_NET} --out {{o}}/w.xml "
+     "--end nan", ["--end", "finite"], []),
     ("sumo-vehicles-unknown", SUMO + " --vehicles nosuchid --end 20", ["nosuchid", "never drove"], []),
     # files that are not what they claim
     ("sumo-net-is-a-route-file", f"collect sumo --net {TRAIN_ROU} --routes {TRAIN_ROU} --out {{o}}/s.parquet",

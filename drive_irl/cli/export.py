@@ -48,8 +48,12 @@ def _add_trust_code(p) -> None:
 def _export(a) -> int:
     from drive_irl import export as ex
     from drive_irl.reward import load_reward
-    from drive_irl.validate import check_output
+    from drive_irl.validate import check_output, finite_float
 
+    finite_float("--begin", a.begin, min=0.0)
+    finite_float("--end", a.end, min=0.0)
+    if a.end <= a.begin:
+        raise DriveIRLError(f"--end {a.end} must be after --begin {a.begin} [s]")
     out = check_output(a.out, force=a.force)
     r = load_reward(a.reward, trust_code=a.trust_code)
     if a.format == "json":

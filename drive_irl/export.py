@@ -111,7 +111,11 @@ def export_json(reward: Reward, out: str | os.PathLike, *, force: bool = False) 
 
 def _network_path(reward: Reward) -> str:
     path = network_file(reward)
-    if not path.is_file():
+    try:
+        found = path.is_file()
+    except OSError as exc:  # a name too long for the file system, ...
+        raise ExportError(f"reward: field 'network.path': {exc.strerror or exc}") from None
+    if not found:
         raise ExportError(f"reward: field 'network.path': network file {path} not found (it belongs beside the JSON)")
     return str(path)
 

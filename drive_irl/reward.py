@@ -388,12 +388,18 @@ def _migrate_v0(d: dict[str, Any], source: str) -> dict[str, Any]:
     w = d.get("weights")
     if not isinstance(w, dict) or not w:
         raise RewardFormatError(f"{source}: field 'weights': a version-0 file needs an object of feature -> weight")
+    for key in ("provenance", "extra", "mdp", "posterior"):
+        if d.get(key) is not None and not isinstance(d[key], dict):
+            raise RewardFormatError(f"{source}: field '{key}': expected an object, got {type(d[key]).__name__}")
     names = list(w)
     kind = d.get("kind") or _infer_kind(names)
     if kind is None:
         raise RewardFormatError(f"{source}: field 'weights': cannot tell the kind of a version-0 reward from its "
                                 f"feature names {names}; add \"kind\" ('driving' or 'route')")
-    specs = _library_specs(kind, names, d.get("mdp"))
+    try:
+        specs = _library_specs(kind, names, d.get("mdp"))
+    except RewardFormatError as exc:
+        raise RewardFormatError(f"{source}: field 'weights': {exc}") from None
     prov = dict(d.get("provenance") or {})
     prov.setdefault("migrated_from_version", 0)
     for k in ("name", "description"):
@@ -486,9 +492,12 @@ def route_feature_specs(classes: Sequence[str], junction_types: Sequence[str],
 
 
 def _route_specs(names: Sequence[str], mdp: dict[str, Any] | None) -> dict[str, FeatureSpec]:
-    mdp = mdp or {}
+    mdp = mdp if isinstance(mdp, dict) else {}
     if mdp.get("classes") is not None:
         classes, jts, user = mdp.get("classes") or [], mdp.get("junction_types") or [], mdp.get("user_columns") or []
+        for key, v in (("classes", classes), ("junction_types", jts), ("user_columns", user)):
+            if not isinstance(v, list) or not all(isinstance(x, str) for x in v):
+                raise RewardFormatError(f"field 'mdp.{key}': expected a list of names, got {v!r}")
     else:
         # no record of the network's classes (a version-0 file): take them from the names themselves
         fixed = {s.name for s in route_feature_specs([], [], [])}
@@ -533,7 +542,10 @@ def known_feature_check(kind: str, features: Sequence[FeatureSpec], mdp: dict[st
     if kind not in ("driving", "route"):
         return
     names = [f.name for f in features]
-    known = _driving_specs() if kind == "driving" else _route_specs(names, mdp)
+    try:
+        known = _driving_specs() if kind == "driving" else _route_specs(names, mdp)
+    except RewardFormatError as exc:
+        raise RewardFormatError(f"{source}: {exc}") from None
     for i, f in enumerate(features):
         if f.name not in known:
             hint = ("" if kind == "driving" else

@@ -63,7 +63,11 @@ def load_state_dict(path: str | os.PathLike, *, source: str | None = None) -> di
 
     p = Path(path)
     where = f"{source}: network file {p}" if source else str(p)
-    if not p.is_file():
+    try:
+        found = p.is_file()
+    except OSError as exc:  # a name too long for the file system, ...
+        raise WeightsError(f"{where}: {exc.strerror or exc}") from None
+    if not found:
         raise WeightsError(f"{where}: no such file (it belongs beside the reward JSON)")
     try:
         state = torch.load(p, weights_only=True, map_location="cpu")

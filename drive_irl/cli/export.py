@@ -55,8 +55,12 @@ def _add_trust_code(p) -> None:
 def _export(a) -> int:
     from drive_irl import export as ex
     from drive_irl.reward import load_reward
-    from drive_irl.validate import check_output
+    from drive_irl.validate import check_output, finite_float
 
+    finite_float("--begin", a.begin, min=0.0)
+    finite_float("--end", a.end, min=0.0)
+    if a.end <= a.begin:
+        raise DriveIRLError(f"--end {a.end} must be after --begin {a.begin} [s]")
     if a.links and a.format != "cost-table":
         raise DriveIRLError(f"--links: a table network has no SUMO edges; --format {a.format} "
                             + ("needs a SUMO network (--net NET.net.xml)" if a.format == "sumo-weights"

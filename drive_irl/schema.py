@@ -537,6 +537,9 @@ def complete(df: pd.DataFrame, *, source: str = "table", accel_threshold: float 
             out[name] = pd.to_numeric(out[name], errors="raise").astype(float)
         except (ValueError, TypeError) as exc:
             raise TrajectoryError(f"{source}: column '{name}' cannot be read as float64: {exc}") from None
+    if out["vehicle"].isna().any():  # a missing id cannot be joined to its vehicle's other rows
+        row = int(np.flatnonzero(out["vehicle"].isna().to_numpy())[0])
+        raise TrajectoryError(f"{source}: column 'vehicle' row {row}: missing value in a required field")
     out["vehicle"] = out["vehicle"].astype(str).astype(pd.StringDtype())
     _check_speed_unit(out["speed"].to_numpy(float), source)
     key = out["episode"].astype(str) + "\x00" + out["vehicle"].astype(str)

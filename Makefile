@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench venv clean
+.PHONY: demo demo-full test test-all docs notebooks shell bench venv clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -15,14 +15,35 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
+# the quick demo (<= 4 min on an idle 2-core machine); demo-full: the long run behind the README's tables
 demo: $(STAMP)
 	$(BIN)/drive-irl demo --out runs/demo
 
+demo-full: $(STAMP)
+	$(BIN)/drive-irl demo --full --out runs/demo-full
+
+# the fast suite (tests marked slow are deselected, see pyproject.toml); test-all: every test, slow ones too
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+test-all: $(STAMP)
+	$(BIN)/python -m pytest -q -m ''
+
+# the documentation site from docs/ into site/ (mkdocs, a dev dependency)
+docs: $(STAMP)
+	$(BIN)/mkdocs build --strict
+
+# JupyterLab on notebooks/ (a dev dependency); the notebooks find the scenarios from any working folder
+notebooks: $(STAMP)
+	$(BIN)/jupyter lab notebooks/
+
+# a shell with .venv/bin first on the PATH, so that `drive-irl ...` works as typed in the README
+shell: $(STAMP)
+	@echo "drive_irl shell: .venv/bin is on the PATH (exit to leave)"
+	@PATH="$(CURDIR)/$(BIN):$$PATH" VIRTUAL_ENV="$(CURDIR)/$(VENV)" $${SHELL:-bash}
 
 bench: $(STAMP)
 	$(BIN)/python bench/run_all.py
 
 clean:
-	rm -rf runs .pytest_cache
+	rm -rf runs site .pytest_cache

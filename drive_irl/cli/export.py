@@ -12,7 +12,9 @@ from drive_irl.errors import DriveIRLError
 def register(reg) -> None:
     p = reg.top.add_parser("export", help="export a reward file for planners: json, sumo-weights, torchscript")
     p.add_argument("--reward", required=True, help="reward JSON (drive_irl format, any version up to this one's)")
-    p.add_argument("--format", required=True, choices=["json", "sumo-weights", "torchscript"])
+    p.add_argument("--format", required=True, choices=["json", "sumo-weights", "torchscript"],
+                   help="json: the reward file in this version's schema; sumo-weights: a duarouter edge-weight file "
+                        "of a route reward; torchscript: a deep reward's network as TorchScript")
     p.add_argument("--net", default=None, help="sumo-weights: SUMO .net.xml (default: the network the reward was fitted on)")
     p.add_argument("--edge-csv", default=None, help="sumo-weights: user edge-feature CSV, when the reward uses user columns")
     p.add_argument("--begin", type=float, default=0.0, help="sumo-weights: interval begin [s]")
@@ -25,11 +27,13 @@ def register(reg) -> None:
     p.add_argument("--reward", required=True,
                    help="reward JSON: kind 'driving' (linear or deep) or 'tabular' of the scenario's driving MDP")
     p.add_argument("--scenario", required=True, help="scenario name (scenarios/highway/NAME.toml) or TOML file")
-    p.add_argument("--episodes", type=int, required=True)
+    p.add_argument("--episodes", type=int, required=True, help="seeded episodes to drive")
     p.add_argument("--seed", type=int, default=900_000, help="first traffic seed (default 900000, the transfer evaluation's)")
     p.add_argument("--explore-episodes", type=int, default=None, help="exploratory episodes of the world model (default: the scenario's)")
     p.add_argument("--refine-episodes", type=int, default=8, help="episodes driven by the reward to refine the world model")
-    p.add_argument("--world-model", choices=["refined", "explore"], default="refined")
+    p.add_argument("--world-model", choices=["refined", "explore"], default="refined",
+                   help="the planner's driving MDP: from exploratory runs refined with episodes driven by the reward "
+                        "(default), or from the exploratory runs only")
     p.add_argument("--true-style", default=None,
                    help="true reward for true_return: style name or weights file (default: the reward's style, if known)")
     p.add_argument("--json", default=None, help="write the result as JSON to this file")

@@ -14,14 +14,17 @@ from drive_irl.errors import DriveIRLError
 def register(reg) -> None:
     p = reg.top.add_parser("demo", help="the whole loop on the default scenario: experts -> MaxEnt IRL -> report")
     p.add_argument("--out", default="runs/demo", help="run folder (default runs/demo)")
-    p.add_argument("--scenario", default="default")
+    p.add_argument("--scenario", default="default",
+                   help="training scenario: name (scenarios/highway/NAME.toml) or TOML file (default 'default')")
     p.add_argument("--styles", default="speedy,cautious,keep-right", help="comma-separated style names")
     p.add_argument("--episodes", type=int, default=60, help="training episodes per style")
     p.add_argument("--heldout", type=int, default=10, help="held-out episodes per style")
     p.add_argument("--explore-episodes", type=int, default=60, help="exploratory episodes for the world model")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0,
+                   help="base seed of the experts' traffic and actions (default 0; the same seed gives the same run)")
     p.add_argument("--transfer", default="dense", help="new-traffic scenario for the transfer evaluation ('' for none)")
-    p.add_argument("--transfer-episodes", type=int, default=10)
+    p.add_argument("--transfer-episodes", type=int, default=10,
+                   help="seeded episodes per driver and style in the transfer scenario (default 10)")
     p.add_argument("--bayesian", action=argparse.BooleanOptionalAction, default=True,
                    help="also sample Bayesian IRL posteriors per style (when available)")
     p.add_argument("--workers", type=int, default=2,
@@ -32,8 +35,9 @@ def register(reg) -> None:
     p = reg.collect.add_parser("highway", help="roll out expert styles in highway-env")
     p.add_argument("--scenario", required=True, help="scenario name (scenarios/highway/NAME.toml) or TOML file")
     p.add_argument("--style", required=True, help="style name(s), comma-separated, or a weights .json/.toml file")
-    p.add_argument("--episodes", type=int, required=True)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--episodes", type=int, required=True, help="episodes per style")
+    p.add_argument("--seed", type=int, default=0,
+                   help="traffic seed of the first episode (style j, episode i: seed + 1000 j + i; default 0)")
     p.add_argument("--explore-episodes", type=int, default=None,
                    help="exploratory episodes for the world model (default: the scenario's)")
     p.add_argument("--no-dynamics", action="store_true",
@@ -47,7 +51,8 @@ def register(reg) -> None:
     p.add_argument("--method", default="maxent", choices=["maxent", "bayesian", "deep"],
                    help="maxent (linear, default), bayesian (posterior) or deep (deep MaxEnt: an MLP reward)")
     p.add_argument("--dynamics", default=None, help="extra trajectory table for the transition estimate")
-    p.add_argument("--discount", type=float, default=0.9)
+    p.add_argument("--discount", type=float, default=0.9,
+                   help="discount factor of the driving MDP, in (0, 1) (default 0.9, the experts' planner's)")
     p.add_argument("--l2", type=float, default=None,
                    help="L2 penalty (default 1e-3 on the linear weights; deep: 1e-2 on the network's weights)")
     p.add_argument("--hidden", default="32,32", help="deep: hidden layer widths (default 32,32)")
@@ -60,7 +65,7 @@ def register(reg) -> None:
                         "8 steps; about 2 for posteriors over hundreds of per-state rewards")
     p.add_argument("--target-accept", type=float, default=0.75,
                    help="bayesian: HMC step-size target acceptance (raise to 0.9 if chains report divergences)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0, help="seed of the bayesian chains and the deep network's initialisation")
     p.add_argument("--out", required=True, help="output folder: one reward JSON per group + summary.json")
     p.set_defaults(func=_fit)
 

@@ -329,7 +329,14 @@ def test_cli_migrates_old_files_and_drive_refuses_route_rewards(net, tmp_path, c
     assert d["format_version"] == 1 and d["features"][0]["unit"] == "m/s"
     linear_route_reward(net).save(tmp_path / "route.json")
     assert main(["drive", "--reward", str(tmp_path / "route.json"), "--scenario", "tiny", "--episodes", "1"]) == 2
-    assert "kind is 'route', expected a 'driving' reward" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert f"{tmp_path / 'route.json'}: kind is 'route', expected a 'driving' reward" in err  # the file, not its stem
+    # a driving reward has no network: sumo-weights says it needs a route reward, not that provenance.net is empty
+    assert main(["export", "--reward", str(tmp_path / "v1.json"), "--format", "sumo-weights",
+                 "--out", str(tmp_path / "w.xml")]) == 2
+    err = capsys.readouterr().err
+    assert f"{tmp_path / 'v1.json'}: kind is 'driving'" in err and "'route' reward" in err
+    assert "provenance.net" not in err and not (tmp_path / "w.xml").exists()
 
 
 def test_sumo_loads_the_weight_file(net, tmp_path):

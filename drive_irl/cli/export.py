@@ -54,6 +54,9 @@ def _export(a) -> int:
         ex.export_torchscript(r, out, force=a.force)
         print(f"wrote {out} (torch.jit.load; input columns: {', '.join(ex.network_inputs(r))})")
     else:
+        if r.kind != "route":  # before the network: a driving reward has none, and --net would not help
+            raise DriveIRLError(f"{a.reward}: kind is '{r.kind}'; --format sumo-weights exports a 'route' reward "
+                                "(from drive-irl routes fit); a driving reward exports as json or torchscript")
         net = a.net or r.provenance.get("net")
         if not net:
             raise DriveIRLError(f"{a.reward}: field 'provenance.net' does not name the network; pass --net NET.net.xml")
@@ -96,7 +99,7 @@ def _drive(a) -> int:
     with tqdm(desc="drive", disable=None) as bar:
         res = closed_loop(r, a.scenario, episodes=a.episodes, seed=a.seed, explore_episodes=a.explore_episodes,
                           refine_episodes=a.refine_episodes, learned_model=a.world_model, true_weights=truth,
-                          name=Path(a.reward).stem, progress=bar.update)
+                          name=str(a.reward), progress=bar.update)
     out = {"reward": str(a.reward), "metrics": res.metrics, "settings": res.settings,
            "episodes": res.episodes.reset_index().to_dict("records")}
     text = json.dumps(_jsonable(out), indent=2)

@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo demo-full test test-all docs notebooks shell bench venv clean
+.PHONY: demo demo-full test test-all docs notebooks notebooks-outputs shell bench venv clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -20,7 +20,7 @@ demo: $(STAMP)
 	$(BIN)/drive-irl demo --out runs/demo
 
 demo-full: $(STAMP)
-	$(BIN)/drive-irl demo --full --out runs/demo-full
+	$(BIN)/drive-irl demo --full
 
 # the fast suite (tests marked slow are deselected, see pyproject.toml); test-all: every test, slow ones too
 test: $(STAMP)
@@ -36,6 +36,10 @@ docs: $(STAMP)
 # JupyterLab on notebooks/ (a dev dependency); the notebooks find the scenarios from any working folder
 notebooks: $(STAMP)
 	$(BIN)/jupyter lab notebooks/
+
+# re-run every notebook on small settings and save it with its outputs (what the repository carries)
+notebooks-outputs: $(STAMP)
+	$(BIN)/python notebooks/save_outputs.py
 
 # a shell with .venv/bin first on the PATH, so that `drive-irl ...` works as typed in the README
 shell: $(STAMP)

@@ -1,11 +1,22 @@
-"""The main job (``drive-irl demo`` / ``make demo``): the whole loop once, for real, on the default scenario.
+"""The main job (``drive-irl demo`` / ``make demo``): the whole loop once, for real.
+
+Two presets (:data:`QUICK`, :data:`FULL`): the quick demo (``make demo``, a few minutes) drives the light-traffic
+``demo`` scenario, where the styles visibly differ; ``--full`` is the long run on the busy ``default`` scenario
+with Bayesian posteriors, whose numbers the README's tables report. Both run every step below.
 
 1. Estimate the scenario's world model from exploratory highway-env runs.
 2. Drive the expert styles (known linear rewards) for ``episodes + heldout`` seeded episodes each.
 3. Fit MaxEnt IRL per style on the training episodes (dynamics from the exploratory runs).
 4. Drive the learned rewards with the experts' planner on the held-out seeds and compare feature counts with
    the held-out expert episodes (and with the expert re-driven on the same seeds: the noise floor).
-5. Write the run folder: ``demos.parquet``, ``rewards/<style>.json``, ``summary.json``, ``report.md`` and plots.
+5. Evaluate the learned rewards in a new-traffic scenario (:mod:`drive_irl.evaluate.transfer`).
+6. Write the run folder: ``demos.parquet``, ``rewards/<style>.json``, ``summary.json``, ``report.md`` and plots
+   (learned vs true weights, the experts' speed and headway per style, training curves, held-out feature counts).
+
+Where the time goes: highway-env stepping (tens of ms per decision with 15-30 vehicles) is nearly all of it, so
+every batch of episodes -- exploration, world-model refinement, experts, held-out drives, transfer -- runs in
+chunks on the dask workers (:mod:`drive_irl.parallel`), and the exploratory tables are cached per scenario
+(``$DRIVE_IRL_CACHE``) and shared by the expert and learned world models.
 """
 
 from __future__ import annotations
@@ -23,14 +34,26 @@ import pandas as pd
 
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_counts
 from drive_irl.fitting import EXPLORE_STYLE, fit_table
+from drive_irl.parallel import close_client, collect_chunked, local_client, run_calls
 from drive_irl.reward import _jsonable
 from drive_irl.schema import coerce, set_meta, write_table
-from drive_irl.parallel import close_client, collect_chunked, local_client, run_calls
 from drive_irl.sources.highway import ExpertPolicy, collect, load_scenario, load_style, world_model
 
-__all__ = ["run_demo", "heldout_feature_error", "DEFAULT_STYLES"]
+__all__ = ["run_demo", "heldout_feature_error", "DEFAULT_STYLES", "QUICK", "FULL", "RHAT_MAX", "ESS_MIN"]
 
 DEFAULT_STYLES = ("speedy", "cautious", "keep-right")
+
+#: ``make demo``: light traffic (the styles differ visibly), a few minutes on two cores.
+QUICK: dict[str, Any] = {"scenario": "demo", "episodes": 30, "heldout": 8, "explore_episodes": 30,
+                         "transfer": "dense", "transfer_episodes": 5, "transfer_explore_episodes": 30,
+                         "transfer_refine_episodes": 4, "bayesian": False}
+#: ``drive-irl demo --full``: the README's tables (busy default scenario, more episodes, Bayesian posteriors).
+FULL: dict[str, Any] = {"scenario": "default", "episodes": 60, "heldout": 10, "explore_episodes": 60,
+                        "transfer": "dense", "transfer_episodes": 10, "transfer_explore_episodes": None,
+                        "transfer_refine_episodes": 8, "bayesian": True}
+#: A posterior is reported as a result only when every weight has split R-hat <= RHAT_MAX and bulk ESS >= ESS_MIN.
+RHAT_MAX = 1.05
+ESS_MIN = 100.0
 
 
 def _bar(total: int, desc: str):
@@ -71,20 +94,25 @@ def _publish(tmp: Path, out: Path) -> None:
 def run_demo(
     out: str | os.PathLike = "runs/demo",
     *,
-    scenario: str = "default",
+    scenario: str = QUICK["scenario"],
     styles: Sequence[str] = DEFAULT_STYLES,
-    episodes: int = 60,
-    heldout: int = 10,
-    explore_episodes: int = 60,
+    episodes: int = QUICK["episodes"],
+    heldout: int = QUICK["heldout"],
+    explore_episodes: int = QUICK["explore_episodes"],
     seed: int = 0,
     l2: float = 1e-4,
     transfer: str | None = None,
-    transfer_episodes: int = 10,
+    transfer_episodes: int = QUICK["transfer_episodes"],
+    transfer_explore_episodes: int | None = QUICK["transfer_explore_episodes"],
+    transfer_refine_episodes: int = QUICK["transfer_refine_episodes"],
     bayesian: bool = False,
     workers: int = 2,
     log=print,
 ) -> dict[str, Any]:
     """Run the demo and write its folder atomically; return ``summary.json``'s content.
+
+    The defaults are the quick demo's (:data:`QUICK`) without transfer and Bayesian steps; ``run_demo(out,
+    **FULL)`` is the full run.
 
     Parameters
     ----------
@@ -96,6 +124,12 @@ def run_demo(
         Exploratory episodes for the world model.
     transfer : str, optional
         A new-traffic scenario to evaluate the learned rewards on (needs :mod:`drive_irl.evaluate.transfer`).
+    transfer_episodes, transfer_explore_episodes, transfer_refine_episodes : int
+        Episodes per driver and style in the transfer scenario; exploratory episodes of its world models
+        (``None``: the scenario's own); episodes per style refining them.
+    bayesian : bool
+        Also sample Bayesian IRL posteriors per style (HMC with an integration time of 2 posterior sd); the
+        report flags any posterior whose R-hat exceeds :data:`RHAT_MAX` or whose ESS is below :data:`ESS_MIN`.
     workers : int
         Worker processes of a dask.distributed LocalCluster for the rollouts, the Bayesian fits and the transfer
         evaluation (1, or dask not installed: everything in this process). The results do not depend on it:
@@ -112,7 +146,8 @@ def run_demo(
             log(f"      dask LocalCluster with {workers} worker processes")
         log(f"[1/5] world model of scenario '{sc.name}' ({explore_episodes} exploratory episodes + refinement)")
         bar = _bar(explore_episodes + 8 * len(sts), "explore")
-        model, explore_df = world_model(sc, episodes=explore_episodes, refine_styles=sts, progress=bar.update)
+        model, explore_df = world_model(sc, episodes=explore_episodes, refine_styles=sts, progress=bar.update,
+                                        client=client)
         bar.close()
         log(f"      {len(explore_df)} rows, {int(model.counts.sum())} transitions, {len(model.unseen)} states never seen")
 
@@ -148,7 +183,8 @@ def run_demo(
         log("[4/5] learned rewards driven on the held-out seeds")
         summary: dict[str, Any] = {"scenario": sc.to_dict(), "styles": {}, "settings": {
             "episodes": episodes, "heldout": heldout, "explore_episodes": explore_episodes, "seed": seed, "l2": l2,
-            "discount": model.mdp.discount, "features": list(model.feature_names)}}
+            "discount": model.mdp.discount, "features": list(model.feature_names), "transfer": transfer,
+            "transfer_episodes": transfer_episodes, "bayesian": bayesian, "workers": workers}}
         rollouts = {}
         calls = []
         for j, st in enumerate(sts):
@@ -179,6 +215,7 @@ def run_demo(
                 "iterations": len(f.curve),
                 "heldout_crash_rate": {"expert": float(heldout_parts[st.name].groupby("episode")["crashed"].any().mean()),
                                        "learned": float(learner.groupby("episode")["crashed"].any().mean())},
+                "behaviour": {"expert": _behaviour(parts[j]), "learned (held-out)": _behaviour(learner)},
             }
 
         if bayesian:
@@ -191,29 +228,56 @@ def run_demo(
 
             res = tr.evaluate_transfer({n: fits[n].reward for n in fits}, transfer, episodes=transfer_episodes,
                                        out=tmp / "transfer", true_styles={st.name: st for st in sts},
-                                       train_demos=train, client=client)
+                                       train_demos=train, client=client, explore_episodes=transfer_explore_episodes,
+                                       refine_episodes=transfer_refine_episodes)
             summary["transfer"] = {"scenario": transfer, "summary": res.get("summary", res)}
         else:
             log("[5/5] (no transfer scenario)")
 
         summary["elapsed_s"] = round(time.time() - t0, 1)
         (tmp / "summary.json").write_text(json.dumps(_jsonable(summary), indent=2))
-        _write_report(tmp, summary, fits, heldout_parts, rollouts)
+        _write_report(tmp, summary, fits, parts, rollouts)
         _publish(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     finally:
         close_client(client)
-    log(f"done in {summary['elapsed_s']:.0f} s: {out}/report.md")
+    el = summary["elapsed_s"]
+    log(f"done in {el:.0f} s ({int(el // 60)} min {el % 60:02.0f} s); report: {out / 'report.md'}")
     return summary
+
+
+def _thw(df: pd.DataFrame) -> np.ndarray:
+    """Time headway [s] per row, ``gap / speed`` clipped to [0, 4] s (4 s without a leader), as the feature."""
+    from drive_irl.features.driving import HEADWAY_CLIP
+
+    speed = df["speed"].to_numpy(dtype=float)
+    gap = df["gap"].to_numpy(dtype=float, na_value=np.nan)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        thw = np.where(np.isnan(gap), HEADWAY_CLIP, gap / np.maximum(speed, 0.1))
+    return np.clip(thw, 0.0, HEADWAY_CLIP)
+
+
+def _behaviour(df: pd.DataFrame) -> dict[str, float]:
+    """What distinguishes the styles on the road: speed [m/s], time headway [s], lane, lane changes, crashes."""
+    acted = df[df["action"].notna()]
+    return {"mean_speed": float(df["speed"].mean()), "speed_p90": float(df["speed"].quantile(0.9)),
+            "mean_time_headway": float(_thw(df).mean()),
+            "right_lane_share": float((df["lane"].astype(float) == 0).mean()),
+            "lane_changes_per_episode": float(acted["action"].isin(["LANE_LEFT", "LANE_RIGHT"]).sum()
+                                              / max(df["episode"].nunique(), 1)),
+            "crash_rate": float(df.groupby("episode")["crashed"].any().mean())}
 
 
 def _bayesian_section(train: pd.DataFrame, model, tmp: Path, client: Any = None) -> dict[str, Any]:
     # one fit per style, as fit_table(group_by="style") would do them, but side by side on the workers
     styles = sorted(str(s) for s in train["style"].unique() if s != EXPLORE_STYLE)
     calls = [dict(df=train[train["style"].astype(str) == s], method="bayesian", group_by="style",
-                  source="demos.parquet", model=model, chains=2, samples=300) for s in styles]
+                  source="demos.parquet", model=model, chains=2, samples=300,
+                  # an integration time of 2 posterior sd (not 8 fixed leapfrog steps) mixes these posteriors
+                  # (bench/bayes_mixing.py); 0.9 acceptance avoids divergences in the collision direction
+                  trajectory_length=2.0, target_accept=0.9) for s in styles]
     fits = {}
     for part, _ in run_calls(fit_table, calls, client):
         fits.update(part)
@@ -235,7 +299,17 @@ def _num(v: Any, digits: int = 2) -> str:
         return "-"
 
 
-def _write_report(tmp: Path, summary: dict, fits, heldout_parts, rollouts) -> None:
+def _legend_above(ax, ncol: int = 2) -> None:
+    """A legend above the axes, outside them, so that it never covers a bar."""
+    ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.10), ncol=ncol, frameon=False, fontsize="small")
+
+
+def _converged(post: dict) -> bool:
+    rh, es = post.get("max_rhat"), post.get("min_ess")
+    return rh is not None and es is not None and float(rh) <= RHAT_MAX and float(es) >= ESS_MIN
+
+
+def _write_report(tmp: Path, summary: dict, fits, expert_parts, rollouts) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -244,7 +318,7 @@ def _write_report(tmp: Path, summary: dict, fits, heldout_parts, rollouts) -> No
     names = summary["settings"]["features"]
     styles = list(summary["styles"])
     # learned vs true weights (normalised: rewards are identifiable up to scale only)
-    fig, axes = plt.subplots(1, len(styles), figsize=(4.2 * len(styles), 3.4), sharey=True)
+    fig, axes = plt.subplots(1, len(styles), figsize=(4.2 * len(styles), 3.8), sharey=True)
     axes = np.atleast_1d(axes)
     x = np.arange(len(names))
     for ax, s in zip(axes, styles):
@@ -257,9 +331,25 @@ def _write_report(tmp: Path, summary: dict, fits, heldout_parts, rollouts) -> No
         ax.set_title(f"{s}: cosine {d['cosine']:.3f}")
         ax.axhline(0, color="k", lw=0.5)
     axes[0].set_ylabel("weight / |weights|")
-    axes[0].legend()
+    _legend_above(axes[0])
     fig.tight_layout()
-    fig.savefig(tmp / "weights.png", dpi=110)
+    fig.savefig(tmp / "weights.png", dpi=100)
+    plt.close(fig)
+    # what differs between the styles on the road: the expert demonstrations' speed and time headway
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.4))
+    for s, df in zip(styles, expert_parts):
+        b = summary["styles"][s]["behaviour"]["expert"]
+        a1.hist(df["speed"].to_numpy(float), bins=np.linspace(10, 40, 31), histtype="step", lw=2, density=True,
+                label=f"{s} (mean {b['mean_speed']:.1f} m/s)")
+        a2.hist(_thw(df), bins=np.linspace(0, 4, 17), histtype="step", lw=2, density=True,
+                label=f"{s} (mean {b['mean_time_headway']:.2f} s)")
+    a1.set_xlabel("speed [m/s]")
+    a2.set_xlabel("time headway [s] (4 = no leader within 200 m)")
+    a1.set_ylabel("density (expert demonstrations)")
+    _legend_above(a1, ncol=1)
+    _legend_above(a2, ncol=1)
+    fig.tight_layout()
+    fig.savefig(tmp / "behaviour.png", dpi=100)
     plt.close(fig)
     # training curves
     fig, ax = plt.subplots(figsize=(5, 3.4))
@@ -270,10 +360,10 @@ def _write_report(tmp: Path, summary: dict, fits, heldout_parts, rollouts) -> No
     ax.set_ylabel("log-likelihood per demonstration")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(tmp / "training.png", dpi=110)
+    fig.savefig(tmp / "training.png", dpi=100)
     plt.close(fig)
     # feature counts expert vs learned on held-out seeds
-    fig, axes = plt.subplots(1, len(styles), figsize=(4.2 * len(styles), 3.4), sharey=True)
+    fig, axes = plt.subplots(1, len(styles), figsize=(4.2 * len(styles), 3.8), sharey=True)
     axes = np.atleast_1d(axes)
     for ax, s in zip(axes, styles):
         fc = summary["styles"][s]["heldout_feature_counts"]
@@ -282,17 +372,18 @@ def _write_report(tmp: Path, summary: dict, fits, heldout_parts, rollouts) -> No
         ax.set_xticks(x, names, rotation=45, ha="right")
         ax.set_title(f"{s}: rel. error {summary['styles'][s]['feature_count_rel_error']:.3f}")
     axes[0].set_ylabel("feature count per episode")
-    axes[0].legend()
+    _legend_above(axes[0])
     fig.tight_layout()
-    fig.savefig(tmp / "feature_counts.png", dpi=110)
+    fig.savefig(tmp / "feature_counts.png", dpi=100)
     plt.close(fig)
 
+    st = summary["settings"]
     lines = [
         "# drive_irl demo report", "",
         f"Scenario `{summary['scenario']['name']}` ({summary['scenario']['env_id']}, config "
-        f"`{json.dumps(summary['scenario']['config'])}`); {summary['settings']['episodes']} training and "
-        f"{summary['settings']['heldout']} held-out episodes per style; MaxEnt IRL (discount "
-        f"{summary['settings']['discount']}, L2 {summary['settings']['l2']}). Elapsed {summary['elapsed_s']:.0f} s.", "",
+        f"`{json.dumps(summary['scenario']['config'])}`); {st['episodes']} training and "
+        f"{st['heldout']} held-out episodes per style; MaxEnt IRL (discount "
+        f"{st['discount']}, L2 {st['l2']}). Elapsed {summary['elapsed_s']:.0f} s.", "",
         "| style | cosine(learned, true) | held-out feature-count rel. error | expert re-run (noise floor) | crash rate expert / learned |",
         "|---|---|---|---|---|",
     ]
@@ -301,7 +392,16 @@ def _write_report(tmp: Path, summary: dict, fits, heldout_parts, rollouts) -> No
         cr = d["heldout_crash_rate"]
         lines.append(f"| {s} | {d['cosine']:.3f} | {d['feature_count_rel_error']:.3f} | "
                      f"{d['feature_count_rel_error_expert_rerun']:.3f} | {cr['expert']:.2f} / {cr['learned']:.2f} |")
-    lines += ["", "## Weights", "", "| style | " + " | ".join(names) + " |", "|---" * (len(names) + 1) + "|"]
+    lines += ["", "## How the styles drive", "",
+              "The expert demonstrations (training episodes) and the learned rewards driven on the held-out seeds:", "",
+              "| style | driver | mean speed [m/s] | 90th pct speed [m/s] | mean time headway [s] | share in right lane "
+              "| lane changes per episode | crash rate |", "|---|---|---|---|---|---|---|---|"]
+    for s in styles:
+        for who, b in summary["styles"][s]["behaviour"].items():
+            lines.append(f"| {s} | {who} | {b['mean_speed']:.1f} | {b['speed_p90']:.1f} | {b['mean_time_headway']:.2f} | "
+                         f"{b['right_lane_share']:.2f} | {b['lane_changes_per_episode']:.1f} | {b['crash_rate']:.2f} |")
+    lines += ["", "![speed and headway per style](behaviour.png)", ""]
+    lines += ["## Weights", "", "| style | " + " | ".join(names) + " |", "|---" * (len(names) + 1) + "|"]
     for s in styles:
         d = summary["styles"][s]
         lines.append(f"| {s} (true) | " + " | ".join(f"{d['true_weights'].get(n, 0.0):.2f}" for n in names) + " |")
@@ -309,22 +409,43 @@ def _write_report(tmp: Path, summary: dict, fits, heldout_parts, rollouts) -> No
     lines += ["", "![weights](weights.png)", "", "![training curves](training.png)", "",
               "![feature counts](feature_counts.png)", ""]
     if "bayesian" in summary:
-        lines += ["## Bayesian IRL posteriors", ""]
-        for s, d in summary["bayesian"].items():
-            post = d.get("posterior") or {}
-            lines.append(f"- **{s}**: cosine(posterior mean, true) {_num(d.get('cosine_mean'), 3)}")
-            ws = post.get("weights") or {}
-            if ws:
-                lines.append("")
-                lines.append("  | feature | true | posterior mean | 90% interval |")
-                lines.append("  |---|---|---|---|")
-                true = summary["styles"].get(s, {}).get("true_weights", {})
-                for n, v in ws.items():
-                    lines.append(f"  | {n} | {true.get(n, 0.0):.2f} | {_num(v.get('mean'))} | "
-                                 f"[{_num(v.get('lo'))}, {_num(v.get('hi'))}] |")
-                lines.append(f"\n  max R-hat {_num(post.get('max_rhat'), 3)}, min ESS {_num(post.get('min_ess'), 0)}")
-        lines.append("")
+        lines += _bayesian_lines(summary)
     if "transfer" in summary:
         lines += ["## Transfer to new traffic", "", f"See [transfer/report.md](transfer/report.md) (scenario "
                   f"`{summary['transfer']['scenario']}`).", ""]
     (tmp / "report.md").write_text("\n".join(lines))
+
+
+def _bayesian_lines(summary: dict) -> list[str]:
+    lines = ["## Bayesian IRL posteriors", "",
+             "Likelihood: Boltzmann over the optimal Q (Ramachandran & Amir 2007) with the demonstrator's confidence "
+             "alpha inferred, prior N(0, 1) per weight. Under this likelihood only alpha x theta is identified: the data "
+             "fix the product, the N(0, 1) prior fixes the scale of theta, so raw posterior means sit on the prior's "
+             "scale, not the true weights' (the experts plan with the true weights at temperature 1). Compare "
+             "directions: the normalised posterior mean (mean of theta / |theta|) against the normalised true weights. "
+             f"A posterior is shown as a result only when every weight has split R-hat <= {RHAT_MAX} and bulk ESS >= "
+             f"{ESS_MIN:.0f}.", ""]
+    for s, d in summary["bayesian"].items():
+        post = d.get("posterior") or {}
+        ws = post.get("weights") or {}
+        ok = _converged(post)
+        diag = f"max R-hat {_num(post.get('max_rhat'), 3)}, min ESS {_num(post.get('min_ess'), 0)}"
+        if not ok:
+            lines += [f"- **{s}: WARNING - not converged ({diag}); the draws below are not a result.** "
+                      "Run longer (`drive-irl fit --method bayesian --samples 2000 --trajectory-length 2`).", ""]
+        else:
+            lines += [f"- **{s}**: converged ({diag}); cosine(posterior mean, true) {_num(d.get('cosine_mean'), 3)}", ""]
+        if ws:
+            true = summary["styles"].get(s, {}).get("true_weights", {})
+            tn = float(np.linalg.norm([true.get(n, 0.0) for n in ws])) or 1.0
+            unit = post.get("normalised_mean") or {}
+            lines.append("  | feature | true / norm | normalised posterior mean | true | posterior mean | 90% interval |")
+            lines.append("  |---|---|---|---|---|---|")
+            for n, v in ws.items():
+                lines.append(f"  | {n} | {true.get(n, 0.0) / tn:.2f} | {_num(unit.get(n))} | {true.get(n, 0.0):.2f} | "
+                             f"{_num(v.get('mean'))} | [{_num(v.get('lo'))}, {_num(v.get('hi'))}] |")
+            a = post.get("alpha_times_norm") or {}
+            if a:
+                lines.append(f"\n  alpha x |theta| posterior mean {_num(a.get('mean'))} (|true weights| {tn:.2f})")
+            lines.append("")
+    return lines

@@ -14,16 +14,23 @@ def cache(tmp_path_factory, monkeypatch):
     monkeypatch.setenv("DRIVE_IRL_CACHE", str(tmp_path_factory.getbasetemp() / "cache"))
 
 
-def test_demo_writes_its_folder_and_workers_do_not_change_the_results(tmp_path):
+def test_demo_writes_its_folder_and_workers_do_not_change_the_results(tmp_path, monkeypatch):
     pytest.importorskip("dask.distributed")
+    lines = []
     kw = dict(scenario="tiny", styles=("speedy", "cautious"), episodes=3, heldout=2, explore_episodes=3,
-              transfer=None, bayesian=False,
-              log=lambda s: None)
-    serial = run_demo(tmp_path / "serial", workers=1, **kw)
-    parallel = run_demo(tmp_path / "parallel", workers=2, **kw)
+              transfer=None, bayesian=False)
+    serial = run_demo(tmp_path / "serial", workers=1, log=lines.append, **kw)
+    # an empty cache: the parallel run explores and refines its world model on the workers, in chunks
+    monkeypatch.setenv("DRIVE_IRL_CACHE", str(tmp_path / "cache-parallel"))
+    parallel = run_demo(tmp_path / "parallel", workers=2, log=lambda s: None, **kw)
+    assert list((tmp_path / "cache-parallel").glob("world-tiny-*.parquet"))
     for name in ("report.md", "summary.json", "demos.parquet", "heldout.parquet", "rewards/speedy.json",
-                 "weights.png"):
+                 "weights.png", "behaviour.png", "feature_counts.png"):
         assert (tmp_path / "serial" / name).exists(), name
+    # the last line says where the report is and how long the run took
+    assert lines[-1].startswith("done in ") and lines[-1].endswith(f"report: {tmp_path / 'serial' / 'report.md'}")
+    report = (tmp_path / "serial" / "report.md").read_text()
+    assert "## How the styles drive" in report and "| speedy | expert |" in report
     assert not list(tmp_path.glob(".serial.*"))  # the temporary folder was published, not left behind
     pd.testing.assert_frame_equal(read_table(tmp_path / "parallel" / "demos.parquet"),
                                   read_table(tmp_path / "serial" / "demos.parquet"))
@@ -33,3 +40,22 @@ def test_demo_writes_its_folder_and_workers_do_not_change_the_results(tmp_path):
         assert p["feature_count_rel_error"] == pytest.approx(s["feature_count_rel_error"])
     saved = json.loads((tmp_path / "serial" / "summary.json").read_text())
     assert set(saved["styles"]) == {"speedy", "cautious"}
+
+
+def test_report_never_shows_an_unconverged_posterior_as_a_result():
+    from drive_irl.demo import ESS_MIN, RHAT_MAX, _bayesian_lines
+
+    def post(rhat, ess):
+        return {"weights": {"speed": {"mean": 0.8, "lo": 0.2, "hi": 1.4}}, "normalised_mean": {"speed": 0.9},
+                "max_rhat": rhat, "min_ess": ess, "alpha_times_norm": {"mean": 3.1}}
+
+    summary = {"styles": {"a": {"true_weights": {"speed": 3.0}}, "b": {"true_weights": {"speed": 3.0}},
+                          "c": {"true_weights": {"speed": 3.0}}},
+               "bayesian": {"a": {"posterior": post(1.405, 4.0), "cosine_mean": 0.9},
+                            "b": {"posterior": post(RHAT_MAX, ESS_MIN), "cosine_mean": 0.99},
+                            "c": {"posterior": {"weights": None}, "cosine_mean": None}}}
+    text = "\n".join(_bayesian_lines(summary))
+    assert "**a: WARNING - not converged (max R-hat 1.405, min ESS 4)" in text
+    assert "**b**: converged" in text and "b: WARNING" not in text
+    assert "**c: WARNING - not converged" in text  # no diagnostics at all is not convergence
+    assert "only alpha x theta is identified" in text  # the scale of the posterior means is explained

@@ -1,4 +1,6 @@
-"""The analyst notebooks run top to bottom on small settings (DRIVE_IRL_QUICK=1) in this interpreter's kernel.
+"""The analyst notebooks run top to bottom on small settings (DRIVE_IRL_QUICK=1) in this interpreter's kernel,
+started from ``notebooks/`` as Jupyter starts them; the committed copies open with their question and carry the
+(small) outputs of a quick run.
 
 Each takes well under a minute on small settings (about 15-40 s on an idle two-core machine), so all three are in
 the default run.
@@ -23,7 +25,7 @@ def _run(name: str, tmp_path: Path, monkeypatch, timeout: int = 600):
     nb = nbformat.read(path, as_version=4)
     # "python3" resolves to the interpreter running the tests (jupyter_client substitutes sys.executable)
     NotebookClient(nb, kernel_name="python3", timeout=timeout,
-                   resources={"metadata": {"path": str(path.parents[1])}}).execute()
+                   resources={"metadata": {"path": str(path.parent)}}).execute()  # cwd notebooks/, as Jupyter
     outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
     errors = [o for o in outputs if o.get("output_type") == "error"]
     assert not errors, errors
@@ -51,3 +53,15 @@ def test_03_route_prediction(tmp_path, monkeypatch):
     assert len(images) >= 2  # training curves, held-out metrics
     text = "".join(str(o.get("data", {}).get("text/plain", "")) for o in outputs)
     assert "exact_match" in text and "shortest" in text
+
+
+def test_committed_notebooks_open_with_their_question_and_carry_small_outputs():
+    for path in sorted(NOTEBOOKS.glob("*.ipynb")):
+        nb = nbformat.read(path, as_version=4)
+        first = nb.cells[0]
+        assert first.cell_type == "markdown" and first.source.startswith("# "), path.name
+        assert "**Question:" in first.source.split("\n\n")[1], path.name  # right below the title
+        outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+        assert outputs and all(c.get("execution_count") for c in nb.cells if c.cell_type == "code"), path.name
+        assert not [o for o in outputs if o.get("output_type") == "error"], path.name
+        assert path.stat().st_size < 400_000, f"{path.name}: {path.stat().st_size} bytes; keep saved outputs small"

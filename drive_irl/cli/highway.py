@@ -12,21 +12,32 @@ from drive_irl.errors import DriveIRLError
 
 
 def register(reg) -> None:
-    p = reg.top.add_parser("demo", help="the whole loop on the default scenario: experts -> MaxEnt IRL -> report")
-    p.add_argument("--out", default="runs/demo", help="run folder (default runs/demo)")
-    p.add_argument("--scenario", default="default",
-                   help="training scenario: name (scenarios/highway/NAME.toml) or TOML file (default 'default')")
+    p = reg.top.add_parser(
+        "demo", help="the whole loop: experts -> demonstrations -> MaxEnt IRL -> held-out -> transfer -> report",
+        description="The main job, end to end: expert driver styles with known rewards drive in highway-env, MaxEnt "
+                    "IRL learns each reward back from their demonstrations, the learned rewards drive the held-out "
+                    "traffic seeds and a new-traffic scenario, and a report with plots is written to --out. The "
+                    "quick demo (default, a few minutes on 2 cores) drives the light-traffic 'demo' scenario; --full "
+                    "is the long run behind the README's tables. Options given explicitly override the preset.")
+    p.add_argument("--full", action="store_true",
+                   help="the long run: busy 'default' scenario, 60 training / 10 held-out episodes per style, 60 "
+                        "exploratory episodes, 10 transfer episodes, Bayesian posteriors (tens of minutes)")
+    p.add_argument("--out", default=None, help="run folder (default runs/demo, with --full runs/demo-full)")
+    p.add_argument("--scenario", default=None,
+                   help="training scenario: name (scenarios/highway/NAME.toml) or TOML file (default 'demo'; "
+                        "--full: 'default')")
     p.add_argument("--styles", default="speedy,cautious,keep-right", help="comma-separated style names")
-    p.add_argument("--episodes", type=int, default=60, help="training episodes per style")
-    p.add_argument("--heldout", type=int, default=10, help="held-out episodes per style")
-    p.add_argument("--explore-episodes", type=int, default=60, help="exploratory episodes for the world model")
+    p.add_argument("--episodes", type=int, default=None, help="training episodes per style (default 30; --full 60)")
+    p.add_argument("--heldout", type=int, default=None, help="held-out episodes per style (default 8; --full 10)")
+    p.add_argument("--explore-episodes", type=int, default=None,
+                   help="exploratory episodes for the world model (default 30; --full 60)")
     p.add_argument("--seed", type=int, default=0,
                    help="base seed of the experts' traffic and actions (default 0; the same seed gives the same run)")
     p.add_argument("--transfer", default="dense", help="new-traffic scenario for the transfer evaluation ('' for none)")
-    p.add_argument("--transfer-episodes", type=int, default=10,
-                   help="seeded episodes per driver and style in the transfer scenario (default 10)")
-    p.add_argument("--bayesian", action=argparse.BooleanOptionalAction, default=True,
-                   help="also sample Bayesian IRL posteriors per style (when available)")
+    p.add_argument("--transfer-episodes", type=int, default=None,
+                   help="seeded episodes per driver and style in the transfer scenario (default 5; --full 10)")
+    p.add_argument("--bayesian", action=argparse.BooleanOptionalAction, default=None,
+                   help="also sample Bayesian IRL posteriors per style (default: off; --full: on)")
     p.add_argument("--workers", type=int, default=2,
                    help="dask LocalCluster worker processes for rollouts and fits (default 2; 1: no cluster); "
                         "the results do not depend on it")
@@ -71,9 +82,18 @@ def register(reg) -> None:
 
 
 def _demo(a) -> int:
-    from drive_irl.demo import run_demo
+    from drive_irl.demo import FULL, QUICK, run_demo
 
+    preset = FULL if a.full else QUICK
+    opt = {k: (getattr(a, k) if getattr(a, k) is not None else preset[k])
+           for k in ("scenario", "episodes", "heldout", "explore_episodes", "transfer_episodes", "bayesian")}
+    for k in ("episodes", "heldout", "explore_episodes", "transfer_episodes", "workers"):
+        v = opt.get(k, getattr(a, k, None))
+        if v is not None and v < 1:
+            raise DriveIRLError(f"--{k.replace('_', '-')} must be >= 1, got {v}")
     styles = [s for s in a.styles.split(",") if s]
+    if not styles:
+        raise DriveIRLError(f"--styles: expected comma-separated style names, got {a.styles!r}")
     transfer = a.transfer or None
     if transfer:
         try:
@@ -81,7 +101,7 @@ def _demo(a) -> int:
         except ImportError:
             print("drive-irl demo: transfer evaluation not available; skipping it")
             transfer = None
-    bayes = a.bayesian
+    bayes = opt.pop("bayesian")
     if bayes:
         try:
             from drive_irl.irl import bayesian  # noqa: F401
@@ -89,9 +109,10 @@ def _demo(a) -> int:
             bayes = hasattr(bayesian, "fit_bayesian")
         except ImportError:
             bayes = False
-    run_demo(a.out, scenario=a.scenario, styles=styles, episodes=a.episodes, heldout=a.heldout,
-             explore_episodes=a.explore_episodes, seed=a.seed, transfer=transfer,
-             transfer_episodes=a.transfer_episodes, bayesian=bayes, workers=a.workers)
+    out = a.out or ("runs/demo-full" if a.full else "runs/demo")
+    run_demo(out, styles=styles, seed=a.seed, transfer=transfer, bayesian=bayes, workers=a.workers,
+             transfer_explore_episodes=preset["transfer_explore_episodes"],
+             transfer_refine_episodes=preset["transfer_refine_episodes"], **opt)
     return 0
 
 

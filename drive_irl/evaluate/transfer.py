@@ -578,7 +578,8 @@ def evaluate_transfer(
         m_learned, _ = world_model_fn(refine_styles=learned_styles, progress=bar.update, **wm)
         bar.close()
     else:
-        world_model_fn(**wm)  # the shared exploration first (cached), then both refinements side by side
+        # the shared exploration first (cached; highway-env's on the workers), then both refinements side by side
+        world_model_fn(**wm, **({} if is_sumo else {"client": client}))
         (m_expert, _), (m_learned, _) = run_calls(world_model_fn, [
             dict(refine_styles=[truth[s] for s in styles], **wm), dict(refine_styles=learned_styles, **wm)], client)
 
@@ -899,10 +900,12 @@ def _plots(tmp: Path, res: dict, per: dict, styles: list[str], drivers: list[str
         ax.set_xticks(x, styles, rotation=30, ha="right")
         ax.set_title(title, fontsize=10)
         ax.axhline(0, color="k", lw=0.5)
-    axes[0].legend(fontsize=7)
+    # one legend for all panels, below them: inside a panel it covered bars
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(drivers), fontsize=8, frameon=False)
     fig.suptitle(f"transfer to '{res['scenario']['name']}': {res['settings']['episodes']} episodes per driver "
                  "(95% intervals)", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(tmp / "metrics.png", dpi=110)
     plt.close(fig)
     for key, xlabel, bins in [("thw", "time headway [s] (4 = no leader within range)", np.linspace(0, HEADWAY_CLIP, 21)),

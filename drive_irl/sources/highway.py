@@ -456,18 +456,32 @@ def world_model(
     discount: float = 0.9,
     cache: bool = True,
     progress=None,
+    client: Any = None,
 ) -> tuple[DrivingMDP, pd.DataFrame]:
     """The driving MDP a scenario's experts plan on, with the exploratory table it was estimated from.
 
     Exploration with random meta-actions covers low speeds and crashes; ``refine_styles`` adds episodes driven
     by those styles on the first model, so that the states good drivers reach are covered too. The tables
     are cached under ``$DRIVE_IRL_CACHE`` (default ``~/.cache/drive_irl``) by scenario fingerprint and seed.
+    With a dask ``client`` the exploratory and refinement episodes run in chunks on its workers
+    (:func:`drive_irl.parallel.collect_chunked`: the same tables, so the same cache entries).
     """
     base = {"v": 3, "sc": scenario.fingerprint(), "seed": seed, "ep": episodes or scenario.explore_episodes}
+    if client is None:
+        explore_fn = lambda: explore(scenario, episodes=episodes, seed=seed, progress=progress)
+        collect_fn: Callable[..., pd.DataFrame] = collect
+    else:
+        from functools import partial
+
+        from drive_irl.parallel import collect_chunked
+
+        collect_fn = partial(collect_chunked, client=client, chunk=4)  # 8 refinement episodes: both workers
+        explore_fn = lambda: collect_fn(  # explore() on the workers
+            scenario, explore_policy, episodes=episodes or scenario.explore_episodes, seed=seed, style="explore",
+            first_episode=EXPLORE_EPISODE_BASE, progress=progress)
     return estimate_world_model(
-        scenario, base=base, cache_prefix=f"world-{scenario.name}",
-        explore_fn=lambda: explore(scenario, episodes=episodes, seed=seed, progress=progress),
-        collect_fn=collect, seed=seed, refine_styles=refine_styles, refine_episodes=refine_episodes,
+        scenario, base=base, cache_prefix=f"world-{scenario.name}", explore_fn=explore_fn,
+        collect_fn=collect_fn, seed=seed, refine_styles=refine_styles, refine_episodes=refine_episodes,
         features=features, discount=discount, cache=cache, progress=progress)
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import nbformat
 from nbclient import NotebookClient
+from nbclient.util import run_sync
 
 HERE = Path(__file__).resolve().parent
 
@@ -31,8 +32,8 @@ def main(names: list[str]) -> int:
                                     resources={"metadata": {"path": str(HERE)}})
             with client.setup_kernel():
                 # modest PNGs: the saved notebook is read on GitHub, not printed
-                client.kc.execute_interactive("import matplotlib; matplotlib.rcParams['figure.dpi'] = 80",
-                                              timeout=60)
+                run_sync(client.kc.execute_interactive)(
+                    "import matplotlib; matplotlib.rcParams['figure.dpi'] = 80", timeout=60)
                 for index, cell in enumerate(nb.cells):
                     client.execute_cell(cell, index)
             nbformat.write(nb, path)

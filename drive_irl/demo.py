@@ -44,9 +44,9 @@ __all__ = ["run_demo", "heldout_feature_error", "DEFAULT_STYLES", "QUICK", "FULL
 DEFAULT_STYLES = ("speedy", "cautious", "keep-right")
 
 #: ``make demo``: light traffic (the styles differ visibly), a few minutes on two cores.
-QUICK: dict[str, Any] = {"scenario": "demo", "episodes": 30, "heldout": 8, "explore_episodes": 30,
-                         "transfer": "dense", "transfer_episodes": 5, "transfer_explore_episodes": 30,
-                         "transfer_refine_episodes": 4, "bayesian": False}
+QUICK: dict[str, Any] = {"scenario": "demo", "episodes": 30, "heldout": 5, "explore_episodes": 30,
+                         "transfer": "dense", "transfer_episodes": 3, "transfer_explore_episodes": 20,
+                         "transfer_refine_episodes": 3, "bayesian": False}
 #: ``drive-irl demo --full``: the README's tables (busy default scenario, more episodes, Bayesian posteriors).
 FULL: dict[str, Any] = {"scenario": "default", "episodes": 60, "heldout": 10, "explore_episodes": 60,
                         "transfer": "dense", "transfer_episodes": 10, "transfer_explore_episodes": None,

@@ -28,14 +28,14 @@ def register(reg) -> None:
                         "--full: 'default')")
     p.add_argument("--styles", default="speedy,cautious,keep-right", help="comma-separated style names")
     p.add_argument("--episodes", type=int, default=None, help="training episodes per style (default 30; --full 60)")
-    p.add_argument("--heldout", type=int, default=None, help="held-out episodes per style (default 8; --full 10)")
+    p.add_argument("--heldout", type=int, default=None, help="held-out episodes per style (default 5; --full 10)")
     p.add_argument("--explore-episodes", type=int, default=None,
                    help="exploratory episodes for the world model (default 30; --full 60)")
     p.add_argument("--seed", type=int, default=0,
                    help="base seed of the experts' traffic and actions (default 0; the same seed gives the same run)")
     p.add_argument("--transfer", default="dense", help="new-traffic scenario for the transfer evaluation ('' for none)")
     p.add_argument("--transfer-episodes", type=int, default=None,
-                   help="seeded episodes per driver and style in the transfer scenario (default 5; --full 10)")
+                   help="seeded episodes per driver and style in the transfer scenario (default 3; --full 10)")
     p.add_argument("--bayesian", action=argparse.BooleanOptionalAction, default=None,
                    help="also sample Bayesian IRL posteriors per style (default: off; --full: on)")
     p.add_argument("--workers", type=int, default=2,

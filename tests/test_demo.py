@@ -14,32 +14,57 @@ def cache(tmp_path_factory, monkeypatch):
     monkeypatch.setenv("DRIVE_IRL_CACHE", str(tmp_path_factory.getbasetemp() / "cache"))
 
 
-def test_demo_writes_its_folder_and_workers_do_not_change_the_results(tmp_path, monkeypatch):
-    pytest.importorskip("dask.distributed")
+KW = dict(scenario="tiny", styles=("speedy", "cautious"), episodes=3, heldout=2, explore_episodes=3, transfer=None,
+          bayesian=False)
+
+
+def test_demo_writes_its_folder_and_says_where_the_report_is(tmp_path):
     lines = []
-    kw = dict(scenario="tiny", styles=("speedy", "cautious"), episodes=3, heldout=2, explore_episodes=3,
-              transfer=None, bayesian=False)
-    serial = run_demo(tmp_path / "serial", workers=1, log=lines.append, **kw)
-    # an empty cache: the parallel run explores and refines its world model on the workers, in chunks
-    monkeypatch.setenv("DRIVE_IRL_CACHE", str(tmp_path / "cache-parallel"))
-    parallel = run_demo(tmp_path / "parallel", workers=2, log=lambda s: None, **kw)
-    assert list((tmp_path / "cache-parallel").glob("world-tiny-*.parquet"))
+    run_demo(tmp_path / "serial", workers=1, log=lines.append, **KW)
     for name in ("report.md", "summary.json", "demos.parquet", "heldout.parquet", "rewards/speedy.json",
                  "weights.png", "behaviour.png", "feature_counts.png"):
         assert (tmp_path / "serial" / name).exists(), name
+    assert not list(tmp_path.glob(".serial.*"))  # the temporary folder was published, not left behind
     # the last line says where the report is and how long the run took
     assert lines[-1].startswith("done in ") and lines[-1].endswith(f"report: {tmp_path / 'serial' / 'report.md'}")
     report = (tmp_path / "serial" / "report.md").read_text()
     assert "## How the styles drive" in report and "| speedy | expert |" in report
-    assert not list(tmp_path.glob(".serial.*"))  # the temporary folder was published, not left behind
+    saved = json.loads((tmp_path / "serial" / "summary.json").read_text())
+    assert set(saved["styles"]) == {"speedy", "cautious"}
+    assert saved["styles"]["speedy"]["behaviour"]["expert"]["mean_speed"] > 0
+
+
+def test_world_model_on_workers_is_the_serial_one():
+    """Exploration and refinement in chunks on a client give the same table (fast: an in-process client)."""
+    pytest.importorskip("dask.distributed")
+    from drive_irl.parallel import close_client, dask_client
+    from drive_irl.sources.highway import load_scenario, load_style, world_model
+
+    sc, st = load_scenario("tiny"), load_style("speedy")
+    kw = dict(episodes=5, refine_styles=[st], refine_episodes=2, cache=False)  # 5 = two chunks of collect_chunked
+    _, serial = world_model(sc, **kw)
+    client = dask_client(workers=2, processes=False)
+    try:
+        _, chunked = world_model(sc, client=client, **kw)
+    finally:
+        close_client(client)
+    pd.testing.assert_frame_equal(chunked, serial)
+
+
+@pytest.mark.slow  # two demo runs and a process cluster; the two fast tests above cover folder and chunking
+def test_workers_do_not_change_the_demo_results(tmp_path, monkeypatch):
+    pytest.importorskip("dask.distributed")
+    serial = run_demo(tmp_path / "serial", workers=1, log=lambda s: None, **KW)
+    # an empty cache: the parallel run explores and refines its world model on the workers, in chunks
+    monkeypatch.setenv("DRIVE_IRL_CACHE", str(tmp_path / "cache-parallel"))
+    parallel = run_demo(tmp_path / "parallel", workers=2, log=lambda s: None, **KW)
+    assert list((tmp_path / "cache-parallel").glob("world-tiny-*.parquet"))
     pd.testing.assert_frame_equal(read_table(tmp_path / "parallel" / "demos.parquet"),
                                   read_table(tmp_path / "serial" / "demos.parquet"))
     for style, s in serial["styles"].items():
         p = parallel["styles"][style]
         assert p["learned_weights"] == pytest.approx(s["learned_weights"])
         assert p["feature_count_rel_error"] == pytest.approx(s["feature_count_rel_error"])
-    saved = json.loads((tmp_path / "serial" / "summary.json").read_text())
-    assert set(saved["styles"]) == {"speedy", "cautious"}
 
 
 def test_report_never_shows_an_unconverged_posterior_as_a_result():

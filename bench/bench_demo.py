@@ -40,7 +40,7 @@ def run_demo(tree: Path, args: list[str], work: Path, label: str) -> dict:
     cmd = [sys.executable, "-m", "drive_irl", "demo", "--out", str(out), *args]
     print(f"== {label}: {' '.join(cmd[1:])} (code: {tree})", flush=True)
     cpu0, t0 = _cpu_children(), time.perf_counter()
-    proc = subprocess.run(cmd, cwd=tree, env=env, capture_output=True, text=True)
+    proc = subprocess.run(cmd, cwd=tree, env=env, capture_output=True, text=True, check=False)
     wall, cpu = time.perf_counter() - t0, _cpu_children() - cpu0
     if proc.returncode != 0:
         sys.exit(f"{label} failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
@@ -80,8 +80,10 @@ def main(argv: list[str] | None = None) -> int:
                           "load_avg_1min_after": round(load_after, 2)}, "runs": runs}
     out = Path(a.out)
     out.with_suffix(".json").write_text(json.dumps(result, indent=2))
-    md = [f"`python bench/bench_demo.py {' '.join(argv if argv is not None else sys.argv[1:])}`: {os.cpu_count()} CPUs, "
-          f"1-min load average {load:.1f} before / {load_after:.1f} after (other jobs on the machine).", "",
+    cmd = " ".join(argv if argv is not None else sys.argv[1:])
+    head = (f"`python bench/bench_demo.py {cmd}`: {os.cpu_count()} CPUs, 1-min load average {load:.1f} before / "
+            f"{load_after:.1f} after (other jobs on the machine).")
+    md = [head, "",
           "| run | command | scenario | wall [s] | CPU [s] | cosine per style | experts' mean speed [m/s] |",
           "|---|---|---|---|---|---|---|"]
     for r in runs:

@@ -14,8 +14,8 @@ def cache(tmp_path_factory, monkeypatch):
     monkeypatch.setenv("DRIVE_IRL_CACHE", str(tmp_path_factory.getbasetemp() / "cache"))
 
 
-KW = dict(scenario="tiny", styles=("speedy", "cautious"), episodes=3, heldout=2, explore_episodes=3, transfer=None,
-          bayesian=False)
+KW = {"scenario": "tiny", "styles": ("speedy", "cautious"), "episodes": 3, "heldout": 2, "explore_episodes": 3,
+      "transfer": None, "bayesian": False}
 
 
 def test_demo_writes_its_folder_and_says_where_the_report_is(tmp_path):
@@ -41,7 +41,7 @@ def test_world_model_on_workers_is_the_serial_one():
     from drive_irl.sources.highway import load_scenario, load_style, world_model
 
     sc, st = load_scenario("tiny"), load_style("speedy")
-    kw = dict(episodes=5, refine_styles=[st], refine_episodes=2, cache=False)  # 5 = two chunks of collect_chunked
+    kw = {"episodes": 5, "refine_styles": [st], "refine_episodes": 2, "cache": False}  # 5: two chunks of 4 and 1
     _, serial = world_model(sc, **kw)
     client = dask_client(workers=2, processes=False)
     try:

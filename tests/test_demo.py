@@ -84,3 +84,14 @@ def test_report_never_shows_an_unconverged_posterior_as_a_result():
     assert "**b**: converged" in text and "b: WARNING" not in text
     assert "**c: WARNING - not converged" in text  # no diagnostics at all is not convergence
     assert "only alpha x theta is identified" in text  # the scale of the posterior means is explained
+
+
+def test_demo_cli_refuses_bad_options_before_writing_anything(tmp_path, capsys):
+    from drive_irl.cli import main
+
+    for args, msg in ((["--episodes", "0"], "--episodes must be >= 1, got 0"),
+                      (["--full", "--heldout", "-1"], "--heldout must be >= 1, got -1"),
+                      (["--styles", ","], "--styles: expected comma-separated style names")):
+        assert main(["demo", "--out", str(tmp_path / "run"), *args]) == 2
+        assert msg in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from drive_irl.errors import DriveIRLWarning
-from drive_irl.schema import TrajectoryError, complete, infer_actions, read_table, validate, write_table
+from drive_irl.schema import TrajectoryError, complete, infer_actions, read_table, validate
 
 ISSUE_COLUMNS = ["episode", "vehicle", "t", "x", "y", "speed", "accel", "lane", "edge", "gap", "leader_speed",
                  "crashed", "action", "style"]

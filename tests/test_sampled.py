@@ -12,7 +12,7 @@ import pytest
 from drive_irl.cli import main
 from drive_irl.features.candidates import CandidateConfig, CandidateSet, _quartic, _quintic, candidate_sets
 from drive_irl.irl.sampled import candidate_loglik, fit_sampled
-from drive_irl.schema import complete, coerce, read_table
+from drive_irl.schema import coerce, complete, read_table
 
 DATA = Path(__file__).resolve().parent / "data"
 

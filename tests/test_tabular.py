@@ -103,6 +103,7 @@ def test_policy_evaluation_warm_start_matches_direct():
 
 def test_logsumexp_rows_matches_scipy_with_masked_actions():
     from scipy.special import logsumexp
+
     from drive_irl.mdp.tabular import _logsumexp_rows
 
     rng = np.random.default_rng(0)

@@ -13,7 +13,8 @@ def register(reg) -> None:
     p = reg.top.add_parser("export", help="export a reward file for planners: json, sumo-weights, torchscript")
     p.add_argument("--reward", required=True, help="reward JSON (drive_irl format, any version up to this one's)")
     p.add_argument("--format", required=True, choices=["json", "sumo-weights", "torchscript", "cost-table"],
-                   help="json: the reward file; sumo-weights: SUMO edge-data file (needs a SUMO network); "
+                   help="json: the reward file in this version's schema; sumo-weights: a duarouter edge-weight file of a "
+                        "route reward (needs a SUMO network); "
                         "torchscript: a scripted module; cost-table: CSV of the learned cost of every turn "
                         "(from, to, cost) of a route reward on --net or --links/--turns")
     p.add_argument("--net", default=None, help="sumo-weights / cost-table: SUMO .net.xml (default: the network the reward was fitted on)")
@@ -33,11 +34,13 @@ def register(reg) -> None:
     p.add_argument("--reward", required=True,
                    help="reward JSON: kind 'driving' (linear or deep) or 'tabular' of the scenario's driving MDP")
     p.add_argument("--scenario", required=True, help="scenario name (scenarios/highway/NAME.toml) or TOML file")
-    p.add_argument("--episodes", type=int, required=True)
+    p.add_argument("--episodes", type=int, required=True, help="seeded episodes to drive")
     p.add_argument("--seed", type=int, default=900_000, help="first traffic seed (default 900000, the transfer evaluation's)")
     p.add_argument("--explore-episodes", type=int, default=None, help="exploratory episodes of the world model (default: the scenario's)")
     p.add_argument("--refine-episodes", type=int, default=8, help="episodes driven by the reward to refine the world model")
-    p.add_argument("--world-model", choices=["refined", "explore"], default="refined")
+    p.add_argument("--world-model", choices=["refined", "explore"], default="refined",
+                   help="the planner's driving MDP: from exploratory runs refined with episodes driven by the reward "
+                        "(default), or from the exploratory runs only")
     p.add_argument("--true-style", default=None,
                    help="true reward for true_return: style name or weights file (default: the reward's style, if known)")
     p.add_argument("--json", default=None, help="write the result as JSON to this file")
@@ -76,6 +79,9 @@ def _export(a) -> int:
         ex.export_torchscript(r, out, force=a.force)
         print(f"wrote {out} (torch.jit.load; input columns: {', '.join(ex.network_inputs(r))})")
     else:
+        if r.kind != "route":  # before the network: a driving reward has none, and --net would not help
+            raise DriveIRLError(f"{a.reward}: kind is '{r.kind}'; --format sumo-weights exports a 'route' reward "
+                                "(from drive-irl routes fit); a driving reward exports as json or torchscript")
         net = a.net or r.provenance.get("net")
         if not net:
             raise DriveIRLError(f"{a.reward}: field 'provenance.net' does not name the network; pass --net NET.net.xml")
@@ -153,7 +159,7 @@ def _drive(a) -> int:
     with tqdm(desc="drive", disable=None) as bar:
         res = closed_loop(r, a.scenario, episodes=a.episodes, seed=a.seed, explore_episodes=a.explore_episodes,
                           refine_episodes=a.refine_episodes, learned_model=a.world_model, true_weights=truth,
-                          name=Path(a.reward).stem, progress=bar.update)
+                          name=str(a.reward), progress=bar.update)
     out = {"reward": str(a.reward), "metrics": res.metrics, "settings": res.settings,
            "episodes": res.episodes.reset_index().to_dict("records")}
     text = json.dumps(jsonable(out), indent=2)

@@ -10,18 +10,32 @@ from drive_irl.errors import DriveIRLError
 
 
 def register(reg) -> None:
-    p = reg.top.add_parser("demo", help="the whole loop on the default scenario: experts -> MaxEnt IRL -> report")
-    p.add_argument("--out", default="runs/demo", help="run folder (default runs/demo)")
-    p.add_argument("--scenario", default="default")
+    p = reg.top.add_parser(
+        "demo", help="the whole loop: experts -> demonstrations -> MaxEnt IRL -> held-out -> transfer -> report",
+        description="The main job, end to end: expert driver styles with known rewards drive in highway-env, MaxEnt "
+                    "IRL learns each reward back from their demonstrations, the learned rewards drive the held-out "
+                    "traffic seeds and a new-traffic scenario, and a report with plots is written to --out. The "
+                    "quick demo (default, a few minutes on 2 cores) drives the light-traffic 'demo' scenario; --full "
+                    "is the long run behind the README's tables. Options given explicitly override the preset.")
+    p.add_argument("--full", action="store_true",
+                   help="the long run: busy 'default' scenario, 60 training / 10 held-out episodes per style, 60 "
+                        "exploratory episodes, 10 transfer episodes, Bayesian posteriors (tens of minutes)")
+    p.add_argument("--out", default=None, help="run folder (default runs/demo, with --full runs/demo-full)")
+    p.add_argument("--scenario", default=None,
+                   help="training scenario: name (scenarios/highway/NAME.toml) or TOML file (default 'demo'; "
+                        "--full: 'default')")
     p.add_argument("--styles", default="speedy,cautious,keep-right", help="comma-separated style names")
-    p.add_argument("--episodes", type=int, default=60, help="training episodes per style")
-    p.add_argument("--heldout", type=int, default=10, help="held-out episodes per style")
-    p.add_argument("--explore-episodes", type=int, default=60, help="exploratory episodes for the world model")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--episodes", type=int, default=None, help="training episodes per style (default 30; --full 60)")
+    p.add_argument("--heldout", type=int, default=None, help="held-out episodes per style (default 5; --full 10)")
+    p.add_argument("--explore-episodes", type=int, default=None,
+                   help="exploratory episodes for the world model (default 30; --full 60)")
+    p.add_argument("--seed", type=int, default=0,
+                   help="base seed of the experts' traffic and actions (default 0; the same seed gives the same run)")
     p.add_argument("--transfer", default="dense", help="new-traffic scenario for the transfer evaluation ('' for none)")
-    p.add_argument("--transfer-episodes", type=int, default=10)
-    p.add_argument("--bayesian", action=argparse.BooleanOptionalAction, default=True,
-                   help="also sample Bayesian IRL posteriors per style (when available)")
+    p.add_argument("--transfer-episodes", type=int, default=None,
+                   help="seeded episodes per driver and style in the transfer scenario (default 3; --full 10)")
+    p.add_argument("--bayesian", action=argparse.BooleanOptionalAction, default=None,
+                   help="also sample Bayesian IRL posteriors per style (default: off; --full: on)")
     p.add_argument("--workers", type=int, default=2,
                    help="dask LocalCluster worker processes for rollouts and fits (default 2; 1: no cluster); "
                         "the results do not depend on it")
@@ -30,8 +44,9 @@ def register(reg) -> None:
     p = reg.collect.add_parser("highway", help="roll out expert styles in highway-env")
     p.add_argument("--scenario", required=True, help="scenario name (scenarios/highway/NAME.toml) or TOML file")
     p.add_argument("--style", required=True, help="style name(s), comma-separated, or a weights .json/.toml file")
-    p.add_argument("--episodes", type=int, required=True)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--episodes", type=int, required=True, help="episodes per style")
+    p.add_argument("--seed", type=int, default=0,
+                   help="traffic seed of the first episode (style j, episode i: seed + 1000 j + i; default 0)")
     p.add_argument("--explore-episodes", type=int, default=None,
                    help="exploratory episodes for the world model (default: the scenario's)")
     p.add_argument("--no-dynamics", action="store_true",
@@ -59,7 +74,8 @@ def register(reg) -> None:
     p.add_argument("--decision-every", type=float, default=1.0, metavar="S",
                    help="sampled: seconds between a vehicle's decision points (default 1)")
     p.add_argument("--dynamics", default=None, help="extra trajectory table for the transition estimate")
-    p.add_argument("--discount", type=float, default=0.9)
+    p.add_argument("--discount", type=float, default=0.9,
+                   help="discount factor of the driving MDP, in (0, 1) (default 0.9, the experts' planner's)")
     p.add_argument("--l2", type=float, default=None,
                    help="L2 penalty (default 1e-3 on the linear weights; deep: 1e-2 on the network's weights)")
     p.add_argument("--hidden", default="32,32", help="deep: hidden layer widths (default 32,32)")
@@ -75,21 +91,28 @@ def register(reg) -> None:
     p.add_argument("--workers", type=int, default=0,
                    help="bayesian: run the chains in up to this many processes (default 0: one per chain, at most "
                         "the number of CPUs; 1: one after the other here); the draws are the same either way")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int, default=0, help="seed of the bayesian chains and the deep network's initialisation")
     p.add_argument("--out", required=True, help="output folder: one reward JSON per group + summary.json")
     p.add_argument("--force", action="store_true", help="write into an existing, non-empty --out folder")
     p.set_defaults(func=_fit)
 
 
 def _demo(a) -> int:
-    from drive_irl.demo import run_demo
-    from drive_irl.validate import nonneg_int, positive_int
+    from drive_irl.demo import FULL, QUICK, run_demo
+    from drive_irl.validate import nonneg_int
 
-    for opt in ("episodes", "heldout", "explore_episodes", "transfer_episodes", "workers"):
-        positive_int("--" + opt.replace("_", "-"), getattr(a, opt))
     nonneg_int("--seed", a.seed)
 
+    preset = FULL if a.full else QUICK
+    opt = {k: (getattr(a, k) if getattr(a, k) is not None else preset[k])
+           for k in ("scenario", "episodes", "heldout", "explore_episodes", "transfer_episodes", "bayesian")}
+    for k in ("episodes", "heldout", "explore_episodes", "transfer_episodes", "workers"):
+        v = opt.get(k, getattr(a, k, None))
+        if v is not None and v < 1:
+            raise DriveIRLError(f"--{k.replace('_', '-')} must be >= 1, got {v}")
     styles = [s for s in a.styles.split(",") if s]
+    if not styles:
+        raise DriveIRLError(f"--styles: expected comma-separated style names, got {a.styles!r}")
     transfer = a.transfer or None
     if transfer:
         try:
@@ -97,7 +120,7 @@ def _demo(a) -> int:
         except ImportError:
             print("drive-irl demo: transfer evaluation not available; skipping it")
             transfer = None
-    bayes = a.bayesian
+    bayes = opt.pop("bayesian")
     if bayes:
         try:
             from drive_irl.irl import bayesian  # noqa: F401
@@ -111,9 +134,10 @@ def _demo(a) -> int:
         except DriveIRLError as exc:
             print(f"drive-irl demo: Bayesian section skipped: {exc}")
             bayes = False
-    run_demo(a.out, scenario=a.scenario, styles=styles, episodes=a.episodes, heldout=a.heldout,
-             explore_episodes=a.explore_episodes, seed=a.seed, transfer=transfer,
-             transfer_episodes=a.transfer_episodes, bayesian=bayes, workers=a.workers)
+    out = a.out or ("runs/demo-full" if a.full else "runs/demo")
+    run_demo(out, styles=styles, seed=a.seed, transfer=transfer, bayesian=bayes, workers=a.workers,
+             transfer_explore_episodes=preset["transfer_explore_episodes"],
+             transfer_refine_episodes=preset["transfer_refine_episodes"], **opt)
     return 0
 
 

@@ -344,7 +344,7 @@ def register(reg: Any) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of --samples (chunk k uses seed + k)")
     p.add_argument("--vclass", default=None, help="vehicle class (default: the model's)")
     p.add_argument("--edge-features", metavar="CSV", help="the per-edge CSV the model was fitted with")
-    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_backend(p)
     p.set_defaults(func=_predict)
 

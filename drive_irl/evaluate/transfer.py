@@ -297,7 +297,8 @@ def evaluate_transfer(
         m_learned, _ = world_model_fn(refine_styles=learned_styles, progress=bar.update, **wm)
         bar.close()
     else:
-        world_model_fn(**wm)  # the shared exploration first (cached), then both refinements side by side
+        # the shared exploration first (cached; highway-env's on the workers), then both refinements side by side
+        world_model_fn(**wm, **({} if is_sumo else {"client": client}))
         (m_expert, _), (m_learned, _) = run_calls(world_model_fn, [
             dict(refine_styles=[truth[s] for s in styles], **wm), dict(refine_styles=learned_styles, **wm)], client)
 
@@ -452,10 +453,5 @@ def transfer_targets(summary: Mapping[str, Any], episodes: Sequence[Mapping[str,
         targets[s] = t
     return targets
 
-
-#: Header of the targets table rendered by :func:`target_rows` (after the optional prefix columns).
-
-
-# ------------------------------------------------------------------------------------------------ report
 
 

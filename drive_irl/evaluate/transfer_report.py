@@ -144,10 +144,12 @@ def write_plots(tmp: Path, res: dict, per: dict, styles: list[str], drivers: lis
         ax.set_xticks(x, styles, rotation=30, ha="right")
         ax.set_title(title, fontsize=10)
         ax.axhline(0, color="k", lw=0.5)
-    axes[0].legend(fontsize=7)
+    # one legend for all panels, below them: inside a panel it covered bars
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(drivers), fontsize=8, frameon=False)
     fig.suptitle(f"transfer to '{res['scenario']['name']}': {res['settings']['episodes']} episodes per driver "
                  "(95% intervals)", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(tmp / "metrics.png", dpi=110)
     plt.close(fig)
     for key, xlabel, bins in [("thw", "time headway [s] (4 = no leader within range)", np.linspace(0, HEADWAY_CLIP, 21)),

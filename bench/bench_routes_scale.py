@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import resource
 import subprocess
@@ -57,12 +58,20 @@ def rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+CPU = {"last": 0.0}
+
+
 def measured(fn):
-    """``(seconds, numpy peak [MB], result)`` of ``fn()``."""
+    """``(wall seconds, numpy peak [MB], result)`` of ``fn()``; its CPU seconds go to ``CPU["last"]``.
+
+    The CPU time of this (single-threaded) process is what the wall time would be on an otherwise idle
+    machine; both are reported because the development machine was shared (load average in the results).
+    """
     tracemalloc.start()
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     out = fn()
     s = time.perf_counter() - t
+    CPU["last"] = time.process_time() - c
     peak = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
     return s, peak, out
@@ -73,7 +82,7 @@ def fit_row(name, net, demos, solver, **kw):
 
     s, peak, fit = measured(lambda: fit_routes(net, demos, solver=solver, **kw))
     d = fit.diagnostics
-    return {"case": name, "solver": solver, "seconds": s, "iterations": d["iterations"], "evaluations": d["evaluations"],
+    return {"case": name, "solver": solver, "seconds": s, "cpu_seconds": CPU["last"], "iterations": d["iterations"], "evaluations": d["evaluations"],
             "seconds_per_evaluation": d["seconds_per_evaluation"], "final_loss": d["final_loss"],
             "numpy_peak_mb": peak, "weights": fit.reward.weights.tolist()}
 
@@ -82,7 +91,8 @@ def eval_row(name, net, demos, solver, costs, **kw):
     from drive_irl.irl.routes import route_objective
 
     s, peak, (loss, g, conv) = measured(lambda: route_objective(net, demos, costs, horizon=None, solver=solver, **kw))
-    return {"case": name, "solver": solver, "seconds_per_evaluation": s, "loss": loss, "converged": conv,
+    return {"case": name, "solver": solver, "seconds_per_evaluation": s, "cpu_seconds": CPU["last"], "loss": loss,
+            "converged": conv,
             "numpy_peak_mb": peak, "grad": g}
 
 
@@ -160,10 +170,13 @@ def part_b(quick):
     demos = prepare_demos(net, read_routes(routesf))
     load = time.perf_counter() - t0
     info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
-            "destinations": len(np.unique(demos.dest)), "generate_seconds_once": gen, "load_seconds": load}
+            "destinations": len(np.unique(demos.dest)), "generate_seconds_once": gen, "load_seconds": load,
+            "load_cpu_seconds": time.process_time()}
     rows = []
     r = fit_row("b: SUMO random city", net, demos, "linear", batch_size=256)
+    print("b", {k: v for k, v in r.items() if k != "weights"}, flush=True)
     r["end_to_end_seconds"] = r["seconds"] + load
+    r["end_to_end_cpu_seconds"] = r["cpu_seconds"] + info["load_cpu_seconds"]
     rows.append(r)
     c = net.turn_costs(_initial_weights(net))
     sub = demos
@@ -314,7 +327,7 @@ def _deep_metrics(net, reward, curve, model, test):
 
 def write(res, quick):
     RESULTS.mkdir(parents=True, exist_ok=True)
-    stem = "routes_scale_quick" if quick else "routes_scale"
+    stem = ("routes_scale_quick" if quick else "routes_scale") + res.get("suffix", "")
     (RESULTS / f"{stem}.json").write_text(json.dumps(res, indent=2, default=float))
     lines = [f"# Route fits at city scale ({'--quick' if quick else 'full'})", "",
              (f"Machine: {platform.processor() or platform.machine()}, {res['cpus']} CPUs visible; "
@@ -324,18 +337,21 @@ def write(res, quick):
             continue
         p = res[key]
         lines += [f"## ({key}) {p['rows'][0]['case']}", "", f"network: {p['network']}", "",
-                  "| solver | fit s | end-to-end s | iterations | evaluations | s / evaluation | final loss | numpy peak MB |",
+                  "| solver | fit s (CPU s) | end-to-end s (CPU s) | iterations | evaluations | s / evaluation | final loss | numpy peak MB |",
                   "|---|---|---|---|---|---|---|---|"]
         for r in p["rows"]:
-            lines.append(f"| {r['solver']} | {r['seconds']:.1f} | {r.get('end_to_end_seconds', float('nan')):.1f} | "
+            lines.append(f"| {r['solver']} | {r['seconds']:.1f} ({r['cpu_seconds']:.1f}) | "
+                         f"{r.get('end_to_end_seconds', float('nan')):.1f} ({r.get('end_to_end_cpu_seconds', float('nan')):.1f}) | "
                          f"{r['iterations']} | {r['evaluations']} | {r['seconds_per_evaluation']:.2f} | "
                          f"{r['final_loss']:.6f} | {r['numpy_peak_mb']:.0f} |")
         if "weights_max_abs_diff" in p["rows"][0]:
             lines.append(f"\nmax |w_linear - w_value_iteration| = {p['rows'][0]['weights_max_abs_diff']:.2e}")
         if "evaluations" in p:
-            lines += ["", "| one objective + gradient | s | loss | numpy peak MB |", "|---|---|---|---|"]
+            lines += ["", f"One objective + gradient at the start weights ({p['network'].get('evaluation_trips', p['network']['trips'])} trips):", "",
+                      "| solver | s (CPU s) | loss | numpy peak MB |", "|---|---|---|---|"]
             for e in p["evaluations"]:
-                lines.append(f"| {e['solver']} | {e['seconds_per_evaluation']:.2f} | {e['loss']:.8f} | {e['numpy_peak_mb']:.0f} |")
+                lines.append(f"| {e['solver']} | {e['seconds_per_evaluation']:.2f} ({e['cpu_seconds']:.2f}) | "
+                             f"{e['loss']:.10f} | {e['numpy_peak_mb']:.0f} |")
             e = p["evaluations"][0]
             lines.append(f"\nsame point: |loss difference| = {e['loss_abs_diff']:.1e}, "
                          f"max |gradient difference| = {e['grad_max_abs_diff']:.1e}")
@@ -378,11 +394,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller growth sizes; the former fit on a tenth of (b)")
     ap.add_argument("--parts", default="a,b,c,growth,models", help="comma-separated: a, b, c, growth, models")
+    ap.add_argument("--suffix", default="", help="results file suffix (parts run in separate processes)")
     args = ap.parse_args()
-    import os
 
-    res = {"cpus": os.cpu_count(), "quick": args.quick}
-    prev = RESULTS / ("routes_scale_quick.json" if args.quick else "routes_scale.json")
+    res = {"cpus": os.cpu_count(), "quick": args.quick, "suffix": args.suffix}
+    prev = RESULTS / (("routes_scale_quick" if args.quick else "routes_scale") + args.suffix + ".json")
     if prev.exists():  # parts run separately accumulate in one results file
         res = {**json.loads(prev.read_text()), **res}
     for part in args.parts.split(","):

@@ -212,7 +212,16 @@ def part_c(quick):
             "destinations": len(np.unique(demos.dest)), "load_seconds": load}
     r = fit_row("c: Beijing (tables)", net, demos, "linear")
     r["end_to_end_seconds"] = r["seconds"] + load
+    from drive_irl.mdp import recursive_logit as rl
+
     c = net.turn_costs(_initial_weights(net))
+    while True:  # the fit's own start: doubled until Beijing's short-link cycles have finite path sums
+        try:
+            rl.log_partition(net, c, np.unique(demos.dest)[:1])
+            break
+        except rl.PathSumDivergence:
+            c = 2.0 * c
+    print("c", {k: v for k, v in r.items() if k != "weights"}, flush=True)
     lin = eval_row("c: one evaluation", net, demos, "linear", c)
     vi = eval_row("c: one evaluation", net, demos, "value-iteration", c)
     lin["grad_max_abs_diff"] = float(np.abs(lin["grad"] - vi["grad"]).max())

@@ -78,8 +78,14 @@ def main() -> None:
     if args.quick:
         args.scenario, args.episodes, args.repeats = "tiny", 4, 1
     os.environ.setdefault("DRIVE_IRL_CACHE", str(Path(tempfile.gettempdir()) / "drive_irl_bench_cache"))
-    from drive_irl.parallel import collect_chunked
-    from drive_irl.sources.highway import ExpertPolicy, collect, load_scenario, load_style, world_model
+    from drive_irl.sources.highway import (
+        ExpertPolicy,
+        collect,
+        collect_chunked,
+        load_scenario,
+        load_style,
+        world_model,
+    )
 
     sc = load_scenario(args.scenario)
     model, _ = world_model(sc, episodes=2)  # the planner's cost does not depend on the model's quality

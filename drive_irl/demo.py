@@ -34,10 +34,17 @@ import pandas as pd
 
 from drive_irl.features.driving import DEFAULT_FEATURES, feature_counts
 from drive_irl.fitting import EXPLORE_STYLE, fit_table
-from drive_irl.parallel import close_client, collect_chunked, local_client, run_calls
+from drive_irl.parallel import close_client, local_client, run_calls
 from drive_irl.schema import coerce, set_meta, write_table
 from drive_irl.serialize import jsonable
-from drive_irl.sources.highway import ExpertPolicy, collect, load_scenario, load_style, world_model
+from drive_irl.sources.highway import (
+    ExpertPolicy,
+    collect,
+    collect_chunked,
+    load_scenario,
+    load_style,
+    world_model,
+)
 
 __all__ = ["run_demo", "heldout_feature_error", "DEFAULT_STYLES", "QUICK", "FULL", "RHAT_MAX", "ESS_MIN"]
 

@@ -14,9 +14,9 @@ from typing import TYPE_CHECKING, Any, Callable, Sequence
 from drive_irl.errors import DriveIRLError
 
 if TYPE_CHECKING:  # pragma: no cover
-    import pandas as pd  # imported where used: the CLI imports this module for every command
+    pass  # imported where used: the CLI imports this module for every command
 
-__all__ = ["dask_client", "close_client", "local_client", "run_calls", "collect_chunked", "process_pool",
+__all__ = ["dask_client", "close_client", "local_client", "run_calls", "process_pool",
            "run_calls_in_processes", "shutdown_pools"]
 
 
@@ -143,36 +143,3 @@ def run_calls_in_processes(fn: Callable[..., Any], calls: Sequence[dict[str, Any
         if done:
             done(index[f])
     return [f.result() for f in futures]
-
-
-def collect_chunked(scenario: Any, policy: Any, *, episodes: int, seed: int = 0, style: str = "expert",
-                    first_episode: int = 0, client: Any = None, chunk: int = 10,
-                    progress: Callable[[int], None] | None = None, workers: int = 1) -> pd.DataFrame:
-    """:func:`drive_irl.sources.highway.collect` split into chunks of ``chunk`` episodes run on ``client``, or
-    on ``workers`` local processes (:func:`process_pool`) when there is no client and ``workers > 1``.
-
-    Episode ``first_episode + i`` uses traffic seed ``seed + i`` in every chunk, so the table equals that of
-    one ``collect`` call (same rows, order and metadata).
-    """
-    from drive_irl.schema import coerce, set_meta
-    from drive_irl.sources.highway import collect
-
-    if client is None and (workers <= 1 or episodes <= 1):
-        return collect(scenario, policy, episodes=episodes, seed=seed, style=style, first_episode=first_episode,
-                       progress=progress)
-    if client is None:  # at least one chunk per worker
-        chunk = max(1, min(chunk, -(-episodes // workers)))
-    starts = list(range(0, episodes, chunk))
-    calls = [dict(scenario=scenario, policy=policy, episodes=min(chunk, episodes - k), seed=seed + k, style=style,
-                  first_episode=first_episode + k) for k in starts]
-    done = (lambda i: progress(calls[i]["episodes"])) if progress else None
-    if client is None:
-        parts = run_calls_in_processes(collect, calls, workers=workers,
-                                       preload=["drive_irl.sources.highway", "highway_env"], done=done)
-    else:
-        parts = run_calls(collect, calls, client, done=done)
-    import pandas as pd
-
-    df = coerce(pd.concat(parts, ignore_index=True))
-    df.attrs = {}
-    return set_meta(df, scenario=scenario.to_dict(), seed=seed, episodes=episodes)

@@ -162,7 +162,8 @@ def test_cli_bad_input_is_one_clear_line(tmp_path, capsys):
 def test_chunked_collection_on_dask_equals_one_loop(tiny):
     """Episodes are seeded on their own: chunks on dask workers give exactly the table of one collect loop."""
     pytest.importorskip("dask.distributed")
-    from drive_irl.parallel import close_client, collect_chunked, dask_client, run_calls
+    from drive_irl.parallel import close_client, dask_client, run_calls
+    from drive_irl.sources.highway import collect_chunked
 
     model, _ = world_model(tiny, episodes=2)
     pol = ExpertPolicy(model, load_style("cautious").weights)

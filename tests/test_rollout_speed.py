@@ -5,11 +5,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from drive_irl.parallel import collect_chunked, shutdown_pools
+from drive_irl.parallel import shutdown_pools
 from drive_irl.schema import get_meta
 from drive_irl.sources.highway import (
     ExpertPolicy,
     collect,
+    collect_chunked,
     explore_policy,
     load_scenario,
     load_style,

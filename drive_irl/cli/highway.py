@@ -144,9 +144,14 @@ def _demo(a) -> int:
 def _collect(a) -> int:
     from tqdm.auto import tqdm
 
-    from drive_irl.parallel import collect_chunked
     from drive_irl.schema import coerce, set_meta, write_table
-    from drive_irl.sources.highway import ExpertPolicy, load_scenario, load_style, world_model
+    from drive_irl.sources.highway import (
+        ExpertPolicy,
+        collect_chunked,
+        load_scenario,
+        load_style,
+        world_model,
+    )
     from drive_irl.validate import check_output, nonneg_int, optional, positive_int
 
     out = Path(a.out)

@@ -47,6 +47,7 @@ __all__ = [
     "ExpertPolicy",
     "rollout",
     "collect",
+    "collect_chunked",
     "explore",
     "world_model",
     "scenario_dir",
@@ -554,8 +555,6 @@ def world_model(
     else:
         from functools import partial
 
-        from drive_irl.parallel import collect_chunked
-
         collect_fn = partial(collect_chunked, client=client, chunk=4)  # 8 refinement episodes: both workers
         explore_fn = lambda: collect_fn(  # explore() on the workers
             scenario, explore_policy, episodes=episodes or scenario.explore_episodes, seed=seed, style="explore",
@@ -626,3 +625,34 @@ def estimate_world_model(
     table = cached(key, build) if refine_styles else build()
     model = build_driving_mdp(table, disc=scenario.disc, features=features, discount=discount)
     return model, table
+
+
+def collect_chunked(scenario: Any, policy: Any, *, episodes: int, seed: int = 0, style: str = "expert",
+                    first_episode: int = 0, client: Any = None, chunk: int = 10,
+                    progress: Callable[[int], None] | None = None, workers: int = 1) -> pd.DataFrame:
+    """:func:`collect` split into chunks of ``chunk`` episodes run on ``client``, or
+    on ``workers`` local processes (:func:`process_pool`) when there is no client and ``workers > 1``.
+
+    Episode ``first_episode + i`` uses traffic seed ``seed + i`` in every chunk, so the table equals that of
+    one ``collect`` call (same rows, order and metadata).
+    """
+    from drive_irl.parallel import run_calls, run_calls_in_processes
+    from drive_irl.schema import coerce, set_meta
+
+    if client is None and (workers <= 1 or episodes <= 1):
+        return collect(scenario, policy, episodes=episodes, seed=seed, style=style, first_episode=first_episode,
+                       progress=progress)
+    if client is None:  # at least one chunk per worker
+        chunk = max(1, min(chunk, -(-episodes // workers)))
+    starts = list(range(0, episodes, chunk))
+    calls = [dict(scenario=scenario, policy=policy, episodes=min(chunk, episodes - k), seed=seed + k, style=style,
+                  first_episode=first_episode + k) for k in starts]
+    done = (lambda i: progress(calls[i]["episodes"])) if progress else None
+    if client is None:
+        parts = run_calls_in_processes(collect, calls, workers=workers,
+                                       preload=["drive_irl.sources.highway", "highway_env"], done=done)
+    else:
+        parts = run_calls(collect, calls, client, done=done)
+    df = coerce(pd.concat(parts, ignore_index=True))
+    df.attrs = {}
+    return set_meta(df, scenario=scenario.to_dict(), seed=seed, episodes=episodes)

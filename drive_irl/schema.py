@@ -522,7 +522,8 @@ def complete(df: pd.DataFrame, *, source: str = "table", accel_threshold: float 
         ep = out["episode"]
         if not pd.api.types.is_integer_dtype(ep.dtype):
             num = pd.to_numeric(ep, errors="coerce")
-            if num.notna().all() and (num == np.round(num)).all():
+            v = num.to_numpy(dtype=float, na_value=np.nan)
+            if np.isfinite(v).all() and (v == np.round(v)).all():
                 out["episode"] = num.astype(np.int64)
             else:
                 if ep.isna().any():
@@ -545,7 +546,7 @@ def complete(df: pd.DataFrame, *, source: str = "table", accel_threshold: float 
     key = out["episode"].astype(str) + "\x00" + out["vehicle"].astype(str)
     order = np.lexsort((out["t"].to_numpy(float), key.to_numpy()))
     k_s = key.to_numpy()[order]
-    first = np.r_[True, k_s[1:] != k_s[:-1]]
+    first = np.r_[True, k_s[1:] != k_s[:-1]][: len(k_s)]  # (an empty table has no first row)
     group = np.cumsum(first) - 1
     t_s = out["t"].to_numpy(float)[order]
     v_s = out["speed"].to_numpy(float)[order]
@@ -556,7 +557,7 @@ def complete(df: pd.DataFrame, *, source: str = "table", accel_threshold: float 
         return res
 
     if not has_pos:
-        dt = np.where(first, 0.0, np.diff(t_s, prepend=t_s[0]))
+        dt = np.where(first, 0.0, np.diff(t_s, prepend=t_s[:1]))
         vm = np.where(first, 0.0, 0.5 * (v_s + np.roll(v_s, 1)))
         step = dt * vm
         cum = np.cumsum(step)

@@ -34,7 +34,9 @@ from drive_irl.schema import COLUMNS, read_table, validate
 from drive_irl.sources.highway import load_scenario, load_style
 from drive_irl.sources.traces import read_traces
 
-settings.register_profile("ci", max_examples=20, deadline=timedelta(seconds=5),
+# The CI-sized profile draws the same examples every run (derandomize), so that a green suite stays green and a
+# failure reproduces; `make fuzz` (the thorough profile) explores new random examples each time.
+settings.register_profile("ci", max_examples=20, deadline=timedelta(seconds=5), derandomize=True,
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 settings.register_profile("thorough", max_examples=1000, deadline=timedelta(seconds=10),
                           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])

@@ -233,15 +233,14 @@ def _evaluate(args: argparse.Namespace) -> int:
     from drive_irl.reward import load_reward
     from drive_irl.route_table import RouteFileError, read_routes
     from drive_irl.schema import atomic_write
-    from drive_irl.validate import check_output
+    from drive_irl.validate import check_output, positive_int
 
     check_network_options(args)
     if not args.predicted and not args.model:
         raise DriveIRLError("give --predicted ROUTES and/or --model MODEL.json to evaluate")
     if args.json:
         check_output(args.json, force=args.force, option="--json")
-    if args.plot_trips < 1:
-        raise DriveIRLError(f"--plot-trips must be >= 1, got {args.plot_trips}")
+    positive_int("--plot-trips", args.plot_trips)
     plot_dir = Path(args.plot) if args.plot else None
     if plot_dir is not None:
         if not args.net:

@@ -145,7 +145,6 @@ def read_beijing_network(folder: str | os.PathLike, *, unit_m: float = DEFAULT_U
         raise BeijingFormatError(f"{apath}: every edge row needs 'src dst length'")
     e = _floats(apath, edges, slice(0, 3), first_line=2)
     src, dst = e[:, 0].astype(np.int64), e[:, 1].astype(np.int64)
-    known = set(node_ids.tolist())
     for col, arr in (("src", src), ("dst", dst)):
         missing = ~np.isin(arr, node_ids)
         if missing.any():
@@ -153,7 +152,6 @@ def read_beijing_network(folder: str | os.PathLike, *, unit_m: float = DEFAULT_U
             raise BeijingFormatError(f"{apath}: line {i + 2}: {col} node {arr[i]} is not in {vpath.name}")
     if not np.isfinite(e[:, 2]).all():
         raise BeijingFormatError(f"{apath}: non-finite edge length")
-    del known
     order = np.argsort(node_ids)
     si = order[np.searchsorted(node_ids, src, sorter=order)]
     di = order[np.searchsorted(node_ids, dst, sorter=order)]

@@ -7,8 +7,9 @@ often the 90 % intervals contain the true weights -- raw and normalised to unit 
 is confounded with alpha). A correct sampler gives 90 % coverage up to binomial noise.
 
     nice .venv/bin/python bench/bayes_calibration.py [--repeats 40] [--sampler hmc]
+    nice .venv/bin/python bench/bayes_calibration.py --quick   # 4 repeats of 15 states, 60 draws: under a minute
 
-Writes bench/results/bayes_calibration.{json,md}.
+Writes bench/results/bayes_calibration.{json,md}; ``--quick`` writes only bench/results/quick/bayes_calibration.json.
 """
 
 from __future__ import annotations
@@ -35,10 +36,15 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--warmup", type=int, default=None, help="warm-up draws per chain (default samples / 2)")
     ap.add_argument("--out", default="bayes_calibration", help="result name under bench/results")
+    ap.add_argument("--quick", action="store_true",
+                    help="4 repeats, 15 states, 10 x 8-step demonstrations, 60 draws per chain; writes only "
+                         "bench/results/quick/bayes_calibration.json")
     args = ap.parse_args()
+    if args.quick:  # the same experiment on tiny settings (coverage is then a noisy number: 12 intervals)
+        args.repeats, args.states, args.demos, args.steps, args.samples = 4, 15, 10, 8, 60
     aprior = AlphaPrior(mu=0.5, sigma=0.5)
     rows = []
-    t0 = time.time()
+    t0, c0 = time.time(), time.process_time()
     for rep in range(args.repeats):
         rng = np.random.default_rng([args.seed, rep])
         mdp = random_mdp(args.states, n_features=args.features, seed=int(rng.integers(1 << 30)))
@@ -79,7 +85,7 @@ def main() -> None:
            "median_min_ess": float(np.median([r["min_ess"] for r in rows])), "rows": rows,
            "wall_seconds": time.time() - t0, "machine": machine()}
     md = (f"# Bayesian IRL: calibration of 90 % credible intervals\n\n"
-          f"`{' '.join(['bench/bayes_calibration.py'] + [f'--{k} {v}' for k, v in vars(args).items() if v is not None])}`\n\n"
+          f"`{' '.join(['bench/bayes_calibration.py'] + [f'--{k} {v}' for k, v in vars(args).items() if v is not None and k != 'quick'])}`\n\n"
           f"{args.repeats} repeats, random {args.states}-state MDPs with {args.features} features, truth drawn from "
           f"the prior, Boltzmann demonstrator ({args.demos} x {args.steps} steps), sampler {args.sampler}, "
           f"2 chains x {args.samples} draws.\n\n"
@@ -89,8 +95,17 @@ def main() -> None:
           f"| alpha | {out['coverage_alpha'][0]:.3f} | {out['coverage_alpha'][1]:.3f} | {alp.size} |\n\n"
           f"Worst R-hat over all fits {out['max_rhat']:.3f}; median of the smallest bulk ESS {out['median_min_ess']:.0f}; "
           f"wall time {out['wall_seconds']:.0f} s.\n")
-    write_result(args.out, out, md)
     print(md)
+    if args.quick:
+        from quick import write_quick
+
+        m = {"wall_s": out["wall_seconds"], "cpu_s": time.process_time() - c0,
+             "coverage_raw": out["coverage_raw"][0], "coverage_unit": out["coverage_unit"][0],
+             "coverage_alpha": out["coverage_alpha"][0], "max_rhat": out["max_rhat"],
+             "median_min_ess": out["median_min_ess"]}
+        write_quick("bayes_calibration", m, lower_is_better={k: k in ("wall_s", "cpu_s", "max_rhat") for k in m})
+    else:
+        write_result(args.out, out, md)
 
 
 if __name__ == "__main__":

@@ -12,8 +12,9 @@ inferred, and fixed at the largest of ``--alphas``): if the trouble is that 10 s
 likelihood forces move too short a distance, a trajectory of about 2 posterior sd mixes at either alpha.
 
     nice .venv/bin/python bench/bayes_mixing.py [--states 100] [--repeats 3] [--alphas 5,25] [--trajectory-lengths 2]
+    nice .venv/bin/python bench/bayes_mixing.py --quick   # 20 states, 1 repeat, alphas 2,25, 60 draws
 
-Writes bench/results/bayes_mixing.{json,md}.
+Writes bench/results/bayes_mixing.{json,md}; ``--quick`` writes only bench/results/quick/bayes_mixing.json.
 """
 
 from __future__ import annotations
@@ -43,13 +44,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--trajectory-lengths", default="2",
                     help="HMC integration times to compare with 10 fixed leapfrog steps (alpha inferred and at "
                          "the largest --alphas)")
+    ap.add_argument("--quick", action="store_true",
+                    help="20 states, 1 repeat, alphas 2,25, 60 draws per chain; writes only "
+                         "bench/results/quick/bayes_mixing.json")
     args = ap.parse_args(argv)
+    if args.quick:  # the same comparison on tiny settings
+        args.states, args.repeats, args.alphas, args.samples = 20, 1, "2,25", 60
     alphas = [float(a) for a in args.alphas.split(",") if a]
     lengths = [float(t) for t in args.trajectory_lengths.split(",") if t]
     settings = [(None, None)] + [(a, None) for a in alphas]
     settings += [(a, t) for t in lengths for a in ([None] + alphas[-1:])]
     rows = []
-    t0 = time.time()
+    t0, c0 = time.time(), time.process_time()
     for rep in range(args.repeats):
         N = args.states
         mdp, r, rsa, _, V = paper_problem(N, rep)  # the MDPs and rewards of bayes_paper.py
@@ -76,7 +82,9 @@ def main(argv: list[str] | None = None) -> int:
             print({k: (round(v, 3) if isinstance(v, float) else v) for k, v in row.items()}, flush=True)
     out = {"settings": vars(args), "rows": rows, "seconds": time.time() - t0}
     text = json.dumps(out, indent=2)
-    atomic_write(RESULTS / "bayes_mixing.json", lambda tmp: Path(tmp).write_text(text))
+    if not args.quick:
+        atomic_write(RESULTS / "bayes_mixing.json", lambda tmp: Path(tmp).write_text(text))
+    quick_metrics = {"wall_s": out["seconds"], "cpu_s": time.process_time() - c0}
     md = ["# BIRL mixing on random MDPs: alpha inferred or fixed, fixed leapfrog count or integration time", "",
           (f"`bench/bayes_mixing.py --states {args.states} --repeats {args.repeats} --alphas {args.alphas} "
            f"--samples {args.samples} --trajectory-lengths {args.trajectory_lengths}` (k-step expert, HMC, 2 chains "
@@ -91,13 +99,22 @@ def main(argv: list[str] | None = None) -> int:
         def m(k: str, sel=sel) -> float:
             return float(np.mean([x[k] for x in sel]))
         steps = "10" if length is None else f"T = {length:g} ({np.mean([x['leapfrog_steps'] for x in sel]):.0f})"
+        tag = ("inferred" if a is None else f"fixed{a:g}") + ("" if length is None else f"_T{length:g}")
+        quick_metrics |= {f"max_rhat_{tag}": m("max_rhat"), f"min_ess_{tag}": m("min_ess"),
+                          f"reward_loss_{tag}": m("reward_loss")}
         md.append(f"| {'inferred' if a is None else f'fixed {a:g}'} | {steps} | {m('alpha_mean'):.1f} | "
                   f"{m('max_rhat'):.3f} | {m('median_rhat'):.3f} | {m('share_rhat_below_1.1'):.2f} | "
                   f"{m('min_ess'):.1f} | {m('min_ess_per_second'):.2f} | {m('reward_loss'):.2f} | "
                   f"{m('policy_loss'):.2f} |")
     md += ["", f"Wall time {out['seconds']:.0f} s."]
-    atomic_write(RESULTS / "bayes_mixing.md", lambda tmp: Path(tmp).write_text("\n".join(md) + "\n"))
     print("\n".join(md))
+    if args.quick:
+        from quick import write_quick
+
+        write_quick("bayes_mixing", quick_metrics,
+                    lower_is_better={k: not k.startswith("min_ess") for k in quick_metrics})
+    else:
+        atomic_write(RESULTS / "bayes_mixing.md", lambda tmp: Path(tmp).write_text("\n".join(md) + "\n"))
     return 0
 
 

@@ -6,8 +6,9 @@ alpha inferred, Gaussian prior) should keep its mean close to the true weights (
 alpha -- and alpha * |theta|, the product the data identify -- falls as epsilon rises.
 
     nice .venv/bin/python bench/bayes_suboptimal.py [--repeats 5]
+    nice .venv/bin/python bench/bayes_suboptimal.py --quick   # 1 repeat, 20 states, epsilon 0 and 0.3, 60 draws
 
-Writes bench/results/bayes_suboptimal.{json,md}.
+Writes bench/results/bayes_suboptimal.{json,md}; ``--quick`` writes only bench/results/quick/bayes_suboptimal.json.
 """
 
 from __future__ import annotations
@@ -32,9 +33,14 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=15)
     ap.add_argument("--samples", type=int, default=400)
     ap.add_argument("--eps", type=float, nargs="+", default=[0.0, 0.1, 0.3])
+    ap.add_argument("--quick", action="store_true",
+                    help="1 repeat, 20 states, 20 x 10-step demonstrations, epsilon 0 and 0.3, 60 draws per chain; "
+                         "writes only bench/results/quick/bayes_suboptimal.json")
     args = ap.parse_args()
+    if args.quick:  # the same experiment on tiny settings
+        args.repeats, args.states, args.demos, args.steps, args.samples, args.eps = 1, 20, 20, 10, 60, [0.0, 0.3]
     rows = []
-    t0 = time.time()
+    t0, c0 = time.time(), time.process_time()
     for rep in range(args.repeats):
         rng = np.random.default_rng([7, rep])
         mdp = random_mdp(args.states, n_features=args.features, seed=int(rng.integers(1 << 30)))
@@ -73,8 +79,21 @@ def main() -> None:
           f"{args.demos} x {args.steps}-step demonstrations per epsilon, HMC 2 chains x {args.samples} draws, "
           f"alpha inferred (log-normal prior mu=0, sigma=1.5), Gaussian N(0,1) prior on the weights.\n\n"
           + "\n".join(lines) + f"\n\nWall time {out['wall_seconds']:.0f} s.\n")
-    write_result("bayes_suboptimal", out, md)
     print(md)
+    if args.quick:
+        from quick import write_quick
+
+        m = {"wall_s": out["wall_seconds"], "cpu_s": time.process_time() - c0}
+        for eps in args.eps:
+            m[f"cosine_mean_eps{eps:g}"] = agg[str(eps)]["cosine_mean"]
+            m[f"alpha_mean_eps{eps:g}"] = agg[str(eps)]["alpha_mean"]
+            m[f"max_rhat_eps{eps:g}"] = agg[str(eps)]["max_rhat"]
+        # the headline: alpha falls as epsilon rises (ratio of the smallest to the largest epsilon's alpha)
+        m["alpha_ratio_eps_max_over_min"] = agg[str(max(args.eps))]["alpha_mean"] / agg[str(min(args.eps))]["alpha_mean"]
+        write_quick("bayes_suboptimal", m, lower_is_better={
+            k: k.startswith(("wall", "cpu", "max_rhat", "alpha_ratio")) for k in m})
+    else:
+        write_result("bayes_suboptimal", out, md)
 
 
 if __name__ == "__main__":

@@ -13,15 +13,20 @@ each is standardised (mean 0, sd 1 over states; rewards are only identified up t
 *policy loss* -- L1 norm over states of V*(s) - V^pi(s) under the true reward, pi optimal for the learned one.
 
     nice .venv/bin/python bench/bayes_paper.py [--sizes 10 100 1000] [--repeats 5 3 1]
+    nice .venv/bin/python bench/bayes_paper.py --quick   # N = 10 and 30, one repeat each, 60 draws
 
-Writes bench/results/bayes_paper.{json,md}.
+Writes bench/results/bayes_paper.{json,md} (and its rows file); ``--quick`` writes only
+bench/results/quick/bayes_paper.json and leaves the rows file alone.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import shutil
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -56,15 +61,23 @@ def main() -> None:
                     help="keep the rows already in bench/results/bayes_paper.rows.jsonl (other sizes, earlier runs)")
     ap.add_argument("--table-only", action="store_true",
                     help="fit nothing: rebuild bayes_paper.{json,md} from bench/results/bayes_paper.rows.jsonl")
+    ap.add_argument("--quick", action="store_true",
+                    help="N = 10 and 30, one repeat each, 60 draws per chain; writes only "
+                         "bench/results/quick/bayes_paper.json (the rows file is not touched)")
     args = ap.parse_args()
+    if args.quick and (args.table_only or args.append or args.reuse_lp):
+        ap.error("--quick runs its own tiny sizes: it takes no --table-only, --append or --reuse-lp")
     if args.table_only:
         args.append, args.sizes, args.repeats = True, [], []
     rows_file = RESULTS / "bayes_paper.rows.jsonl"
+    if args.quick:  # the same experiment on tiny settings; its rows go to a temporary file, not the cited one
+        args.sizes, args.repeats, args.samples = [10, 30], [1, 1], 60
+        rows_file = Path(tempfile.mkdtemp(prefix="bayes_paper_quick_")) / "rows.jsonl"
     old = [json.loads(x) for x in rows_file.read_text().splitlines()] if args.append and rows_file.exists() else []
     if not args.append:
         rows_file.unlink(missing_ok=True)
     rows = []
-    t0 = time.time()
+    t0, c0 = time.time(), time.process_time()
     lp_cache = {(r["N"], r["repeat"], r["expert"]): r for r in old}
     for N, reps in zip(args.sizes, args.repeats):
         for rep in range(args.first_repeat, args.first_repeat + reps):
@@ -172,8 +185,20 @@ def main() -> None:
           "Reward loss: L2 distance of standardised rewards (an uncorrelated guess scores sqrt(2N): 4.5, 14.1, 44.7 "
           "for N = 10, 100, 1000). Policy loss: sum over states of V* - V^pi under the true reward.\n\n"
           + "\n".join(lines) + ("\n" if args.table_only else f"\n\nWall time {out['wall_seconds']:.0f} s.\n"))
-    write_result("bayes_paper", out, md)
     print(md)
+    if args.quick:
+        from quick import write_quick
+
+        m = {"wall_s": out["wall_seconds"], "cpu_s": time.process_time() - c0}
+        for key, a in agg.items():
+            tag = key.replace("/", "_")
+            m |= {f"{tag}_birl_reward_loss": a["birl_mean_reward_loss"], f"{tag}_lp_reward_loss": a["lp_reward_loss"],
+                  f"{tag}_birl_policy_loss": a["birl_mean_policy_loss"], f"{tag}_lp_policy_loss": a["lp_policy_loss"],
+                  f"{tag}_birl_max_rhat": a["birl_max_rhat"]}
+        write_quick("bayes_paper", m)  # every metric here (seconds, losses, R-hat) is better lower
+        shutil.rmtree(rows_file.parent, ignore_errors=True)
+    else:
+        write_result("bayes_paper", out, md)
 
 
 if __name__ == "__main__":

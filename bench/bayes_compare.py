@@ -12,7 +12,8 @@ decisions, alpha fixed at 2, HMC with 8 leapfrog steps (2 chains):
 
     nice .venv/bin/python bench/bayes_compare.py [--quick]
 
-Writes bench/results/bayes_compare.{json,md}.
+Writes bench/results/bayes_compare.{json,md}; ``--quick`` (50 draws per chain) writes only
+bench/results/quick/bayes_compare.json.
 """
 
 from __future__ import annotations
@@ -31,12 +32,12 @@ from drive_irl.mdp.tabular import TabularMDP
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="50 draws per chain (smoke test)")
+    ap.add_argument("--quick", action="store_true", help="50 draws per chain; writes only bench/results/quick/bayes_compare.json")
     ap.add_argument("--samples", type=int, default=200, help="kept draws per chain")
     args = ap.parse_args()
     az = require_arviz()
     n = 50 if args.quick else args.samples
-    t0 = time.time()
+    t0, c0 = time.time(), time.process_time()
     mdp = random_mdp(60, n_features=6, seed=5)
     rng = np.random.default_rng(5)
     theta = rng.normal(size=6)
@@ -71,8 +72,20 @@ def main() -> None:
           f"`bench/bayes_compare.py{' --quick' if args.quick else ''}` on {out['machine']['machine']} "
           f"({out['machine']['date']}, git {out['machine']['git']}); {n_dec} decisions, 2 chains x {n} draws each.\n\n"
           + "\n".join(lines) + "\n")
-    write_result("bayes_compare" + ("_quick" if args.quick else ""), out, md)
     print(md)
+    if args.quick:
+        from quick import write_quick
+
+        best = cmp.index[0]
+        m = {"wall_s": out["wall_seconds"], "cpu_s": time.process_time() - c0,
+             # the headline: the 3-feature model (which cannot express the reward) ranks last, this far behind
+             "elpd_diff_3_features": float(cmp.loc["3 features, gaussian:0,1", "elpd_diff"]),
+             "best_is_6_features": float(best.startswith("6 features")),
+             "max_rhat": max(r["max_rhat"] for r in rows.values())}
+        write_quick("bayes_compare", m, lower_is_better={"wall_s": True, "cpu_s": True, "max_rhat": True,
+                                                          "elpd_diff_3_features": False, "best_is_6_features": False})
+    else:
+        write_result("bayes_compare", out, md)
 
 
 if __name__ == "__main__":

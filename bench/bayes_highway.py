@@ -33,8 +33,10 @@ coverage what a calibrated posterior must give (approximately, as the truth is f
 
     nice .venv/bin/python bench/bayes_highway.py --repeats 3 --fits world/soft/gaussian:0,10 explore/soft/gaussian:0,10/alpha=1
     nice .venv/bin/python bench/bayes_highway.py --data mdp:prior sim:prior --fits world/soft/gaussian:0,3/alpha=1
+    nice .venv/bin/python bench/bayes_highway.py --quick   # scenario tiny, 2 styles, 1 repeat, 3 episodes, 30 draws
 
-Writes bench/results/<out>.{json,md}.
+Writes bench/results/<out>.{json,md}; ``--quick`` writes only bench/results/quick/bayes_highway.json (its world
+model explored afresh in a temporary cache, so its time compares between runs).
 """
 
 from __future__ import annotations
@@ -183,7 +185,34 @@ def main() -> None:
     ap.add_argument("--gaussian-only", action="store_true",
                     help="no sampling: only the coverage a Gaussian posterior would have at the truth (fast)")
     ap.add_argument("--out", default="bayes_highway")
+    ap.add_argument("--styles", default=None, help="comma-separated style names (default: every shipped style)")
+    ap.add_argument("--quick", action="store_true",
+                    help="scenario tiny, styles speedy and cautious, 1 repeat, 3 episodes per style, 30 draws per "
+                         "chain after 15 warm-up, a fresh temporary cache; writes only "
+                         "bench/results/quick/bayes_highway.json")
     args = ap.parse_args()
+    if args.quick:  # the same pipeline (world model, experts in highway-env, HMC) on tiny settings
+        if args.gaussian_only:
+            ap.error("--quick samples: it takes no --gaussian-only")
+        args.scenario, args.styles, args.repeats, args.episodes, args.samples = "tiny", "speedy,cautious", 1, 3, 30
+        from quick import cpu_seconds, fresh_cache, write_quick
+
+        c0 = cpu_seconds()
+        with fresh_cache():
+            out = run(args)
+        s = next(iter(out["summary"].values()))  # the first (data, fit): sim:styles world/soft/gaussian:0,10
+        m = {"wall_s": out["wall_seconds"], "cpu_s": cpu_seconds() - c0, "coverage_unit": s["coverage_unit"],
+             "coverage_raw": s["coverage_raw"], "alpha_mean": s["alpha_mean"], "max_rhat": s["max_rhat"],
+             "pairing_mismatches": float(s["pairing_mismatches"] or 0)}
+        m |= {f"cosine_{k}": v for k, v in s["cosine_by_style"].items()}
+        write_quick("bayes_highway", m, lower_is_better={
+            k: k in ("wall_s", "cpu_s", "max_rhat", "pairing_mismatches") for k in m})
+        return
+    run(args)
+
+
+def run(args: argparse.Namespace) -> dict:
+    """The experiment of ``args``; returns the last report's content (written unless ``args.quick``)."""
     data = [tuple(d.split(":")) for d in args.data]
     if any(len(d) != 2 or d[0] not in ("sim", "mdp") or d[1] not in ("styles", "prior") for d in data):
         raise SystemExit(f"bad data configuration in {args.data}: expected sim|mdp : styles|prior")
@@ -199,7 +228,7 @@ def main() -> None:
     truth_prior = parse_prior(args.truth_prior or fits[0][3])
     t0 = time.time()
     sc = load_scenario(args.scenario)
-    styles = [load_style(n) for n in list_styles()]
+    styles = [load_style(n) for n in (args.styles.split(",") if args.styles else list_styles())]
     world, _ = world_model(sc, refine_styles=styles)  # what ExpertPolicy plans on
     models = {"world": world}
     if any(f[1] == "explore" for f in fits):
@@ -208,6 +237,7 @@ def main() -> None:
     u = make_env(sc).unwrapped  # decisions per highway-env episode, for the in-MDP rollouts
     horizon = int(u.config.get("duration", 40) * u.config.get("policy_frequency", 1))
     rows: list[dict] = []
+    out: dict = {}
     # repeat-major, and the report rewritten after every repeat: an interrupted run leaves complete repeats
     for rep in range(args.repeats):
         for (source, truth), (j, st) in ((d, js) for d in data for js in enumerate(styles)):
@@ -271,7 +301,8 @@ def main() -> None:
         if args.gaussian_only:
             report_gaussian(args, names, rows, rep + 1)
         else:
-            report(args, data, fits, styles, names, models, rows, rep + 1, warmup, t0, horizon, truth_prior)
+            out = report(args, data, fits, styles, names, models, rows, rep + 1, warmup, t0, horizon, truth_prior)
+    return out
 
 
 def report_gaussian(args: argparse.Namespace, names: list[str], rows: list[dict], repeats_done: int) -> None:
@@ -298,8 +329,9 @@ def report_gaussian(args: argparse.Namespace, names: list[str], rows: list[dict]
 
 
 def report(args: argparse.Namespace, data: list, fits: list, styles: list, names: list[str], models: dict,
-           rows: list[dict], repeats_done: int, warmup: int, t0: float, horizon: int, truth_prior) -> None:
-    """Coverage tables over the repeats done so far; writes bench/results/<out>.{json,md}."""
+           rows: list[dict], repeats_done: int, warmup: int, t0: float, horizon: int, truth_prior) -> dict:
+    """Coverage tables over the repeats done so far; writes bench/results/<out>.{json,md} (not with ``--quick``)
+    and returns the JSON's content."""
     summary = {}
     for (source, truth), (fname, mdp_kind, q, prior, alpha) in ((d, f) for d in data for f in fits):
         key = f"{source}:{truth} {fname}"
@@ -333,7 +365,8 @@ def report(args: argparse.Namespace, data: list, fits: list, styles: list, names
     cmd = (f"bench/bayes_highway.py --scenario {args.scenario} --repeats {args.repeats} --episodes {args.episodes} "
            f"--samples {args.samples}" + (f" --warmup {args.warmup}" if args.warmup is not None else "")
            + f" --fits {' '.join(args.fits)} --data {' '.join(args.data)}"
-           + (f" --truth-prior {args.truth_prior}" if args.truth_prior else "") + f" --out {args.out}")
+           + (f" --truth-prior {args.truth_prior}" if args.truth_prior else "")
+           + (f" --styles {args.styles}" if args.styles else "") + f" --out {args.out}")
     lines = ["| data (source:truth) | fit (MDP / Q / prior) | coverage of unit weights | s.e. | intervals | fits | "
              "coverage of raw weights | alpha (mean) | alpha's interval covers 1 | cosine per style slot | max R-hat |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -382,8 +415,10 @@ def report(args: argparse.Namespace, data: list, fits: list, styles: list, names
           + "\n".join(raw) +
           f"\n\nRepeat 0 of `{first_data} {first}`, weights normalised to unit length:\n\n" + "\n".join(ex) +
           f"\n\nWall time {out['wall_seconds']:.0f} s.\n")
-    write_result(args.out, out, md)
+    if not args.quick:
+        write_result(args.out, out, md)
     print(md, flush=True)
+    return out
 
 
 if __name__ == "__main__":

@@ -7,11 +7,15 @@ every metric's ratio to the previous run's file.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
+import resource
+import shutil
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 QUICK_DIR = Path(__file__).resolve().parent / "results" / "quick"
@@ -33,3 +37,30 @@ def write_quick(name: str, metrics: dict[str, float], *, lower_is_better: dict[s
         json.dump(doc, fh, indent=2)
     os.replace(tmp, path)
     return path
+
+
+def cpu_seconds() -> float:
+    """CPU seconds of this process and its finished children (user + system): on a shared machine the comparable
+    number beside wall time."""
+    ch = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + ch.ru_utime + ch.ru_stime
+
+
+@contextlib.contextmanager
+def fresh_cache() -> Iterator[Path]:
+    """Point ``$DRIVE_IRL_CACHE`` at an empty temporary folder for the block (removed afterwards).
+
+    A quick mode then does all its work (exploration, world models, parsed networks) on every run, so its times
+    compare between runs and do not depend on what an earlier run left in ``~/.cache/drive_irl``.
+    """
+    old = os.environ.get("DRIVE_IRL_CACHE")
+    tmp = Path(tempfile.mkdtemp(prefix="drive_irl_quick_cache_"))
+    os.environ["DRIVE_IRL_CACHE"] = str(tmp)
+    try:
+        yield tmp
+    finally:
+        if old is None:
+            os.environ.pop("DRIVE_IRL_CACHE", None)
+        else:
+            os.environ["DRIVE_IRL_CACHE"] = old
+        shutil.rmtree(tmp, ignore_errors=True)

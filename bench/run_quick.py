@@ -1,13 +1,14 @@
 """``make bench-quick``: every benchmark's ``--quick`` mode, JSON results, and ratios against the previous run.
 
-For each ``bench/bench_*.py`` whose command line has ``--quick``: run it (``nice``, one at a time, with a time
+For each ``bench/bench_*.py`` and Bayesian experiment ``bench/bayes_*.py`` (:func:`bench_scripts`) whose command
+line has ``--quick``: run it (``nice``, one at a time, with a time
 limit), record its wall time, and collect the metrics it wrote to ``bench/results/quick/<name>.json``
 (:func:`quick.write_quick`). Before running, the current files are the *previous* run; at the end a table prints
 every metric's ratio new / previous, marking those that got worse by more than ``--flag`` (default 1.3x) in
 their bad direction. Benchmarks without a quick mode are listed, not run. Everything the run measured is also
 written to ``bench/results/quick/_run.json`` (the previous one to ``_run.previous.json``).
 
-Run: ``python bench/run_quick.py [--only maxent,rollouts] [--timeout 600] [--flag 1.3]``.
+Run: ``python bench/run_quick.py [--only maxent,rollouts,bayes_paper] [--timeout 600] [--flag 1.3]``.
 """
 
 from __future__ import annotations
@@ -29,6 +30,13 @@ def has_quick(script: Path) -> bool:
     return bool(re.search(r"""add_argument\(\s*["']--quick["']""", script.read_text()))
 
 
+def bench_scripts() -> list[Path]:
+    """Every benchmark: ``bench_*.py`` and the Bayesian experiments ``bayes_*.py`` (``bayes_common.py`` is their
+    shared module, not a benchmark)."""
+    bayes = [p for p in sorted(HERE.glob("bayes_*.py")) if p.stem != "bayes_common"]
+    return sorted(HERE.glob("bench_*.py")) + bayes
+
+
 def load(path: Path) -> dict:
     try:
         return json.loads(path.read_text())
@@ -38,18 +46,18 @@ def load(path: Path) -> dict:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--only", default="", help="comma-separated script names (without bench_ / .py) to run")
+    ap.add_argument("--only", default="", help="comma-separated script names (without bench_ / .py; bayes_NAME as is) to run")
     ap.add_argument("--timeout", type=float, default=600, help="seconds per benchmark before it is stopped")
     ap.add_argument("--flag", type=float, default=1.3, help="mark ratios worse than this (>= 1)")
     args = ap.parse_args()
     if args.flag < 1 or args.timeout <= 0:
         ap.error("--flag must be >= 1 and --timeout > 0")
-    scripts = sorted(HERE.glob("bench_*.py"))
+    scripts = bench_scripts()
     only = {s.strip() for s in args.only.split(",") if s.strip()}
     if only:
         unknown = only - {s.stem.removeprefix("bench_") for s in scripts}
         if unknown:
-            ap.error(f"--only: no bench/bench_NAME.py for {sorted(unknown)}")
+            ap.error(f"--only: no bench/bench_NAME.py or bench/bayes_NAME.py for {sorted(unknown)}")
         scripts = [s for s in scripts if s.stem.removeprefix("bench_") in only]
     QUICK.mkdir(parents=True, exist_ok=True)
     previous = {p.stem: load(p) for p in QUICK.glob("*.json") if not p.stem.startswith("_")}

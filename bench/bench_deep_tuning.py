@@ -37,6 +37,12 @@ once (``mu_sa += 1``) with the initial distribution ``initD = counts - gamma P^T
 a discounted occupancy: the stationary policy's likelihood of every decision, ``step_weights="uniform"``.
 ``--architectures`` adds other depths and widths at the chosen L2, three network initialisations each. Suffixes
 ``_L100_uniform`` and ``_architectures`` name the output file.
+
+``--quick``: the same tuning on 16x16 maps (Objectworld with 16 objects), 64 demonstrations, MLP 32-32 at most 60
+iterations, L2 grid 0.01 / 0.1, and of the diagnostics only ``convergence`` (300 iterations), ``exact`` and
+``true-features``; writes only ``bench/results/quick/deep_tuning.json``::
+
+    OMP_NUM_THREADS=1 nice python bench/bench_deep_tuning.py --quick               # about a minute of CPU
 """
 
 from __future__ import annotations
@@ -99,16 +105,26 @@ def main(argv: list[str] | None = None) -> int:
                     help="with --expert optimal: also other depths and widths, three initialisations each")
     ap.add_argument("--objectworld-features", choices=["continuous", "discrete"], default="continuous",
                     help="deep MaxEnt's Objectworld features; 'discrete' runs Objectworld only")
+    ap.add_argument("--quick", action="store_true",
+                    help="16x16 maps, 64 demonstrations, MLP 32-32 at most 60 iterations, L2 0.01 / 0.1, three "
+                         "diagnostics; writes only bench/results/quick/deep_tuning.json")
     args = ap.parse_args(argv)
+    if args.quick and (args.architectures or args.objectworld_features != "continuous"):
+        ap.error("--quick runs the default tuning: it takes no --architectures or --objectworld-features")
+    # the experiment's sizes; --quick: the same pipeline on maps a quarter the area
+    size, n_objects, n_demos, n_iter, hidden = (16, 16, 64, 60, (32, 32)) if args.quick else (32, 64, 128, 200, (64, 64))
+    c0, w0 = time.process_time(), time.perf_counter()
     torch.set_num_threads(1)
     optimal = args.expert == "optimal"
     uniform = args.step_weights == "uniform"
     if uniform and not optimal:
         ap.error("--step-weights uniform is run with --expert optimal (the toolkit's setting)")
     grid = L2_GRID_OPTIMAL if optimal else L2_GRID
+    if args.quick:
+        grid = (1e-2, 1e-1)
     rows = []
 
-    def fit(world, key, others, demos, tag, wd, opt="lbfgs", hidden=(64, 64), n_iter=200, init_seed=0, **kw):
+    def fit(world, key, others, demos, tag, wd, opt="lbfgs", hidden=hidden, n_iter=n_iter, init_seed=0, **kw):
         t0 = time.process_time()
         kw.setdefault("step_weights", args.step_weights)
         if isinstance(demos, ExactVisits):
@@ -132,15 +148,15 @@ def main(argv: list[str] | None = None) -> int:
     chosen = {}
     discrete = args.objectworld_features == "discrete"
     for name in (("objectworld",) if discrete else ("binaryworld", "objectworld")):
-        world = binaryworld(32, seed=7) if name == "binaryworld" else objectworld(32, seed=7, n_objects=64)
+        world = binaryworld(size, seed=7) if name == "binaryworld" else objectworld(size, seed=7, n_objects=n_objects)
         key = "bits" if name == "binaryworld" else args.objectworld_features
         others = [world.new_map(20_000 + j) for j in range(2)]
-        demos = world.demonstrations(128, args.length, seed=107, random_action=0.0 if optimal else 0.3)
+        demos = world.demonstrations(n_demos, args.length, seed=107, random_action=0.0 if optimal else 0.3)
         fit(world, key, others, demos, "tuning", 1e-4, opt="adam")
         tuned = [fit(world, key, others, demos, "tuning", wd) for wd in grid]
         best = min(tuned, key=lambda r: r["evd_train"] + r["evd_transfer"])["weight_decay"]
         chosen[name] = best
-        fit(world, key, others, demos, "convergence", best, n_iter=1000)
+        fit(world, key, others, demos, "convergence", best, n_iter=5 * n_iter)
         if optimal:
             fit(world, key, others, ExactVisits(world, eps_greedy(world, 0.0), args.length, uniform), "exact", best)
             if args.architectures:  # depth and width at the chosen L2, three network initialisations each
@@ -150,20 +166,35 @@ def main(argv: list[str] | None = None) -> int:
                             fit(world, key, others, demos, "architecture", best, hidden=h, init_seed=init)
             continue
         fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", best)
-        fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", 1e-2)
-        soft = world.soft_optimal_policy(5.0)
-        fit(world, key, others, world.demonstrations(128, 16, seed=107, policy=soft), "soft5", best)
-        fit(world, key, others, ExactVisits(world, soft, 16), "soft5-exact", best)
-        fit(world, key, others, world.demonstrations(1024, 16, seed=107), "n1024", best)
-        fit(world, key, others, demos, "uniform", best, step_weights="uniform")
-        for h in ((128, 128), (32, 32), (64, 64, 64)):
-            fit(world, key, others, demos, "-".join(map(str, h)), best, hidden=h)
+        if not args.quick:  # the other diagnostics: the full run only
+            fit(world, key, others, ExactVisits(world, eps_greedy(world), 16), "exact", 1e-2)
+            soft = world.soft_optimal_policy(5.0)
+            fit(world, key, others, world.demonstrations(128, 16, seed=107, policy=soft), "soft5", best)
+            fit(world, key, others, ExactVisits(world, soft, 16), "soft5-exact", best)
+            fit(world, key, others, world.demonstrations(1024, 16, seed=107), "n1024", best)
+            fit(world, key, others, demos, "uniform", best, step_weights="uniform")
+            for h in ((128, 128), (32, 32), (64, 64, 64)):
+                fit(world, key, others, demos, "-".join(map(str, h)), best, hidden=h)
         F = true_indicators(world)
         mdp = replace(world.mdp, features=np.repeat(F[:, None, :], world.mdp.n_actions, axis=1),
                       feature_names=[f"region_{k}" for k in range(F.shape[1])], _PT=world.mdp._PT)
         th = fit_maxent(mdp, demos, l2=1e-3, max_iter=200, kind="tabular").weights
         rows.append({"world": name, "run": "true-features", "optimizer": "linear", "evd_train": world.evd(F @ th)})
         print(f"{name:12s} true-features    linear MaxEnt EVD train {rows[-1]['evd_train']:.3f}", flush=True)
+    if args.quick:
+        from quick import write_quick
+
+        m = {"wall_s": time.perf_counter() - w0, "cpu_s": time.process_time() - c0}
+        for r in rows:
+            tag = f"{r['world']}_{r['run']}" + (f"_{r['optimizer']}" if r["run"] == "tuning" else "")
+            tag += f"_l2_{r['weight_decay']:g}" if r["run"] == "tuning" and r["optimizer"] == "lbfgs" else ""
+            m[f"{tag}_evd_train"] = r["evd_train"]
+            if "evd_transfer" in r:
+                m[f"{tag}_evd_transfer"] = r["evd_transfer"]
+        m |= {f"{w}_chosen_l2": v for w, v in chosen.items()}
+        write_quick("deep_tuning", m, lower_is_better={k: not k.endswith("chosen_l2") for k in m})
+        print(f"chosen L2: {chosen}")
+        return 0
     stem = ("deep_tuning" + ("_optimal" if optimal else "") + ("_discrete" if discrete else "")
             + (f"_L{args.length}" if args.length != 16 else "") + ("_uniform" if uniform else "")
             + ("_architectures" if args.architectures else ""))

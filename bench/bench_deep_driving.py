@@ -15,14 +15,19 @@ exploration rows the dynamics come from) and ``heldout.parquet`` (10 new episode
   return.
 
     nice .venv/bin/python bench/bench_deep_driving.py [--run runs/demo] [--episodes 20]   # about 10 minutes
+    nice .venv/bin/python bench/bench_deep_driving.py --quick   # its own tiny demo run; about a minute
 
-Writes bench/results/deep_driving.{json,md}.
+Writes bench/results/deep_driving.{json,md}. ``--quick`` makes its own run first (``run_demo`` on the ``tiny``
+scenario: styles speedy and cautious, 6 training and 3 held-out episodes each, in a temporary folder and a fresh
+temporary cache), fits deep MaxEnt (MLP 16-16, at most 50 iterations) at L2 0.01, drives 3 closed-loop episodes
+per driver, and writes only bench/results/quick/deep_driving.json.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
 import tempfile
 import time
@@ -59,12 +64,54 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--run", default="runs/demo", help="a make-demo output folder")
     ap.add_argument("--l2", default="1e-3,1e-2,1e-1", help="deep MaxEnt L2 penalties to compare")
     ap.add_argument("--episodes", type=int, default=20, help="closed-loop episodes per driver and style")
-    ap.add_argument("--out", default="deep_driving")
+    ap.add_argument("--out", default="deep_driving", help="result name under bench/results")
+    ap.add_argument("--quick", action="store_true",
+                    help="make a tiny demo run in a temporary folder, MLP 16-16, L2 0.01, 3 episodes; writes only "
+                         "bench/results/quick/deep_driving.json")
     args = ap.parse_args(argv)
+    if args.quick:
+        return quick()
     run = Path(args.run)
     if not (run / "demos.parquet").exists() or not (run / "heldout.parquet").exists():
         print(f"{run}: needs demos.parquet and heldout.parquet (run `make demo` first)", file=sys.stderr)
         return 2
+    out = experiment(run, [float(x) for x in args.l2.split(",")], args.episodes)
+    write_full(out, args)
+    return 0
+
+
+def quick() -> int:
+    """``--quick``: a tiny demo run of its own, then :func:`experiment` on it; only the quick JSON is written."""
+    from quick import cpu_seconds, fresh_cache, write_quick
+
+    from drive_irl.demo import run_demo
+
+    w0, c0 = time.perf_counter(), cpu_seconds()
+    with fresh_cache(), tempfile.TemporaryDirectory(prefix="deep_driving_quick_") as tmp:
+        run = Path(tmp) / "demo"
+        run_demo(run, scenario="tiny", styles=("speedy", "cautious"), episodes=6, heldout=3, explore_episodes=6,
+                 transfer=None, bayesian=False, workers=1, log=lambda s: None)
+        demo_s = time.perf_counter() - w0
+        out = experiment(run, [1e-2], 3, hidden=(16, 16), n_iter=50)
+    m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0, "demo_wall_s": demo_s}
+    lib = {}
+    for r in out["heldout"]:
+        # the headline: deep MaxEnt's held-out likelihood against linear MaxEnt's (higher is better)
+        m[f"{r['style']}_loglik_true"] = r["loglik_true"]
+        m[f"{r['style']}_loglik_linear"] = r["loglik_linear"]
+        m[f"{r['style']}_loglik_deep"] = r["loglik_deep"][str(r["best_l2"])]
+        lib |= {f"{r['style']}_loglik_{k}": False for k in ("true", "linear", "deep")}
+    for c in out["closed_loop"]:
+        m[f"{c['style']}_{c['driver']}_true_return"] = c["true_return"]
+        m[f"{c['style']}_{c['driver']}_collision_rate"] = c["collision_rate"]
+        lib[f"{c['style']}_{c['driver']}_true_return"] = False
+    write_quick("deep_driving", m, lower_is_better=lib)
+    print(f"wrote quick metrics ({m['wall_s']:.0f} s wall, {m['cpu_s']:.0f} s CPU)")
+    return 0
+
+
+def experiment(run: Path, l2s: list[float], episodes: int, **deep_kw) -> dict:
+    """Held-out likelihood and closed loop of linear and deep MaxEnt fitted on the demo run ``run``."""
     t0 = time.time()
     df, held = read_table(run / "demos.parquet"), read_table(run / "heldout.parquet")
     meta = get_meta(df)
@@ -72,14 +119,13 @@ def main(argv: list[str] | None = None) -> int:
     scenario = meta["scenario"]["name"]
     lin, model = fit_table(df, method="maxent", source=str(run / "demos.parquet"))
     mdp, disc = model.mdp, model.disc
-    l2s = [float(x) for x in args.l2.split(",")]
-    deep = {l2: fit_table(df, method="deep", l2=l2, model=model)[0] for l2 in l2s}
+    deep = {l2: fit_table(df, method="deep", l2=l2, model=model, **deep_kw)[0] for l2 in l2s}
     rows, loops = [], []
     tmp = tempfile.mkdtemp(prefix="deep_driving_")
     sc = load_scenario(scenario)
     world, _ = world_model(sc, refine_styles=[Style(s, truth[s]) for s in sorted(lin)])
     dt = 1.0 / float(sc.config.get("policy_frequency", 1))
-    seeds = [SEED_BASE + i for i in range(args.episodes)]
+    seeds = [SEED_BASE + i for i in range(episodes)]
     for style in sorted(lin):
         hd = to_demonstrations(held[held["style"] == style], disc)
         w_true = np.array([truth[style].get(n, 0.0) for n in model.feature_names])
@@ -116,8 +162,15 @@ def main(argv: list[str] | None = None) -> int:
             loops.append(c)
             print(f"  {driver:6s} collisions {c['collision_rate']:.2f} speed {c['mean_speed']:.1f} m/s true return "
                   f"{c['true_return']:.2f}", flush=True)
-    out = {"run": str(run), "scenario": scenario, "episodes": args.episodes, "l2": l2s, "hidden": [32, 32],
-           "heldout": rows, "closed_loop": loops, "seconds": time.time() - t0}
+    shutil.rmtree(tmp, ignore_errors=True)  # the saved deep rewards: only the planners needed them
+    return {"run": str(run), "scenario": scenario, "episodes": episodes, "l2": l2s,
+            "hidden": list(deep_kw.get("hidden", (32, 32))), "heldout": rows, "closed_loop": loops,
+            "seconds": time.time() - t0}
+
+
+def write_full(out: dict, args: argparse.Namespace) -> None:
+    """bench/results/<out>.{json,md} of a full run."""
+    run, scenario, l2s, rows, loops = Path(args.run), out["scenario"], out["l2"], out["heldout"], out["closed_loop"]
     RESULTS.mkdir(exist_ok=True)
     text = json.dumps(out, indent=2)
     atomic_write(RESULTS / f"{args.out}.json", lambda tmp: Path(tmp).write_text(text))
@@ -139,7 +192,6 @@ def main(argv: list[str] | None = None) -> int:
     md += ["", f"Wall time {out['seconds']:.0f} s."]
     atomic_write(RESULTS / f"{args.out}.md", lambda tmp: Path(tmp).write_text("\n".join(md) + "\n"))
     print(f"wrote {RESULTS / args.out}.{{json,md}}")
-    return 0
 
 
 if __name__ == "__main__":

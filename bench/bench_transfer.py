@@ -14,6 +14,12 @@ Run the whole thing (about 15 min of CPU per scenario at most with the defaults)
 
     nice .venv/bin/python bench/bench_transfer.py --train --scenario dense --scenario more-lanes \
         --scenario aggressive --scenario merge --table
+
+``--quick``: the same two steps on tiny settings, in a temporary folder and a fresh temporary cache: train on the
+``tiny`` scenario (4 training and 4 exploratory episodes per style), transfer to ``dense`` (2 episodes per driver
+and style, 4 exploratory, 2 refining); writes only bench/results/quick/transfer.json::
+
+    nice .venv/bin/python bench/bench_transfer.py --quick
 """
 
 from __future__ import annotations
@@ -21,6 +27,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -59,20 +66,52 @@ def compact_table(results: dict, *, prefix: str = "", default_label: str = "defa
     return lines
 
 
+def quick() -> int:
+    """``--quick``: train on ``tiny``, transfer to ``dense``, tiny settings; only the quick JSON is written."""
+    from quick import cpu_seconds, fresh_cache, write_quick
+
+    w0, c0 = time.perf_counter(), cpu_seconds()
+    with fresh_cache(), tempfile.TemporaryDirectory(prefix="transfer_quick_") as tmp:
+        train = Path(tmp) / "train"
+        run_demo(train, scenario="tiny", styles=STYLES, episodes=4, heldout=2, explore_episodes=4, transfer=None,
+                 bayesian=False, workers=1, log=lambda s: None)
+        train_s = time.perf_counter() - w0
+        rewards = {s: load_reward(train / "rewards" / f"{s}.json") for s in STYLES}
+        res = evaluate_transfer(rewards, "dense", episodes=2, out=Path(tmp) / "transfer-dense",
+                                true_styles={s: load_style(s) for s in STYLES},
+                                train_demos=read_table(train / "demos.parquet"), explore_episodes=4,
+                                refine_episodes=2, bootstrap=100, progress=False)
+    m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0, "train_wall_s": train_s}
+    for s, by in res["summary"].items():
+        for d in ("expert", "learned", "bc", "default"):
+            e = by.get(d) or {}
+            for k in ("evd", "collision_rate"):
+                if (e.get(k) or {}).get("mean") is not None:
+                    m[f"{s}_{d}_{k}"] = e[k]["mean"]
+    write_quick("transfer", m)  # seconds, EVD and collision rates: lower is better
+    print(f"wrote quick metrics ({m['wall_s']:.0f} s wall, {m['cpu_s']:.0f} s CPU)")
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--train", action="store_true")
-    ap.add_argument("--train-episodes", type=int, default=20)
-    ap.add_argument("--train-explore", type=int, default=40)
-    ap.add_argument("--scenario", action="append", default=[])
-    ap.add_argument("--episodes", type=int, default=20)
-    ap.add_argument("--table", action="store_true")
-    ap.add_argument("--runs", default=str(ROOT / "runs"))
+    ap.add_argument("--train", action="store_true", help="train the rewards (run_demo on the default scenario)")
+    ap.add_argument("--train-episodes", type=int, default=20, help="training episodes per style")
+    ap.add_argument("--train-explore", type=int, default=40, help="exploratory episodes of the training run")
+    ap.add_argument("--scenario", action="append", default=[], help="a new scenario to transfer to (repeatable)")
+    ap.add_argument("--episodes", type=int, default=20, help="transfer episodes per driver and style")
+    ap.add_argument("--table", action="store_true", help="collect RUNS/transfer-*/transfer.json into the tables")
+    ap.add_argument("--runs", default=str(ROOT / "runs"), help="folder of the run folders")
     ap.add_argument("--workers", type=int, default=1,
                     help="dask LocalCluster worker processes for the episodes (same numbers; default 1)")
     ap.add_argument("--train-dir", default=None,
                     help="a demo run folder to take the rewards and demonstrations from (default RUNS/transfer-train)")
+    ap.add_argument("--quick", action="store_true",
+                    help="train on tiny, transfer to dense, 2 episodes, in a temporary folder; writes only "
+                         "bench/results/quick/transfer.json")
     a = ap.parse_args()
+    if a.quick:
+        return quick()
     runs = Path(a.runs)
     train = Path(a.train_dir) if a.train_dir else runs / "transfer-train"
     if a.train:

@@ -12,6 +12,13 @@ The whole thing (about 6 min of wall time on a shared 2-core machine)::
 
     nice .venv/bin/python bench/bench_transfer_sumo.py --train --scenario motorway-dense --scenario motorway2 \\
         --scenario motorway --table
+
+``--quick``: the same commands on ``sumo:tiny`` (21 vehicles, 8 s episodes), in a temporary folder and a fresh
+temporary cache: 2 training and 2 exploratory episodes per style, transfer evaluated on ``sumo:tiny`` itself
+(the only SUMO scenario small enough), 2 episodes per driver and style; writes only
+bench/results/quick/transfer_sumo.json::
+
+    nice .venv/bin/python bench/bench_transfer_sumo.py --quick
 """
 
 from __future__ import annotations
@@ -19,6 +26,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -39,16 +48,52 @@ def compact_table(results: dict) -> list[str]:
     return highway_table(results, prefix="sumo:", default_label="SUMO default")
 
 
+def quick() -> int:
+    """``--quick``: collect, fit and evaluate transfer on ``sumo:tiny``; only the quick JSON is written."""
+    from quick import cpu_seconds, fresh_cache, write_quick
+
+    w0, c0 = time.perf_counter(), cpu_seconds()
+    with fresh_cache(), tempfile.TemporaryDirectory(prefix="transfer_sumo_quick_") as tmp:
+        train, out = Path(tmp) / "train", Path(tmp) / "transfer-tiny"
+        rc = cli(["collect", "sumo-ego", "--scenario", "sumo:tiny", "--style", ",".join(STYLES), "--episodes", "2",
+                  "--explore-episodes", "2", "--out", str(train / "demos.parquet")])
+        rc = rc or cli(["fit", "--demos", str(train / "demos.parquet"), "--method", "maxent",
+                        "--out", str(train / "rewards")])
+        train_s = time.perf_counter() - w0
+        rewards = ",".join(str(train / "rewards" / f"{s}.json") for s in STYLES)
+        rc = rc or cli(["evaluate", "transfer", "--reward", rewards, "--scenario", "sumo:tiny", "--episodes", "2",
+                        "--explore-episodes", "2", "--out", str(out)])
+        if rc:
+            return rc
+        res = json.loads((out / "transfer.json").read_text())
+    m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0, "train_wall_s": train_s}
+    for s, by in res["summary"].items():
+        for d in ("expert", "learned", "bc", "default"):
+            e = by.get(d) or {}
+            for k in ("evd", "collision_rate"):
+                if (e.get(k) or {}).get("mean") is not None:
+                    m[f"{s}_{d}_{k}"] = e[k]["mean"]
+    write_quick("transfer_sumo", m)  # seconds, EVD and collision rates: lower is better
+    print(f"wrote quick metrics ({m['wall_s']:.0f} s wall, {m['cpu_s']:.0f} s CPU)")
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--train", action="store_true")
-    ap.add_argument("--train-episodes", type=int, default=40)
-    ap.add_argument("--train-explore", type=int, default=60)
-    ap.add_argument("--scenario", action="append", default=[])
-    ap.add_argument("--episodes", type=int, default=30)
-    ap.add_argument("--table", action="store_true")
-    ap.add_argument("--runs", default=str(ROOT / "runs"))
+    ap.add_argument("--train", action="store_true", help="collect sumo:motorway demonstrations and fit MaxEnt")
+    ap.add_argument("--train-episodes", type=int, default=40, help="training episodes per style")
+    ap.add_argument("--train-explore", type=int, default=60, help="exploratory episodes of the training run")
+    ap.add_argument("--scenario", action="append", default=[],
+                    help="a SUMO transfer scenario NAME (sumo:NAME) to evaluate on (repeatable)")
+    ap.add_argument("--episodes", type=int, default=30, help="transfer episodes per driver and style")
+    ap.add_argument("--table", action="store_true", help="collect RUNS/sumo/transfer-*/transfer.json into the table")
+    ap.add_argument("--runs", default=str(ROOT / "runs"), help="folder of the run folders")
+    ap.add_argument("--quick", action="store_true",
+                    help="collect, fit and transfer on sumo:tiny, 2 episodes, in a temporary folder; writes only "
+                         "bench/results/quick/transfer_sumo.json")
     a = ap.parse_args()
+    if a.quick:
+        return quick()
     runs = Path(a.runs) / "sumo"
     train = runs / "train"
     if a.train:

@@ -16,6 +16,10 @@ memory peak: seconds per fit iteration (objective + gradient for 8 trips to 8 de
 and full-graph backward pass; MaxEnt on the small sizes), routes predicted per second, and a plain networkx
 implementation of the same steps in the same process (ratio = networkx time / ours). Also SUMO duarouter's
 throughput on a 960-edge netgenerate grid with 4,283 trips against ``drive-irl routes predict`` on the same trips.
+
+``--quick``: accuracy on the shipped logit population only, scaling on the 16 x 16 grid only (200 routes
+predicted), duarouter against ``drive-irl routes predict`` on 500 trips; writes only
+``bench/results/quick/routes.json``.
 """
 
 from __future__ import annotations
@@ -87,7 +91,7 @@ def _duarouter(net_path: Path, trips_xml: Path, out: Path, seed: int) -> float:
     return time.perf_counter() - t
 
 
-def accuracy() -> dict:
+def accuracy(*, populations: tuple[str, ...] = ("logit", "logit_sharp_x3", "duarouter")) -> dict:
     sys.path.insert(0, str(SCEN))
     from make_demos import true_weights  # the shipped population's true cost
 
@@ -118,6 +122,9 @@ def accuracy() -> dict:
         print(f"  {name}: done", flush=True)
 
     run("logit", tr, te, rs.routes, w)
+    if populations == ("logit",):  # --quick
+        return {"network": str((SCEN / "grid.net.xml").relative_to(ROOT)), "edges": net.n_states,
+                "turns": net.n_turns, "n_train": len(tr.origin), "n_test": len(te.origin), "populations": pops}
     # 3x sharper preferences, same trips
     o_all = np.r_[tr.origin, te.origin]
     d_all = np.r_[tr.dest, te.dest]
@@ -351,10 +358,10 @@ def duarouter_throughput(n_trips: int = 4283) -> dict:
             "drive_irl_predict_table_seconds": s_lib}
 
 
-def scaling(sizes: list[int], nx_fit_max: int, nx_pred_max: int) -> dict:
+def scaling(sizes: list[int], nx_fit_max: int, nx_pred_max: int, *, quick: bool = False) -> dict:
     rows = []
     for n in sizes:
-        n_pred = {16: 2000, 50: 1000, 158: 200}.get(n, 20)
+        n_pred = 200 if quick else {16: 2000, 50: 1000, 158: 200}.get(n, 20)
         cmd = [sys.executable, __file__, "--one-size", str(n), "--nx-fit-max", str(nx_fit_max), "--nx-pred-max",
                str(nx_pred_max), "--n-pred", str(n_pred)]
         print(f"  grid {n}x{n} ...", flush=True)
@@ -363,7 +370,7 @@ def scaling(sizes: list[int], nx_fit_max: int, nx_pred_max: int) -> dict:
             rows.append({"grid_side": n, "error": p.stderr.strip().splitlines()[-1] if p.stderr else f"exit {p.returncode}"})
             continue
         rows.append(json.loads(p.stdout.strip().splitlines()[-1]))
-    return {"sizes": rows, "duarouter": duarouter_throughput()}
+    return {"sizes": rows, "duarouter": duarouter_throughput(500 if quick else 4283)}
 
 
 def scaling_markdown(r: dict) -> str:
@@ -392,6 +399,39 @@ def scaling_markdown(r: dict) -> str:
     return "\n".join(out)
 
 
+def quick(a: argparse.Namespace) -> None:
+    """``--quick``: both parts on tiny settings; only bench/results/quick/routes.json is written."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    from quick import cpu_seconds, fresh_cache, write_quick
+
+    w0, c0 = time.perf_counter(), cpu_seconds()
+    with fresh_cache():
+        acc = accuracy(populations=("logit",))
+        print(accuracy_markdown(acc))
+        sc = scaling([16], a.nx_fit_max, a.nx_pred_max, quick=True)
+        print(scaling_markdown(sc))
+    m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0}
+    lib = {}
+    for name, row in acc["populations"]["logit"]["metrics"].items():
+        for k in ("exact_match", "mean_iou", "gap_closed_iou"):
+            if k in row:
+                m[f"logit_{name}_{k}"], lib[f"logit_{name}_{k}"] = row[k], False
+    for name, t in acc["populations"]["logit"]["fit"].items():
+        m[f"logit_{name}_fit_s"] = t["seconds"]
+    g = sc["sizes"][0]
+    if "error" in g:
+        raise SystemExit(f"scaling on the 16 x 16 grid failed: {g['error']}")
+    m |= {"grid16_fit_iteration_s": g["fit_iteration_seconds_rhip10"], "grid16_routes_per_s": g["routes_per_second"],
+          "grid16_fit_ratio_networkx_over_ours": g["fit_ratio_networkx_over_ours"],
+          "grid16_predict_ratio_ours_over_networkx": g["predict_ratio_ours_over_networkx"],
+          "grid16_networkx_matches_ours": float(g["networkx_matches_ours"]),
+          "duarouter_s": sc["duarouter"]["duarouter_seconds"],
+          "drive_irl_cli_s": sc["duarouter"]["drive_irl_cli_seconds"]}
+    lib |= {k: False for k in ("grid16_routes_per_s", "grid16_fit_ratio_networkx_over_ours",
+                               "grid16_predict_ratio_ours_over_networkx", "grid16_networkx_matches_ours")}
+    write_quick("routes", m, lower_is_better=lib | {k: True for k in m if k not in lib})
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--part", choices=["all", "accuracy", "scaling"], default="all")
@@ -400,9 +440,15 @@ def main() -> None:
     ap.add_argument("--nx-pred-max", type=int, default=200_000, help="largest network (edges) for networkx routing")
     ap.add_argument("--one-size", type=int, help=argparse.SUPPRESS)
     ap.add_argument("--n-pred", type=int, default=100, help=argparse.SUPPRESS)
+    ap.add_argument("--quick", action="store_true",
+                    help="logit population only, the 16 x 16 grid only, 500 duarouter trips; writes only "
+                         "bench/results/quick/routes.json")
     a = ap.parse_args()
     if a.one_size:
         print(json.dumps(one_size(a.one_size, a.nx_fit_max, a.nx_pred_max, a.n_pred)))
+        return
+    if a.quick:
+        quick(a)
         return
     RESULTS.mkdir(parents=True, exist_ok=True)
     env = {"python": platform.python_version(), "machine": platform.machine(), "cpus": os.cpu_count(),

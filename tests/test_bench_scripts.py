@@ -61,5 +61,5 @@ def test_quick_check_rejects_a_script_without_the_flag(tmp_path):
 
 def test_development_docs_list_every_benchmark():
     text = (DOCS / "development.md").read_text()
-    rows = set(re.findall(r"^\| `(b\w+)\.py` \|", text, flags=re.M))
+    rows = set(re.findall(r"^\| `(b\w+)\.py` \|", text, flags=re.MULTILINE))
     assert rows == {p.stem for p in _benchmarks()}

@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo demo-full test test-all docs notebooks notebooks-outputs shell bench bench-quick venv clean fuzz
+.PHONY: demo demo-full test test-slow test-all docs notebooks notebooks-outputs shell bench bench-quick venv clean fuzz
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -22,15 +22,22 @@ demo: $(STAMP)
 demo-full: $(STAMP)
 	$(BIN)/drive-irl demo --full
 
-# the fast suite (tests marked slow are deselected, see pyproject.toml); test-all: every test, slow ones too
+# The fast suite (tests marked slow are deselected, see pyproject.toml) on every core (pytest-xdist), one BLAS
+# thread per worker: several OpenBLAS thread pools on two cores spin against each other and made a 401-state
+# solve 30x slower. test-slow: the slow tests but the exploring fuzz runs (make fuzz); test-all: every test. CI (.ci/run) runs test, then test-slow.
+ONE_THREAD := OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
+XDIST ?= -n auto
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(ONE_THREAD) $(BIN)/python -m pytest -q $(XDIST)
+
+test-slow: $(STAMP)
+	$(ONE_THREAD) $(BIN)/python -m pytest -q $(XDIST) -m 'slow and not fuzz'
 
 # the hypothesis fuzz tests with many examples (make test runs the CI-sized profile)
 fuzz: $(STAMP)
-	$(BIN)/python -m pytest -q -m slow tests/test_fuzz.py
+	$(BIN)/python -m pytest -q -m fuzz tests/test_fuzz.py
 test-all: $(STAMP)
-	$(BIN)/python -m pytest -q -m ''
+	$(ONE_THREAD) $(BIN)/python -m pytest -q $(XDIST) -m ''
 
 # the documentation site from docs/ into site/ (mkdocs, a dev dependency)
 docs: $(STAMP)

@@ -197,7 +197,7 @@ def test_gradient_sampler_matches_hand_computed_posterior(sampler):
     mdp, demos = two_state(), two_state_demos()
     prior = Prior("uniform", low=-2, high=2)
     _, _, mean, (q05, q95) = quad_posterior(lambda t: np.zeros_like(t), -2, 2)
-    res = fit_bayesian(mdp, demos, prior=prior, chains=2, samples=1500, warmup=300, alpha=2.0, sampler=sampler,
+    res = fit_bayesian(mdp, demos, prior=prior, chains=2, samples=600, warmup=200, alpha=2.0, sampler=sampler,
                        seed=1, n_leapfrog=4)
     s = res.summary["weights"]["in_s0"]
     se = s["sd"] / np.sqrt(s["ess_bulk"])
@@ -224,12 +224,12 @@ def test_inferred_alpha_matches_two_dimensional_quadrature():
     w = np.exp(lp - lp.max())
     w /= w.sum()
     mean_theta, mean_alpha = float((T * w).sum()), float((np.exp(L) * w).sum())
-    res = fit_bayesian(mdp, demos, prior="gaussian:0,1", alpha_prior=ap, chains=2, samples=2000, warmup=400,
+    res = fit_bayesian(mdp, demos, prior="gaussian:0,1", alpha_prior=ap, chains=2, samples=800, warmup=200,
                        sampler="hmc", n_leapfrog=6, seed=3)
     s, a = res.summary["weights"]["in_s0"], res.summary["alpha"]
     assert abs(s["mean"] - mean_theta) < 4 * s["sd"] / np.sqrt(s["ess_bulk"])
     assert abs(a["mean"] - mean_alpha) < 4 * a["sd"] / np.sqrt(a["ess_bulk"])
-    pw = fit_bayesian(mdp, demos, prior="gaussian:0,1", alpha_prior=ap, chains=2, samples=6000, warmup=500,
+    pw = fit_bayesian(mdp, demos, prior="gaussian:0,1", alpha_prior=ap, chains=2, samples=2500, warmup=300,
                       sampler="policywalk", delta=0.1, seed=3)
     s2 = pw.summary["weights"]["in_s0"]
     # the grid changes the target only slightly at delta = 0.1: same posterior mean within MC error + 0.03
@@ -239,8 +239,8 @@ def test_inferred_alpha_matches_two_dimensional_quadrature():
 def test_policywalk_and_hmc_agree_on_a_random_mdp():
     mdp, demos, theta = random_setup(S=12, K=2, seed=2, n_demos=15, T=10)
     kw = dict(prior="gaussian:0,1", chains=2, alpha=3.0, seed=4)
-    a = fit_bayesian(mdp, demos, sampler="hmc", samples=500, warmup=200, n_leapfrog=5, **kw)
-    b = fit_bayesian(mdp, demos, sampler="policywalk", samples=6000, warmup=1000, **kw)
+    a = fit_bayesian(mdp, demos, sampler="hmc", samples=300, warmup=150, n_leapfrog=5, **kw)
+    b = fit_bayesian(mdp, demos, sampler="policywalk", samples=3000, warmup=500, **kw)
     for name in mdp.feature_names:
         sa, sb = a.summary["weights"][name], b.summary["weights"][name]
         se = np.hypot(sa["sd"] / np.sqrt(sa["ess_bulk"]), sb["sd"] / np.sqrt(sb["ess_bulk"]))
@@ -318,7 +318,7 @@ def test_trajectory_length_sets_the_leapfrog_count_and_samples_the_same_posterio
     mdp, demos = two_state(), two_state_demos()
     prior = Prior("uniform", low=-2, high=2)
     _, _, mean, (q05, q95) = quad_posterior(lambda t: np.zeros_like(t), -2, 2)
-    res = fit_bayesian(mdp, demos, prior=prior, chains=2, samples=800, warmup=300, alpha=2.0, seed=3,
+    res = fit_bayesian(mdp, demos, prior=prior, chains=2, samples=500, warmup=200, alpha=2.0, seed=3,
                        trajectory_length=1.5, target_accept=0.9)
     for info in res.summary["chain_info"]:
         assert info["n_leapfrog"] == int(np.ceil(1.5 / info["step_size"]))

@@ -83,12 +83,12 @@ def _check(name: str, write: Callable[[Path], None], read: Callable[[Path], Any]
 
 
 def fuzz(**strategies):
-    """Register ``test_<name>`` (the default profile) and ``test_<name>_thorough`` (``slow`` marker, the
-    ``thorough`` settings) for one property; two separate ``given`` wrappers so that their settings differ."""
+    """Register ``test_<name>`` (the default profile) and ``test_<name>_thorough`` (``slow`` and ``fuzz`` markers,
+    the ``thorough`` settings) for one property; two separate ``given`` wrappers so that their settings differ."""
     def deco(prop):
         g = globals()
         g[f"test_{prop.__name__}"] = given(**strategies)(prop)
-        g[f"test_{prop.__name__}_thorough"] = pytest.mark.slow(THOROUGH(given(**strategies)(prop)))
+        g[f"test_{prop.__name__}_thorough"] = pytest.mark.fuzz(pytest.mark.slow(THOROUGH(given(**strategies)(prop))))
         return prop
     return deco
 

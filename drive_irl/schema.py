@@ -639,9 +639,13 @@ def _grouped_gradient(v: np.ndarray, t: np.ndarray, group: np.ndarray) -> np.nda
 def road_frame(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
     """Longitudinal and lateral coordinates [m] of every row in its episode's road frame.
 
-    The frame's axis is the episode's mean direction of travel (the sum of the vehicles' displacements per step;
-    on a straight road, the road), ``s`` the position along it, ``d`` across it (to the left); origin at the mean
-    position. Curved roads are not straightened.
+    The frame's axis is the episode's main direction of travel: the median heading of the vehicles' displacements
+    per step, measured from their summed direction (on a straight road, the road). A median, not the summed
+    displacement itself, because a minority driving at an angle -- an on-ramp's vehicles -- tilts a sum: on the
+    shipped SUMO motorway (a straight road along x and a ramp joining at 17 degrees) the sum tilted the axis by
+    0.3 degrees, 11 m across over the 3.4 km, and the candidates' lateral positions drifted through the lanes
+    with it. ``s`` is the position along the axis, ``d`` across it (to the left); origin at the mean position.
+    Curved roads are not straightened.
 
     Returns
     -------
@@ -667,6 +671,11 @@ def road_frame(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
         if np.hypot(*u) < 1e-9:
             u = np.array([1.0, 0.0])
         u = u / np.hypot(*u)
+        moving = steps[np.hypot(steps[:, 0], steps[:, 1]) > 1e-6]
+        if len(moving):
+            # angles of the steps relative to u lie in (-pi, pi] without wrap-around for a one-way road
+            ang = float(np.median(np.arctan2(moving @ np.array([-u[1], u[0]]), moving @ u)))
+            u = np.array([u[0] * np.cos(ang) - u[1] * np.sin(ang), u[0] * np.sin(ang) + u[1] * np.cos(ang)])
         proj = (P - c) @ u
         s[m] = proj
         d[m] = (P - c) @ np.array([-u[1], u[0]])

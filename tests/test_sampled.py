@@ -84,17 +84,19 @@ def test_fit_recovers_choice_weights():
 
 
 def test_sampled_orders_sumo_styles_as_their_vtypes():
-    """Acceptance on a passive SUMO recording (tiny_motorway, 21 vehicles, no exploration): speedy's speed weight
-    highest, cautious's headway weight highest, keep-right's right-lane weight highest."""
+    """Acceptance on a passive SUMO recording (no exploration): the vehicles of the shipped motorway that enter in
+    300-420 s (95 vehicles; ``tests/data/make_motorway_slice.py``). The weights order the styles as the vTypes'
+    parameters do: speed speedy > keep-right > cautious (speedFactor 1.25 / 1.0 / 0.85), headway cautious >
+    keep-right > speedy (tau 2.2 / 1.2 / 0.6), right_lane keep-right highest (lcKeepRight 30)."""
+    from drive_irl.features.candidates import CandidateConfig
     from drive_irl.fitting import fit_table
 
-    df = read_table(DATA / "tiny_motorway_sumo.parquet")
-    fits, model = fit_table(df, method="sampled", group_by="style")
+    df = read_table(DATA / "motorway_slice_sumo.parquet")
+    fits, model = fit_table(df, method="sampled", group_by="style", candidates=CandidateConfig(decision_every=2.0))
     assert model is None
     w = {k: f.reward.weight_dict() for k, f in fits.items()}
     assert w["speedy"]["speed"] > w["keep-right"]["speed"] > w["cautious"]["speed"]
-    assert w["cautious"]["headway"] > w["keep-right"]["headway"]
-    assert w["cautious"]["headway"] > w["speedy"]["headway"]
+    assert w["cautious"]["headway"] > w["keep-right"]["headway"] > w["speedy"]["headway"]
     assert w["keep-right"]["right_lane"] > max(w["speedy"]["right_lane"], w["cautious"]["right_lane"])
     assert fits["speedy"].reward.mdp["dynamics_from"].startswith("none")
 
@@ -148,3 +150,51 @@ def test_test_table_and_option_errors(tmp_path, capsys, short_recording):
     assert main(["fit", "--demos", str(train), "--holdout", "1.5", "--out", str(tmp_path / "x")]) == 2
     assert "--holdout: expected a finite number > 0.0 and < 1.0" in capsys.readouterr().err
     assert not (tmp_path / "x").exists()
+
+
+def ramp_scene() -> pd.DataFrame:
+    """A straight two-lane road along x (lanes at y = 0 and 3.2 m, 12 vehicles at 30 m/s, one every 40 m) and an
+    on-ramp whose 4 vehicles drive at 17 degrees to it (more than 100 m away from the road), as on the shipped SUMO
+    motorway."""
+    rows = []
+    for i in range(12):
+        lane = i % 2
+        for k in range(40):
+            rows.append({"vehicle": f"m{i}", "t": float(k), "x": 40.0 * i + 30.0 * k, "y": 3.2 * lane,
+                         "speed": 30.0, "lane": lane, "edge": "main"})
+    ang = np.deg2rad(17.0)
+    for i in range(4):
+        for k in range(40):
+            rows.append({"vehicle": f"r{i}", "t": float(k), "x": 25.0 * np.cos(ang) * k + 60.0 * i,
+                         "y": -400.0 + 25.0 * np.sin(ang) * k, "speed": 25.0, "lane": 0, "edge": "ramp"})
+    return coerce(complete(pd.DataFrame(rows)))
+
+
+def test_road_frame_is_not_tilted_by_an_on_ramp():
+    """Regression (issue 18: the sampled fit of the whole SUMO motorway was wrong while each half was right).
+    The road frame's axis was the summed displacement, which the ramp's vehicles tilted; the lateral positions of
+    the main road's vehicles then drifted through their lane over a long edge, differently for every subset of
+    the vehicles, and so did the candidates' lanes, headways and jerk."""
+    from drive_irl.features.candidates import lane_coordinates
+    from drive_irl.schema import road_frame
+
+    df = ramp_scene()
+    main_rows = df["vehicle"].astype(str).str.startswith("m").to_numpy()
+    _, d = road_frame(df)
+    per_vehicle = pd.Series(d[main_rows]).groupby(df["vehicle"].astype(str).to_numpy()[main_rows]).agg(np.ptp)
+    assert per_vehicle.max() < 1e-6  # a vehicle driving straight along the road keeps its lateral position
+    _, dl, widths = lane_coordinates(df)
+    assert widths[0] == pytest.approx(3.2)
+    assert np.abs(dl[main_rows] - 3.2 * df["lane"].to_numpy(float)[main_rows]).max() < 1e-6
+    # the main road's candidates do not depend on which ramp vehicles are in the table
+    cfg = CandidateConfig(horizon=3.0, decision_every=5.0)
+    whole = candidate_sets(df, config=cfg)
+    fewer = candidate_sets(df[~df["vehicle"].isin(["r2", "r3"])].reset_index(drop=True), config=cfg)
+    key = lambda c: list(zip(c.rows["vehicle"].astype(str), c.rows["t"]))  # noqa: E731
+    kw, kf = key(whole), key(fewer)
+    pick_w = [i for i, k in enumerate(kw) if k[0].startswith("m")]
+    pick_f = [kf.index(kw[i]) for i in pick_w]
+    # candidates that keep the lane (a lane change's midpoint lies exactly between two lane centres: a float tie)
+    keep = whole.lateral[pick_w] == 0
+    assert keep.sum() > 1000
+    np.testing.assert_allclose(whole.features[pick_w][keep], fewer.features[pick_f][keep], atol=1e-9)

@@ -9,7 +9,10 @@ for the transitions only. Without them the transitions are estimated from every 
 groups, one shared model), which biases IRL on *passive* recordings: the meta-actions are read off the drivers'
 own speed and lane changes, so a deceleration forced by the traffic ahead reads as a choice, and the model's
 transitions know nothing of what would have happened had the driver kept its speed. The fit's summary says where
-the transitions came from and carries a warning for passive data (:data:`PASSIVE_WARNING`).
+the transitions came from and carries a warning for passive data (:data:`PASSIVE_WARNING`); per group it measures
+how many of the SLOWER decisions were forced by a close leader (:func:`drive_irl.mdp.passive.forced_braking`,
+``extra["passive"]``) and, above :data:`drive_irl.mdp.passive.UNSUPPORTED_SHARE`, names the weights the data
+cannot support (``extra["unsupported_weights"]``) with a warning of its own.
 
 ``method="sampled"`` (:mod:`drive_irl.irl.sampled`) needs no transitions: candidates are scored against the
 recorded motion of the surrounding vehicles.
@@ -36,6 +39,7 @@ from drive_irl.mdp.driving import (
     has_side_gaps,
     to_demonstrations,
 )
+from drive_irl.mdp.passive import UNSUPPORTED_SHARE, forced_braking
 from drive_irl.reward import Reward, cosine
 from drive_irl.schema import get_meta
 
@@ -244,6 +248,15 @@ def fit_table(
         fits[name].extra["dynamics_from"] = dyn_source
         if dyn_source.startswith("every vehicle"):
             fits[name].extra["warnings"] = [PASSIVE_WARNING]
+            fits[name].extra["passive"] = fb = forced_braking(part)
+            if fb["forced_share_of_slower"] > UNSUPPORTED_SHARE:
+                fits[name].extra["unsupported_weights"] = [n for n in ("speed", "accel") if n in model.feature_names]
+                fits[name].extra["warnings"].append(
+                    f"group {name}: {fb['forced_share_of_slower']:.0%} of its SLOWER decisions "
+                    f"({fb['forced_share']:.1%} of all) were braking less than {fb['headway_s']:g} s behind a leader "
+                    f"it was not slower than; the MDP reads them as chosen, so this group's "
+                    f"{' and '.join(fits[name].extra['unsupported_weights'])} weights are not its preferences "
+                    f"(summary: unsupported_weights); use --method sampled to compare speed preferences")
         if test is not None:
             from drive_irl.evaluate.heldout import mdp_test_metrics
             from drive_irl.mdp.tabular import soft_value_iteration

@@ -275,7 +275,8 @@ def _fit(a) -> int:
         summary["groups"][name] = {"reward": f"{safe}.json", "weights": None if f.is_deep else f.reward.weight_dict(),
                                    "trajectories": f.n_trajectories, "decisions": f.n_decisions,
                                    "true_weights": f.true_weights, "cosine": f.cosine,
-                                   **{k: f.extra[k] for k in ("dynamics_from", "warnings", "candidates", "test")
+                                   **{k: f.extra[k] for k in ("dynamics_from", "warnings", "passive",
+                                                              "unsupported_weights", "candidates", "test")
                                       if k in f.extra}}
         if a.method == "bayesian" and getattr(f.result, "samples", None) is not None:
             samples = f.result.samples

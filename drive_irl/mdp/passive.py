@@ -1,0 +1,77 @@
+"""What a passive recording cannot tell the driving MDP: decelerations forced by the leader.
+
+The meta-actions of a passive recording are read off the drivers' own speed changes
+(:func:`drive_irl.sources.sumo.infer_actions`, :func:`drive_irl.schema.complete`). A driver who brakes because
+the vehicle ahead is close and not faster is labelled ``SLOWER`` like one who chose to slow down, and the MDP
+route (:mod:`drive_irl.fitting`) reads both as a preference. On the shipped SUMO motorway 86% of speedy's
+``SLOWER`` steps (18% of its steps) were taken less than 2 s behind a leader it was not clearly slower than,
+against 0.6% of cautious's, and the MDP route gave speedy the *lowest* speed weight.
+
+:func:`forced_braking` measures this per group so that a fit can say which of its weights the data cannot support
+(the per-group warning of :func:`drive_irl.fitting.fit_table`). Relabelling those steps as the driver's intended
+``IDLE`` (the deceleration becomes the world's stochastic transition), finer speed bins, longer decision periods
+and a closing flag in the state were tried on the motorway (``bench/bench_passive_mdp.py``); none orders the
+speed weights of all three vTypes robustly, so the fit warns instead of relabelling.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+__all__ = ["FORCED_HEADWAY", "FORCED_SPEED_MARGIN", "UNSUPPORTED_SHARE", "forced_mask", "forced_braking"]
+
+#: [s] a leader closer than this time headway constrains the follower (the two-second rule; the shipped vTypes'
+#: desired headways tau are 0.6, 1.2 and 2.2 s)
+FORCED_HEADWAY = 2.0
+#: [m/s] ... unless the follower is slower than the leader by more than this (then it is not closing in)
+FORCED_SPEED_MARGIN = 1.0
+#: share of a group's SLOWER decisions forced by the leader above which its speed and accel weights are flagged
+UNSUPPORTED_SHARE = 0.25
+
+
+def forced_mask(df: pd.DataFrame, *, headway: float = FORCED_HEADWAY,
+                margin: float = FORCED_SPEED_MARGIN) -> np.ndarray:
+    """Rows whose driver was constrained by its leader, shape (rows,) of bool.
+
+    A row is constrained when it has a leader (``gap`` [m] not missing) at a time headway ``gap / speed`` below
+    ``headway`` [s] and the driver is not slower than that leader (``leader_speed`` [m/s]) by more than ``margin``
+    [m/s]. Without a ``leader_speed`` column only the headway counts.
+    """
+    gap = pd.to_numeric(df["gap"], errors="coerce").to_numpy(float)
+    v = df["speed"].to_numpy(float)
+    vl = (pd.to_numeric(df["leader_speed"], errors="coerce").to_numpy(float) if "leader_speed" in df.columns
+          else np.full(len(df), -np.inf))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        close = gap / np.maximum(v, 0.1) < headway
+        closing = ~(v - np.nan_to_num(vl, nan=-np.inf) < -margin)
+    return close & closing
+
+
+def forced_braking(df: pd.DataFrame, *, headway: float = FORCED_HEADWAY,
+                   margin: float = FORCED_SPEED_MARGIN) -> dict:
+    """How many of a table's decisions are braking forced by the leader.
+
+    Returns
+    -------
+    dict
+        ``decisions`` (rows with an action), ``slower_share`` (SLOWER among them), ``forced_share_of_slower``
+        (SLOWER rows constrained by the leader, :func:`forced_mask`, among the SLOWER rows; 0 without any),
+        ``forced_share`` (forced SLOWER rows among the decisions), ``headway_s`` and ``margin_m_s`` used.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> t = pd.DataFrame({"speed": [30.0, 30.0], "gap": [20.0, None], "leader_speed": [25.0, None],
+    ...                   "action": ["SLOWER", "SLOWER"]})
+    >>> forced_braking(t)["forced_share_of_slower"]
+    0.5
+    """
+    act = df["action"].astype("string")
+    dec = act.notna().to_numpy()
+    slower = (act == "SLOWER").fillna(False).to_numpy(bool)
+    forced = slower & forced_mask(df, headway=headway, margin=margin)
+    n, ns = int(dec.sum()), int(slower.sum())
+    return {"decisions": n, "slower_share": ns / n if n else 0.0,
+            "forced_share_of_slower": float(forced.sum()) / ns if ns else 0.0,
+            "forced_share": float(forced.sum()) / n if n else 0.0, "headway_s": headway, "margin_m_s": margin}

@@ -1,0 +1,50 @@
+"""The MDP route on passive recordings: braking forced by the leader is measured, and the weights it confounds
+are named in the fit's summary."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from drive_irl.cli import main
+from drive_irl.mdp.passive import forced_braking, forced_mask
+from drive_irl.schema import read_table
+
+DATA = Path(__file__).resolve().parent / "data"
+
+
+def test_forced_mask_by_hand():
+    t = pd.DataFrame({
+        "speed": [30.0, 30.0, 30.0, 20.0, 30.0],
+        "gap": [30.0, 30.0, 90.0, 30.0, np.nan],       # time headways 1 s, 1 s, 3 s, 1.5 s, no leader
+        "leader_speed": [30.0, 33.0, 20.0, 25.0, np.nan],
+        "action": ["SLOWER", "SLOWER", "SLOWER", "SLOWER", None],
+    })
+    # row 0: close and as fast as the leader; row 1: close but 3 m/s slower (opening): free; row 2: 3 s headway;
+    # row 3: 1.5 s behind a leader 5 m/s faster: free; row 4: no leader
+    assert forced_mask(t).tolist() == [True, False, False, False, False]
+    fb = forced_braking(t)
+    assert fb["decisions"] == 4 and fb["slower_share"] == 1.0
+    assert fb["forced_share_of_slower"] == 0.25 and fb["forced_share"] == 0.25
+
+
+def test_mdp_fit_names_the_weights_a_passive_recording_cannot_support(tmp_path):
+    """On the motorway slice (95 SUMO vehicles, up to t = 480 s) speedy and keep-right brake behind their leaders, cautious
+    (tau 2.2 s) hardly ever: the fit flags speedy's and keep-right's speed and accel weights, not cautious's."""
+    df = read_table(DATA / "motorway_slice_sumo.parquet")
+    path = tmp_path / "slice.parquet"
+    df[df["t"] < 480].to_parquet(path)  # 60 s of traffic after the last vehicle entered: a faster fit
+    out = tmp_path / "fit"
+    assert main(["fit", "--demos", str(path), "--group-by", "style", "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    g = s["groups"]
+    assert g["speedy"]["passive"]["forced_share_of_slower"] > 0.5
+    assert g["cautious"]["passive"]["forced_share_of_slower"] < 0.1
+    assert g["speedy"]["unsupported_weights"] == ["speed", "accel"]
+    assert g["keep-right"]["unsupported_weights"] == ["speed", "accel"]
+    assert "unsupported_weights" not in g["cautious"]
+    assert any(w.startswith("group speedy:") and "speed and accel weights are not its preferences" in w
+               for w in s["warnings"])

@@ -11,6 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import nbformat
+import pytest
 from nbclient import NotebookClient
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
@@ -76,3 +77,22 @@ def test_committed_notebooks_open_with_their_question_and_carry_small_outputs():
         assert outputs and all(c.get("execution_count") for c in nb.cells if c.cell_type == "code"), path.name
         assert not [o for o in outputs if o.get("output_type") == "error"], path.name
         assert path.stat().st_size < 400_000, f"{path.name}: {path.stat().st_size} bytes; keep saved outputs small"
+
+
+@pytest.mark.slow
+def test_05_real_driver_transfer(tmp_path, monkeypatch):
+    """Slow (about 3 minutes on a loaded two-core machine: two closed-loop transfers with fresh world models);
+    the committed copy's outputs are checked by the fast test below it and by the one above for every notebook."""
+    _, outputs, _ = _run("05_real_driver_transfer.ipynb", tmp_path, monkeypatch)
+    text = "".join(str(o.get("data", {}).get("text/markdown", "")) for o in outputs)
+    assert "| ngsim | learned |" in text and "| ngsim | default |" in text
+    assert (tmp_path / "out" / "highway" / "transfer.json").exists()
+    assert (tmp_path / "out" / "sumo" / "transfer.json").exists()
+
+
+def test_05_committed_outputs_show_both_simulators():
+    nb = nbformat.read(NOTEBOOKS / "05_real_driver_transfer.ipynb", as_version=4)
+    text = "".join(str(o.get("data", {}).get("text/markdown", "")) + str(o.get("text", ""))
+                   for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
+    assert text.count("| ngsim | learned |") == 2  # highway-env and SUMO
+    assert "unsupported weights" in text

@@ -190,7 +190,7 @@ def test_road_frame_is_not_tilted_by_an_on_ramp():
     cfg = CandidateConfig(horizon=3.0, decision_every=5.0)
     whole = candidate_sets(df, config=cfg)
     fewer = candidate_sets(df[~df["vehicle"].isin(["r2", "r3"])].reset_index(drop=True), config=cfg)
-    key = lambda c: list(zip(c.rows["vehicle"].astype(str), c.rows["t"]))  # noqa: E731
+    key = lambda c: list(zip(c.rows["vehicle"].astype(str), c.rows["t"]))
     kw, kf = key(whole), key(fewer)
     pick_w = [i for i, k in enumerate(kw) if k[0].startswith("m")]
     pick_f = [kf.index(kw[i]) for i in pick_w]

@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-__all__ = ["FORCED_HEADWAY", "FORCED_SPEED_MARGIN", "UNSUPPORTED_SHARE", "forced_mask", "forced_braking"]
+__all__ = ["FORCED_HEADWAY", "FORCED_SPEED_MARGIN", "UNSUPPORTED_SHARE", "forced_braking", "forced_mask"]
 
 #: [s] a leader closer than this time headway constrains the follower (the two-second rule; the shipped vTypes'
 #: desired headways tau are 0.6, 1.2 and 2.2 s)

@@ -113,7 +113,7 @@ def main() -> None:
               "right_lane order |"), "|---|---|---|---|---|---|---|---|"]
     for name, v in res["variants"].items():
         w = v["weights"]
-        cell = lambda s, w=w: f"{w[s]['speed']:+.2f} / {w[s]['headway']:+.2f} / {w[s]['right_lane']:+.2f}"  # noqa: E731
+        cell = lambda s, w=w: f"{w[s]['speed']:+.2f} / {w[s]['headway']:+.2f} / {w[s]['right_lane']:+.2f}"
         o = v["order"]
         lines.append(f"| {name} | {cell('speedy')} | {cell('keep-right')} | {cell('cautious')} | "
                      + " | ".join("yes" if o[k] else "no" for k in ("speed", "speedy speed highest", "headway",

@@ -101,3 +101,19 @@ def test_missing_arviz_is_one_clear_error(fits, monkeypatch):
         fits["hmc"].to_inference_data()
     with pytest.raises(MissingExtraError, match="bayes"):
         ess(np.random.default_rng(0).normal(size=(2, 100)))
+
+
+def test_compare_two_priors_with_loo(fits):
+    """What notebook 04 and docs/bayesian.md do: ``az.compare`` (PSIS-LOO) of the same data under two priors.
+
+    The ranking is not asserted (both priors fit this small case about equally); what is checked is that the
+    comparison runs on the library's InferenceData, covers both models, and that its elpd is each model's LOO."""
+    mdp, demos, _ = random_setup(S=8, K=2, seed=5, n_demos=10, T=8)
+    laplace = fit_bayesian(mdp, demos, prior="laplace:0,1", chains=3, samples=120, warmup=60, seed=1,
+                           compute_map=False)
+    idata = {"gaussian:0,1": fits["hmc"].to_inference_data(), "laplace:0,1": laplace.to_inference_data()}
+    cmp = az.compare(idata)
+    assert set(cmp.index) == set(idata) and "elpd_loo" in cmp.columns
+    for name, d in idata.items():
+        assert cmp.loc[name, "elpd_loo"] == pytest.approx(float(az.loo(d).elpd_loo), rel=1e-9)
+    assert (cmp["rank"].sort_values().to_numpy() == [0, 1]).all()

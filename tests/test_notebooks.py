@@ -2,8 +2,11 @@
 started from ``notebooks/`` as Jupyter starts them; the committed copies open with their question and carry the
 (small) outputs of a quick run.
 
-Each takes well under a minute on small settings (about 15-40 s on an idle two-core machine), so all three are in
-the default run.
+Notebooks 01-03 take 5-15 s each on small settings on an idle two-core machine and run in ``make test``; 04
+(Bayesian posteriors, about a minute: six chains of HMC on a driving MDP) and 05 (real-driver transfer, a few
+minutes) are marked ``slow`` and run in CI (``make test-slow``) and ``make test-all``. Their fast stand-ins: the
+saved-output checks below, and ``tests/test_bayes_arviz.py`` for what notebook 04 calls (InferenceData, summary,
+``az.compare``).
 """
 
 from __future__ import annotations
@@ -56,6 +59,7 @@ def test_03_route_prediction(tmp_path, monkeypatch):
     assert "exact_match" in text and "shortest" in text
 
 
+@pytest.mark.slow
 def test_04_bayesian_posteriors(tmp_path, monkeypatch):
     import pytest
 

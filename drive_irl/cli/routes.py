@@ -122,13 +122,14 @@ def _fit(args: argparse.Namespace) -> int:
 # ------------------------------------------------------------------------------------------------------ predict
 
 
-def _predict_chunk(net: Any, costs: Any, chunk: Any, samples: int = 0, seed: int = 0, horizon: Any = None) -> tuple[Any, Any]:
+def _predict_chunk(net: Any, costs: Any, chunk: Any, samples: int = 0, seed: int = 0, horizon: Any = None,
+                   search: str = "auto") -> tuple[Any, Any]:
     """Most likely routes of a chunk of trips, or ``samples`` sampled routes each (seeded per chunk)."""
     from drive_irl.evaluate.routes import predict_table, sample_table
 
     if samples:
         return sample_table(net, costs, chunk, n=samples, seed=seed, horizon=horizon)
-    return predict_table(net, costs, chunk)
+    return predict_table(net, costs, chunk, search=search)
 
 
 def _job_key(args: argparse.Namespace, n_rows: int) -> dict[str, Any]:
@@ -201,7 +202,8 @@ def _predict(args: argparse.Namespace) -> int:
         try:
             fnet = client.scatter(net, broadcast=True)
             fcost = client.scatter(costs, broadcast=True)
-            futs = {client.submit(_predict_chunk, fnet, fcost, c, args.samples, args.seed + k, horizon, pure=False): k
+            futs = {client.submit(_predict_chunk, fnet, fcost, c, args.samples, args.seed + k, horizon, args.search,
+                                 pure=False): k
                     for k, c in todo}
             for fut in as_completed(futs):
                 save(futs[fut], *fut.result())
@@ -209,7 +211,7 @@ def _predict(args: argparse.Namespace) -> int:
             close_client(client)
     else:
         for k, c in todo:
-            save(k, *_predict_chunk(net, costs, c, args.samples, args.seed + k, horizon))
+            save(k, *_predict_chunk(net, costs, c, args.samples, args.seed + k, horizon, args.search))
     bar.close()
     routes = [pd.read_csv(parts / f"chunk-{k:05d}.csv", dtype=str) for k, _ in chunks]
     errors = [pd.read_csv(parts / f"chunk-{k:05d}.errors.csv", dtype=str) for k, _ in chunks]
@@ -341,6 +343,9 @@ def register(reg: Any) -> None:
     p.add_argument("--samples", type=int, default=0, metavar="N",
                    help="sample N routes per trip from the model's route distribution (written as <routeDistribution>)")
     p.add_argument("--seed", type=int, default=0, help="seed of --samples (chunk k uses seed + k)")
+    p.add_argument("--search", choices=["auto", "dijkstra", "astar"], default="auto",
+                   help="least-cost search: Dijkstra per origin, or goal-directed A* with landmarks per destination; "
+                        "both exact, same routes (default auto = dijkstra, measured faster with scipy's C search)")
     p.add_argument("--vclass", default=None, help="vehicle class (default: the model's)")
     p.add_argument("--edge-features", metavar="CSV", help="the per-edge CSV the model was fitted with")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

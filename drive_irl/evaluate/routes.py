@@ -67,54 +67,16 @@ def encode_trips(net: RoadNetwork, table: pd.DataFrame) -> list[TripProblem]:
 
 
 def most_likely_routes(net: RoadNetwork, costs: np.ndarray, origins: np.ndarray, dests: np.ndarray,
-                       *, block: int = 256) -> list[np.ndarray | None]:
+                       *, search: str = "auto") -> list[np.ndarray | None]:
     """Least-cost route (edge indices, origin first) of each trip; None where the destination is unreachable.
 
-    Trips are grouped by whichever of origin or destination has fewer distinct values; one Dijkstra
-    (scipy.sparse.csgraph, C code) per distinct value, ``block`` of them at a time to bound memory
-    (``8 * block * S`` bytes for distances and as much for predecessors). On networks over 20,000 edges each
-    search stops at a radius that grows by 4x until every trip of that root is reached.
+    Exact searches in C (scipy.sparse.csgraph), see :mod:`drive_irl.mdp.route_search`: ``search="dijkstra"``
+    (one search per distinct origin), ``"astar"`` (goal-directed, landmarks; one search per destination) or
+    ``"auto"``. All return the same, canonical route where several are equally short.
     """
-    origins = np.asarray(origins, dtype=np.int64)
-    dests = np.asarray(dests, dtype=np.int64)
-    by_dest = len(np.unique(dests)) < len(np.unique(origins))
-    roots, inv = np.unique(dests if by_dest else origins, return_inverse=True)
-    G = net.graph(costs, reverse=by_dest)
-    out: list[np.ndarray | None] = [None] * len(origins)
-    starts = dests if by_dest else origins
-    goals = origins if by_dest else dests
-    large = net.n_states > 20000
-    step = 30.0 * float(np.median(costs)) if len(costs) else 1.0
-    for b0 in range(0, len(roots), 1 if large else block):
-        rb = roots[b0:b0 + (1 if large else block)]
-        sel = np.flatnonzero((inv >= b0) & (inv < b0 + len(rb)))
-        if large:
-            # one root at a time, with a growing search radius: on a big network most trips need only a small
-            # part of the shortest-path tree, and csgraph's ``limit`` stops the search there
-            limit = step
-            while True:
-                dist, pred = csgraph.dijkstra(G, directed=True, indices=rb, return_predecessors=True, limit=limit)
-                if np.isfinite(dist[0, goals[sel]]).all() or not np.isfinite(limit):
-                    break
-                limit = limit * 4.0 if limit < 1e12 else np.inf
-        else:
-            _, pred = csgraph.dijkstra(G, directed=True, indices=rb, return_predecessors=True)
-        for i in sel:
-            row = pred[inv[i] - b0]
-            start, goal = starts[i], goals[i]
-            path = [goal]
-            cur = goal
-            while cur != start:
-                cur = row[cur]
-                if cur < 0:
-                    path = None
-                    break
-                path.append(cur)
-            if path is None:
-                continue
-            arr = np.array(path, dtype=np.int64)
-            out[i] = arr if by_dest else arr[::-1]
-    return out
+    from drive_irl.mdp.route_search import least_cost_routes
+
+    return least_cost_routes(net, costs, origins, dests, search=search)
 
 
 def sample_routes(net: RoadNetwork, costs: np.ndarray, origins: np.ndarray, dests: np.ndarray, *,
@@ -346,7 +308,8 @@ def routes_to_table(net: RoadNetwork, routes: list[np.ndarray | None], ids: list
     return coerce_routes(df)
 
 
-def predict_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
+def predict_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame, *,
+                  search: str = "auto") -> tuple[pd.DataFrame, pd.DataFrame]:
     """Most likely route of every trip of a route table; trips that cannot be predicted go to an error table.
 
     Returns
@@ -364,7 +327,7 @@ def predict_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame) -> t
     d = np.array([p.dest for p in probs], dtype=np.int64)
     pred: list[np.ndarray | None] = [None] * len(probs)
     if ok.any():
-        for i, r in zip(np.flatnonzero(ok), most_likely_routes(net, costs, o[ok], d[ok])):
+        for i, r in zip(np.flatnonzero(ok), most_likely_routes(net, costs, o[ok], d[ok], search=search)):
             pred[i] = r
     errs = []
     orig, dest = endpoints(trips)

@@ -301,17 +301,21 @@ class Reward:
         return atomic_write(path, lambda tmp: Path(tmp).write_text(text), force=force)
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any], *, source: str = "reward", check_features: bool = True) -> "Reward":
+    def from_dict(cls, d: dict[str, Any], *, source: str = "reward", check_features: bool = True,
+                  schema_checked: bool = False) -> "Reward":
         """Build a reward from a parsed reward file of any version up to :data:`FORMAT_VERSION`.
 
         Older versions are migrated (:func:`migrate`), the result is checked against the JSON Schema and, with
         ``check_features``, every feature name against the library's definitions (:func:`known_feature_check`).
+        ``schema_checked=True`` skips those two checks, for content that passed them before (see
+        :func:`load_reward`); the other checks always run.
         """
         from drive_irl.safe_files import check_json_tree
 
         check_json_tree(d, source=source, error=RewardFormatError)
         d = migrate(d, source=source)
-        validate_reward_dict(d, source=source)
+        if not schema_checked:
+            validate_reward_dict(d, source=source)
         _check_network_field(d.get("network"), source)
         feats = [FeatureSpec(**f) for f in d["features"]]
         w = d["weights"]
@@ -322,7 +326,7 @@ class Reward:
         if set(w) != set(names):
             raise RewardFormatError(f"{source}: field 'weights': expected one weight per feature {names}, got {sorted(w)} "
                                     f"(missing {sorted(set(names) - set(w))}, extra {sorted(set(w) - set(names))})")
-        if check_features:
+        if check_features and not schema_checked:
             known_feature_check(d["kind"], feats, d.get("mdp"), source=source)
         return cls(
             kind=d["kind"],
@@ -602,11 +606,39 @@ def load_reward(path: str | os.PathLike, *, check_features: bool = True, trust_c
 
     path = Path(path)
     d = read_json(path, error=RewardFormatError)
-    r = Reward.from_dict(d, source=str(path), check_features=check_features)
+    mark = _checked_mark(path, check_features)
+    seen = mark is not None and mark.exists()
+    r = Reward.from_dict(d, source=str(path), check_features=check_features, schema_checked=seen)
+    if mark is not None and not seen:
+        try:
+            mark.parent.mkdir(parents=True, exist_ok=True)
+            atomic_write(mark, lambda tmp: Path(tmp).write_text(str(path)))
+        except OSError:
+            pass  # an unwritable cache only costs the check next time
     r.trust_code = bool(trust_code)
     if r.network and "path" in r.network:
         r.network = dict(r.network, resolved_path=str(_confined_network_path(path, r.network["path"])))
     return r
+
+
+def _checked_mark(path: Path, check_features: bool) -> Path | None:
+    """The cache file that records that these exact bytes passed the JSON Schema and the feature check.
+
+    Both checks depend only on the file's bytes and on this drive_irl release, so their outcome is kept under
+    ``$DRIVE_IRL_CACHE/rewards`` keyed by the SHA-256 of both: a second ``drive-irl routes predict`` with the
+    same model then imports neither jsonschema nor pandas (issue 21). None where the file cannot be read.
+    """
+    import hashlib
+
+    from drive_irl.version import __version__
+
+    try:
+        data = path.read_bytes()
+    except OSError:
+        return None
+    key = hashlib.sha256(data + f"\0{__version__}\0{FORMAT_VERSION}\0{bool(check_features)}".encode()).hexdigest()
+    root = Path(os.environ.get("DRIVE_IRL_CACHE", Path.home() / ".cache" / "drive_irl"))
+    return root / "rewards" / f"checked-{key[:32]}"
 
 
 def _check_network_field(network: Any, source: str) -> None:

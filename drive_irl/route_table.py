@@ -50,13 +50,14 @@ import xml.parsers.expat
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
-from xml.sax.saxutils import quoteattr
 
 import numpy as np
-import pandas as pd
 
 from drive_irl.errors import DriveIRLError
+from drive_irl.lazy import lazy_module
 from drive_irl.schema import atomic_write
+
+pd = lazy_module("pandas")
 
 __all__ = [
     "ROUTE_COLUMNS",
@@ -67,6 +68,7 @@ __all__ = [
     "edge_lists",
     "endpoints",
     "format_routes_xml",
+    "read_route_records",
     "read_routes",
     "successor_map",
     "validate_routes",
@@ -159,6 +161,16 @@ def coerce_routes(df: pd.DataFrame, *, source: str = "route table") -> pd.DataFr
     return out
 
 
+def quoteattr(value: str) -> str:
+    """:func:`xml.sax.saxutils.quoteattr`, the same text: that module imports ``urllib.request`` (and ``http``,
+    ``email``), a tenth of a second of ``drive-irl routes predict``'s start-up, for these few replacements."""
+    v = value.replace("&", "&amp;").replace(">", "&gt;").replace("<", "&lt;")
+    v = v.replace("\n", "&#10;").replace("\r", "&#13;").replace("\t", "&#9;")
+    if '"' in v:
+        return '"{}"'.format(v.replace('"', "&quot;")) if "'" in v else f"'{v}'"
+    return f'"{v}"'
+
+
 def _fmt_num(v: float) -> str:
     return f"{v:.2f}" if abs(v - round(v, 2)) < 1e-9 else repr(v)
 
@@ -238,6 +250,48 @@ def read_routes(path: str | os.PathLike, *, distributions: str = "chosen") -> pd
 
 
 def _read_xml(path: Path, distributions: str) -> pd.DataFrame:
+    """The route table of a SUMO XML file (:func:`_xml_rows` wrapped as a checked DataFrame)."""
+    src = str(path)
+    rows = _xml_rows(path, distributions)
+    df = pd.DataFrame(rows, columns=list(ROUTE_COLUMNS) + (["alternative", "probability"] if rows and "alternative" in rows[0] else []))
+    return coerce_routes(df, source=src)
+
+
+def read_route_records(path: str | os.PathLike) -> list[dict[str, str | None]]:
+    """The rows of a SUMO route or trip file as dicts (keys :data:`ROUTE_COLUMNS`), without pandas.
+
+    The same parse and the same checks as :func:`read_routes` (ids unique, each row with a route or both
+    ``from`` and ``to``; a vehicle's route distribution reduced to its chosen route), for the fast path of
+    ``drive-irl routes predict``, which would otherwise spend most of its start-up importing pandas.
+
+    Raises
+    ------
+    RouteFileError
+        As :func:`read_routes`, naming the file and the line or row.
+    """
+    path = Path(path)
+    if path.suffix.lower() != ".xml":
+        raise RouteFileError(f"{path}: read_route_records reads SUMO XML (.xml) only")
+    if not path.is_file():
+        raise RouteFileError(f"{path}: no such file")
+    src = str(path)
+    rows = _xml_rows(path, "chosen")
+    for r in rows:  # coerce_routes' normalisation: single spaces, an empty list is missing
+        for c in ("edges", "via"):
+            if r[c] is not None:
+                r[c] = " ".join(r[c].split()) or None
+    seen: set[str] = set()
+    for k, r in enumerate(rows):  # the checks of coerce_routes, in its order and with its messages
+        if r["id"] in seen:
+            raise RouteFileError(f"{src}: row {k}: id {r['id']!r} appears more than once; ids must be unique")
+        seen.add(r["id"])
+    for k, r in enumerate(rows):
+        if r["edges"] is None and (r["from"] is None or r["to"] is None):
+            raise RouteFileError(f"{src}: row {k} (id {r['id']!r}): neither 'edges' nor both 'from' and 'to' are given")
+    return rows
+
+
+def _xml_rows(path: Path, distributions: str) -> list[dict[str, Any]]:
     """Streaming expat parse: keeps memory flat on large files and gives line numbers for every error."""
     parser = xml.parsers.expat.ParserCreate()
     routes: dict[str, str] = {}  # top-level <route id=...>
@@ -377,15 +431,14 @@ def _read_xml(path: Path, distributions: str) -> pd.DataFrame:
         for r in rows:
             r.setdefault("alternative", 0)
             r.setdefault("probability", 1.0)
-    df = pd.DataFrame(rows, columns=list(ROUTE_COLUMNS) + (["alternative", "probability"] if rows and "alternative" in rows[0] else []))
-    return coerce_routes(df, source=src)
+    return rows
 
 
 # ------------------------------------------------------------------------------------------------ writing
 
 
-def format_routes_xml(df: pd.DataFrame, *, header: bool = True, footer: bool = True) -> str:
-    """The SUMO XML text of a route table.
+def format_routes_xml(df: pd.DataFrame | list[dict[str, Any]], *, header: bool = True, footer: bool = True) -> str:
+    """The SUMO XML text of a route table (or of rows as from :func:`read_route_records`, one route each).
 
     Rows with ``edges`` become ``<vehicle id depart [type]><route edges/></vehicle>``; rows with only
     ``from``/``to`` become ``<trip>``; a table in the one-row-per-alternative form becomes vehicles with an inner
@@ -397,9 +450,13 @@ def format_routes_xml(df: pd.DataFrame, *, header: bool = True, footer: bool = T
         out.append('<?xml version="1.0" encoding="UTF-8"?>\n')
         out.append('<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
                    'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">\n')
-    cols = {c: df[c].tolist() if c in df.columns else [None] * len(df) for c in ROUTE_COLUMNS}
-    alt = "alternative" in df.columns
-    probs = df["probability"].tolist() if "probability" in df.columns else [1.0] * len(df)
+    if isinstance(df, list):
+        cols = {c: [r.get(c) for r in df] for c in ROUTE_COLUMNS}
+        alt, probs = False, [1.0] * len(df)
+    else:
+        cols = {c: df[c].tolist() if c in df.columns else [None] * len(df) for c in ROUTE_COLUMNS}
+        alt = "alternative" in df.columns
+        probs = df["probability"].tolist() if "probability" in df.columns else [1.0] * len(df)
     n = len(df)
     i = 0
     while i < n:

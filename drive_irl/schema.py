@@ -76,22 +76,24 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from drive_irl.errors import DriveIRLError, DriveIRLWarning
+from drive_irl.lazy import lazy_module
+
+pd = lazy_module("pandas")
 
 __all__ = [
     "ACTIONS",
     "COLUMNS",
     "TrajectoryError",
-    "empty_table",
-    "validate",
-    "read_table",
-    "write_table",
     "atomic_write",
     "complete",
+    "empty_table",
     "infer_actions",
+    "read_table",
     "road_frame",
+    "validate",
+    "write_table",
 ]
 
 #: The five meta-actions of highway-env's ``DiscreteMetaAction``, in its index order.

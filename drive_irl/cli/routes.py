@@ -147,10 +147,7 @@ def _job_key(args: argparse.Namespace, n_rows: int) -> dict[str, Any]:
 
 
 def _predict(args: argparse.Namespace) -> int:
-    import pandas as pd
-    from tqdm import tqdm
-
-    from drive_irl.irl.routes import network_costs
+    from drive_irl.route_costs import network_costs  # not irl.routes: that imports scipy.sparse.linalg to fit
     from drive_irl.reward import load_reward
     from drive_irl.route_table import RouteFileError, coerce_routes, iter_chunks, read_routes, write_routes
     from drive_irl.schema import atomic_write
@@ -171,8 +168,17 @@ def _predict(args: argparse.Namespace) -> int:
     net = _load_net(args, model=model)
     costs = network_costs(model, net)
     horizon = model.mdp.get("horizon") if model.mdp else None
-    trips = read_routes(args.trips)
     parts = out.with_name(out.name + ".parts")
+    if _light_job(args, out):
+        from drive_irl.route_table import read_route_records
+
+        rows = read_route_records(args.trips)
+        if len(rows) <= args.chunk_size:  # one chunk: nothing to resume, so no chunk files either
+            return _predict_light(args, out, parts, net, costs, rows)
+    import pandas as pd
+    from tqdm import tqdm
+
+    trips = read_routes(args.trips)
     key = _job_key(args, len(trips))
     manifest = parts / "manifest.json"
     if parts.exists():
@@ -223,6 +229,50 @@ def _predict(args: argparse.Namespace) -> int:
     shutil.rmtree(parts)
     print(f"wrote {out}: {allr['id'].nunique()} trips predicted, {len(alle)} trips not predicted (see {err_path})")
     return 0 if len(alle) == 0 or not args.strict else 1
+
+
+def _light_job(args: argparse.Namespace, out: Path) -> bool:
+    """Whether ``predict`` can take the path without pandas: XML in and out, most likely routes, here, afresh."""
+    return (Path(args.trips).suffix.lower() == ".xml" and out.suffix.lower() == ".xml" and not args.samples
+            and args.backend == "local" and not args.resume)
+
+
+def _predict_light(args: argparse.Namespace, out: Path, parts: Path, net: Any, costs: Any, rows: list) -> int:
+    """``predict`` of one chunk of XML trips to XML without pandas (issue 21: start-up on small networks).
+
+    The same routes, the same XML and the same errors CSV as the chunked path (tested byte for byte); nothing
+    partial to resume, so no ``.parts`` folder (one left by an earlier job is removed, as there).
+    """
+    import csv
+
+    from drive_irl.evaluate.routes import predict_records
+    from drive_irl.route_table import format_routes_xml
+    from drive_irl.schema import atomic_write
+
+    if parts.exists():
+        shutil.rmtree(parts)
+    bar = None
+    if not args.quiet:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(rows), desc="predict", unit="trip", file=sys.stderr)
+    routes, errors = predict_records(net, costs, rows, search=args.search)
+    if bar is not None:
+        bar.update(len(rows))
+        bar.close()
+    err_path = out.with_name(out.name + ".errors.csv")
+
+    def write_errors(tmp: str) -> None:
+        with open(tmp, "w", newline="", encoding="utf-8") as fh:  # as pandas' to_csv writes it
+            w = csv.writer(fh, lineterminator="\n")
+            w.writerow(["id", "from", "to", "error"])
+            w.writerows([e["id"], e["from"], e["to"], e["error"]] for e in errors)
+
+    atomic_write(err_path, write_errors)
+    text = format_routes_xml(routes)
+    atomic_write(out, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+    print(f"wrote {out}: {len(routes)} trips predicted, {len(errors)} trips not predicted (see {err_path})")
+    return 0 if not errors or not args.strict else 1
 
 
 # ------------------------------------------------------------------------------------------------------ evaluate

@@ -16,10 +16,12 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import pandas as pd
-from scipy.sparse import csgraph
 
+from drive_irl.lazy import lazy_module
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError, rhip_backward
+
+pd = lazy_module("pandas")
+csgraph = lazy_module("scipy.sparse.csgraph")
 
 __all__ = [
     "TripProblem",
@@ -52,9 +54,14 @@ def encode_trips(net: RoadNetwork, table: pd.DataFrame) -> list[TripProblem]:
     from drive_irl.route_table import endpoints
 
     orig, dest = endpoints(table)
+    return encode_endpoints(net, table["id"], orig, dest)
+
+
+def encode_endpoints(net: RoadNetwork, ids: Any, orig: list[str | None], dest: list[str | None]) -> list[TripProblem]:
+    """:func:`encode_trips` of given origin and destination edge ids (None: unknown)."""
     idx = net.index
     out = []
-    for vid, o, d in zip(table["id"], orig, dest):
+    for vid, o, d in zip(ids, orig, dest):
         err = None
         if o is None or d is None:
             err = "no origin/destination (needs from/to or a route)"
@@ -343,6 +350,35 @@ def predict_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame, *,
         out[c] = pd.NA
     errors = pd.DataFrame(errs, columns=["id", "from", "to", "error"])
     return coerce_routes(out.reset_index(drop=True)), errors
+
+
+def predict_records(net: RoadNetwork, costs: np.ndarray, rows: list[dict[str, Any]], *,
+                    search: str = "auto") -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """:func:`predict_table` of rows as from :func:`drive_irl.route_table.read_route_records`, without pandas.
+
+    Returns ``(routes, errors)``: the predictable rows with ``edges`` the prediction and ``from``/``to``/``via``
+    cleared, and one ``{id, from, to, error}`` per trip that cannot be predicted, with the same messages.
+    """
+    orig = [r["from"] if r["from"] is not None else (r["edges"].split()[0] if r["edges"] else None) for r in rows]
+    dest = [r["to"] if r["to"] is not None else (r["edges"].split()[-1] if r["edges"] else None) for r in rows]
+    probs = encode_endpoints(net, [r["id"] for r in rows], orig, dest)
+    ok = np.array([p.error is None for p in probs], dtype=bool)
+    o = np.array([p.origin for p in probs], dtype=np.int64)
+    d = np.array([p.dest for p in probs], dtype=np.int64)
+    pred: list[np.ndarray | None] = [None] * len(probs)
+    if ok.any():
+        for i, r in zip(np.flatnonzero(ok), most_likely_routes(net, costs, o[ok], d[ok], search=search)):
+            pred[i] = r
+    routes, errors = [], []
+    ids = net.edge_ids
+    for i, p in enumerate(probs):
+        if p.error is None and pred[i] is None:
+            p.error = f"destination {dest[i]!r} is not reachable from origin {orig[i]!r}"
+        if p.error is not None:
+            errors.append({"id": p.id, "from": orig[i], "to": dest[i], "error": p.error})
+        else:
+            routes.append(dict(rows[i], edges=" ".join(ids[k] for k in pred[i]), **{"from": None, "to": None, "via": None}))
+    return routes, errors
 
 
 def sample_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame, *, n: int, seed: int = 0,

@@ -32,11 +32,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.features.roads import CostFeatures
+from drive_irl.lazy import lazy_module
 from drive_irl.specs import FeatureSpec
+
+pd = lazy_module("pandas")
 
 __all__ = [
     "DEFAULT_UNITS",

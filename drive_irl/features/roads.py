@@ -31,10 +31,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from drive_irl.errors import DriveIRLError
+from drive_irl.lazy import lazy_module
 from drive_irl.specs import FeatureSpec
+
+pd = lazy_module("pandas")
 
 __all__ = [
     "DIRECTIONS",

@@ -32,12 +32,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pandas as pd
-import scipy.sparse as sp
-from scipy.sparse import csgraph
 
 from drive_irl.errors import DriveIRLError
+from drive_irl.lazy import lazy_module
 from drive_irl.specs import FeatureSpec
+
+pd = lazy_module("pandas")
+sp = lazy_module("scipy.sparse")
+csgraph = lazy_module("scipy.sparse.csgraph")
 
 __all__ = [
     "COST_FLOOR",

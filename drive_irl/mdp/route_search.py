@@ -25,12 +25,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-from scipy.sparse import csgraph, csr_matrix
+import heapq
 
+import numpy as np
+
+from drive_irl.lazy import lazy_module
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork
 
-__all__ = ["SEARCHES", "Landmarks", "dijkstra_routes", "astar_routes", "least_cost_routes", "pick_search"]
+csgraph = lazy_module("scipy.sparse.csgraph")
+sparse = lazy_module("scipy.sparse")
+
+__all__ = ["SEARCHES", "Landmarks", "astar_routes", "dijkstra_routes", "least_cost_routes", "pick_search"]
 
 #: The searches :func:`least_cost_routes` accepts.
 SEARCHES = ("auto", "astar", "dijkstra")
@@ -40,6 +45,10 @@ SEARCHES = ("auto", "astar", "dijkstra")
 #: (O(S + T) numpy work) costs as much as the search it saves, so A* is no faster there (0.97x) nor on 3,480 edges
 #: (0.6x), and "auto" stays with Dijkstra on every size.
 ASTAR_MIN_EDGES: int | None = None
+
+#: Dijkstra runs on :mod:`heapq` when (distinct origins) x (edges + turns) is at most this: about 0.2 s of Python,
+#: less than what importing scipy.sparse.csgraph costs (``drive-irl routes predict`` on the 224-edge shipped grid).
+HEAP_MAX_WORK = 300_000
 
 #: Above this many edges Dijkstra searches one origin at a time with a growing radius (``limit``).
 RADIUS_MIN_EDGES = 20000
@@ -104,10 +113,32 @@ def _canonical_paths(adj: _InAdjacency, dist: np.ndarray, origins: np.ndarray, g
     return [M[length[i] - 1::-1, i].copy() for i in rows]
 
 
-def _csr(net: RoadNetwork, data: np.ndarray) -> csr_matrix:
+def _csr(net: RoadNetwork, data: np.ndarray) -> sparse.csr_matrix:
     # int32 indices: csgraph converts int64 ones on every call, a copy of the whole pattern per search
     S = net.n_states
-    return csr_matrix((data, net.turn_to.astype(np.int32), net.out_ptr.astype(np.int32)), shape=(S, S))
+    return sparse.csr_matrix((data, net.turn_to.astype(np.int32), net.out_ptr.astype(np.int32)), shape=(S, S))
+
+
+def _heap_distances(ptr: list[int], to: list[int], cost: list[float], root: int, S: int) -> list[float]:
+    """Dijkstra from ``root`` over plain lists with :mod:`heapq`: the same distances as csgraph's."""
+    inf = float("inf")
+    dist = [inf] * (S + 1)
+    dist[root] = 0.0
+    done = [False] * S
+    heap = [(0.0, root)]
+    pop, push = heapq.heappop, heapq.heappush
+    while heap:
+        du, u = pop(heap)
+        if done[u]:
+            continue
+        done[u] = True
+        for t in range(ptr[u], ptr[u + 1]):
+            v = to[t]
+            nd = du + cost[t]
+            if nd < dist[v]:
+                dist[v] = nd
+                push(heap, (nd, v))
+    return dist
 
 
 def dijkstra_routes(net: RoadNetwork, costs: np.ndarray, origins: np.ndarray, dests: np.ndarray, *,
@@ -125,9 +156,15 @@ def dijkstra_routes(net: RoadNetwork, costs: np.ndarray, origins: np.ndarray, de
     if not len(origins):
         return out
     adj = _in_adjacency(net, c)
-    G = _csr(net, c)
     roots, inv = np.unique(origins, return_inverse=True)
     S = net.n_states
+    if len(roots) * (S + net.n_turns) <= HEAP_MAX_WORK:
+        # a small job: Python's heap costs less than importing scipy.sparse (a third of a second on an idle core)
+        ptr, to, cl = net.out_ptr.tolist(), net.turn_to.tolist(), c.tolist()
+        dist = np.array([_heap_distances(ptr, to, cl, int(r), S) for r in roots])
+        _fill(out, np.arange(len(origins)), adj, dist[inv], origins, dests)
+        return out
+    G = _csr(net, c)
     large = S > RADIUS_MIN_EDGES
     step = 30.0 * float(np.median(c))
     size = 1 if large else block

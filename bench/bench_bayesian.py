@@ -33,6 +33,7 @@ only bench/results/quick/bayesian.json with ``--quick``.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -41,7 +42,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from bayes_common import boltzmann, machine, optimal, random_mdp, rollouts, write_result
+from bayes_common import ROOT, boltzmann, machine, optimal, random_mdp, rollouts, write_result
 
 from drive_irl.irl.bayesian import BoltzmannModel, fit_bayesian, log_posterior, parse_prior
 
@@ -165,10 +166,55 @@ def parallel_case(samples: int, repeats: int, demos: int, steps: int) -> dict:
     s1, s2 = min(walls[1]), min(walls[2])
     ess = res[2].summary["min_ess"] or 0.0
     same = bool(res[1].samples.equals(res[2].samples))
-    return {"case": "random-1000 hmc", "draws_per_chain": samples, "warmup": samples // 2, "repeats": repeats,
-            "serial_wall_s": walls[1], "parallel_wall_s": walls[2], "speedup": s1 / s2, "identical_draws": same,
-            "min_ess": ess, "ess_per_s_serial": ess / s1, "ess_per_s_parallel": ess / s2,
-            "chain_seconds": [c["seconds"] for c in res[2].summary["chain_info"]]}
+    info1, info2 = res[1].summary["chain_info"], res[2].summary["chain_info"]
+    # pool overhead: the 2-process wall time beyond its slower chain (start-up, pickling, result transfer)
+    overhead = s2 - max(c["seconds"] for c in info2)
+    r = {"case": "random-1000 hmc", "draws_per_chain": samples, "warmup": samples // 2, "repeats": repeats,
+         "serial_wall_s": walls[1], "parallel_wall_s": walls[2], "speedup": s1 / s2, "identical_draws": same,
+         "min_ess": ess, "ess_per_s_serial": ess / s1, "ess_per_s_parallel": ess / s2,
+         "chain_seconds": [c["seconds"] for c in info2],
+         "chain_cpu_seconds_serial": [c.get("cpu_seconds") for c in info1],
+         "chain_cpu_seconds_parallel": [c.get("cpu_seconds") for c in info2],
+         "pool_overhead_s": overhead, "load_average": os.getloadavg()[0]}
+    cpu1, cpu2 = sum(r["chain_cpu_seconds_serial"]), sum(r["chain_cpu_seconds_parallel"])
+    print(f"parallel chains: {r['speedup']:.2f}x wall (1 process {s1:.1f} s, 2 processes {s2:.1f} s; chains' CPU "
+          f"{cpu1:.1f} s vs {cpu2:.1f} s; pool overhead {overhead:.2f} s), identical draws: {'yes' if same else 'NO'}, "
+          f"load {r['load_average']:.1f}", flush=True)
+    return r
+
+
+def pool_startup(repeats: int) -> dict:
+    """Seconds from creating a 2-process pool to both workers answering, in a fresh interpreter each time.
+
+    forkserver with the sampler module preloaded (what ``fit_bayesian`` uses) against spawn (each worker imports
+    the sampler module itself); the task is a function of the sampler module, so both import the same code.
+    """
+    import subprocess
+
+    code = ("import time, concurrent.futures as cf, multiprocessing as mp\n"
+            "from drive_irl.irl import bayes_samplers as bs\n"
+            "method = {m!r}\n"
+            "t = time.perf_counter()\n"
+            "ctx = mp.get_context(method)\n"
+            "if method == 'forkserver': ctx.set_forkserver_preload([bs.__name__])\n"
+            "with cf.ProcessPoolExecutor(max_workers=2, mp_context=ctx, initializer=bs._worker_init, initargs=(None,)) as p:\n"
+            "    list(p.map(bs._worker_init, [None, None]))\n"
+            "    t1 = time.perf_counter() - t\n"
+            "    t = time.perf_counter(); list(p.map(bs._worker_init, [None, None])); t2 = time.perf_counter() - t\n"
+            "print(t1, t2)\n")
+    out: dict[str, dict[str, list[float]]] = {}
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    for _ in range(repeats):
+        for m in ("forkserver", "spawn"):
+            t1, t2 = map(float, subprocess.run([sys.executable, "-c", code.format(m=m)], capture_output=True, text=True,
+                                                check=True, env=env).stdout.split())
+            d = out.setdefault(m, {"first_answer_s": [], "next_task_s": []})
+            d["first_answer_s"].append(t1)
+            d["next_task_s"].append(t2)
+    for m, d in out.items():
+        print(f"pool start-up ({m}): {min(d['first_answer_s']):.2f} s to the first answers of 2 workers, "
+              f"{1e3 * min(d['next_task_s']):.1f} ms per later round trip", flush=True)
+    return out
 
 
 def parallel_md(r: dict, m: dict) -> str:
@@ -193,8 +239,9 @@ def main() -> None:
     ap.add_argument("--scale", type=float, default=1.0, help="multiply every chain length (0.1 = --quick)")
     ap.add_argument("--nuts", action="store_true", help="also nutpie's NUTS on the same posteriors (needs nutpie)")
     ap.add_argument("--states", type=int, default=1000, help="states of the random MDP (default 1000)")
-    ap.add_argument("--part", choices=["samplers", "parallel", "all"], default="all",
-                    help="samplers: ESS/s of PolicyWalk, HMC, MALA; parallel: 2 chains serial vs 2 processes")
+    ap.add_argument("--part", choices=["samplers", "parallel", "startup", "all"], default="all",
+                    help="samplers: ESS/s of PolicyWalk, HMC, MALA; parallel: 2 chains serial vs 2 processes; "
+                         "startup: a 2-worker pool's start-up, forkserver vs spawn")
     ap.add_argument("--repeats", type=int, default=2, help="parallel part: interleaved repetitions")
     args = ap.parse_args()
     if args.quick:
@@ -205,6 +252,13 @@ def main() -> None:
         write_quick("bayesian", {"serial_wall_s": min(r["serial_wall_s"]), "parallel_wall_s": min(r["parallel_wall_s"]),
                                  "speedup": r["speedup"], "identical_draws": float(r["identical_draws"])},
                     lower_is_better={"speedup": False, "identical_draws": False})
+        return
+    if args.part == "startup":
+        r = pool_startup(args.repeats)
+        m = machine()
+        write_result("bayes_pool_startup", dict(r, machine=m), "".join(
+            f"pool start-up ({k}): {min(d['first_answer_s']):.2f} s to the first answers of 2 workers, "
+            f"{1e3 * min(d['next_task_s']):.1f} ms per later round trip\n" for k, d in r.items()))
         return
     if args.part in ("parallel", "all"):
         r = parallel_case(int(200 * args.scale), args.repeats, args.demos, args.steps)

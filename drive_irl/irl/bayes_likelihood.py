@@ -14,7 +14,7 @@ from drive_irl.irl.bayes_priors import (
     BayesianError,
     Prior,
 )
-from drive_irl.irl.maxent import Demonstrations
+from drive_irl.mdp.demonstrations import Demonstrations
 from drive_irl.mdp.tabular import (
     DENSE_MAX_STATES,
     TabularMDP,

@@ -10,7 +10,6 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
 import numpy as np
-import scipy.optimize
 
 from drive_irl.irl.bayes_likelihood import (
     BoltzmannModel,
@@ -127,7 +126,7 @@ def policy_walk(
         theta = np.clip(theta, origin, origin + np.floor((prior.high - origin) / delta - 1e-9) * delta)
     alpha = model.alpha_fixed if model.alpha_fixed is not None else float(alpha0 if alpha0 is not None else 1.0)
     s0, e0 = model.n_solves, model.n_evaluations
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     sol = model.solve(theta)  # step 2: pi := PolicyIteration(M, R)
     Q, pol, V = sol.Q, sol.policy, sol.V
     ll = model.loglik(Q, alpha)
@@ -188,6 +187,7 @@ def policy_walk(
     return ChainResult(out_theta, out["alpha"], out["lpost"], out["ll"], out_acc, np.zeros(n_samples, dtype=bool),
                        pred / max(n_samples, 1), model.n_solves - s0, model.n_evaluations - e0,
                        time.perf_counter() - t0, {"sampler": "policywalk", "delta": delta,
+                                                  "cpu_seconds": time.process_time() - c0,
                                                   "accept_rate": float(out_acc.mean()) if n_samples else 0.0},
                        pair_loglik=out_pll, stats={"acceptance_rate": out_acc.astype(float)})
 
@@ -282,7 +282,7 @@ def hmc(
     if m.infer_alpha:
         z[K] = math.log(alpha0 if alpha0 is not None else 1.0)
     s0, e0 = m.n_solves, m.n_evaluations
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()  # CPU: the chain's own, wherever it runs
     lp, grad, ll, sol, alpha = target(z)
     if not np.isfinite(lp):
         raise BayesianError(f"chain {chain}: the start point has zero posterior density (log posterior {lp})")
@@ -387,6 +387,7 @@ def hmc(
     return ChainResult(out_theta, out["alpha"], out["lpost"], out["ll"], out_acc, out_div, pred / max(n_samples, 1),
                        m.n_solves - s0, m.n_evaluations - e0, time.perf_counter() - t0,
                        {"sampler": "mala" if n_leapfrog == 1 and trajectory_length is None else "hmc",
+                        "cpu_seconds": time.process_time() - c0,
                         # with trajectory_length: the step count at the final (unjittered) step size
                         "step_size": eps, "n_leapfrog": n_steps(eps), "trajectory_length": trajectory_length,
                         "accept_rate": float(out_acc.mean()) if n_samples else 0.0,
@@ -435,6 +436,9 @@ def map_estimate(model: BoltzmannModel, starts: Sequence[tuple[np.ndarray, float
             x0 = np.clip(x0, bounds[0][0], bounds[0][1])
         if m.infer_alpha:
             x0 = np.append(x0, alpha0)
+        # here, not at the top: the chains' worker processes import this module and never need the optimiser
+        import scipy.optimize
+
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             res = scipy.optimize.minimize(fun, x0, jac=True, method="L-BFGS-B", bounds=bounds,

@@ -26,7 +26,6 @@ from dataclasses import dataclass, field
 from typing import Any, Sequence
 
 import numpy as np
-import scipy.optimize
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.mdp.demonstrations import Demonstrations
@@ -265,6 +264,8 @@ def fit_maxent(
         curve.append(entry)
         if progress is not None:
             progress(entry)
+
+    import scipy.optimize  # here: Bayesian IRL's chain workers import this module's neighbours, not the fit
 
     opt = scipy.optimize.minimize(fun, theta, jac=True, method="L-BFGS-B", callback=callback,
                                   options={"maxiter": max_iter, "gtol": tol})

@@ -183,7 +183,7 @@ def parallel_case(samples: int, repeats: int, demos: int, steps: int) -> dict:
     return r
 
 
-def pool_startup(repeats: int) -> dict:
+def pool_startup(repeats: int, trees: dict[str, Path] | None = None) -> dict:
     """Seconds from creating a 2-process pool to both workers answering, in a fresh interpreter each time.
 
     forkserver with the sampler module preloaded (what ``fit_bayesian`` uses) against spawn (each worker imports
@@ -203,14 +203,16 @@ def pool_startup(repeats: int) -> dict:
             "    t = time.perf_counter(); list(p.map(bs._worker_init, [None, None])); t2 = time.perf_counter() - t\n"
             "print(t1, t2)\n")
     out: dict[str, dict[str, list[float]]] = {}
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    trees = trees or {"this tree": ROOT}
     for _ in range(repeats):
-        for m in ("forkserver", "spawn"):
-            t1, t2 = map(float, subprocess.run([sys.executable, "-c", code.format(m=m)], capture_output=True, text=True,
-                                                check=True, env=env).stdout.split())
-            d = out.setdefault(m, {"first_answer_s": [], "next_task_s": []})
-            d["first_answer_s"].append(t1)
-            d["next_task_s"].append(t2)
+        for label, tree in trees.items():
+            env = dict(os.environ, PYTHONPATH=str(tree))
+            for m in ("forkserver", "spawn"):
+                t1, t2 = map(float, subprocess.run([sys.executable, "-c", code.format(m=m)], capture_output=True,
+                                                    text=True, check=True, env=env, cwd=tree).stdout.split())
+                d = out.setdefault(m if len(trees) == 1 else f"{m}, {label}", {"first_answer_s": [], "next_task_s": []})
+                d["first_answer_s"].append(t1)
+                d["next_task_s"].append(t2)
     for m, d in out.items():
         print(f"pool start-up ({m}): {min(d['first_answer_s']):.2f} s to the first answers of 2 workers, "
               f"{1e3 * min(d['next_task_s']):.1f} ms per later round trip", flush=True)
@@ -243,6 +245,9 @@ def main() -> None:
                     help="samplers: ESS/s of PolicyWalk, HMC, MALA; parallel: 2 chains serial vs 2 processes; "
                          "startup: a 2-worker pool's start-up, forkserver vs spawn")
     ap.add_argument("--repeats", type=int, default=2, help="parallel part: interleaved repetitions")
+    ap.add_argument("--baseline-tree", type=Path, metavar="DIR",
+                    help="startup part: also time the pool of another checkout (e.g. `git archive` of an older "
+                         "commit), interleaved with this one")
     args = ap.parse_args()
     if args.quick:
         from quick import write_quick
@@ -254,7 +259,8 @@ def main() -> None:
                     lower_is_better={"speedup": False, "identical_draws": False})
         return
     if args.part == "startup":
-        r = pool_startup(args.repeats)
+        trees = {"this tree": ROOT, "baseline": args.baseline_tree.resolve()} if args.baseline_tree else None
+        r = pool_startup(args.repeats, trees)
         m = machine()
         write_result("bayes_pool_startup", dict(r, machine=m), "".join(
             f"pool start-up ({k}): {min(d['first_answer_s']):.2f} s to the first answers of 2 workers, "

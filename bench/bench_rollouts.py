@@ -91,10 +91,20 @@ def main() -> None:
     model, _ = world_model(sc, episodes=2)  # the planner's cost does not depend on the model's quality
     pol = ExpertPolicy(model, load_style("cautious").weights)
     kw = dict(episodes=args.episodes, seed=7, style="cautious")
+    # the 2-process pool is shared by every later call (as in `drive-irl collect --workers 2`): its start-up (a fork
+    # server importing highway-env and pandas, then 2 forks) is measured once here, apart from the rounds
+    from drive_irl.parallel import run_calls_in_processes
+
+    t = time.perf_counter()
+    run_calls_in_processes(os.getpid, [{}, {}], workers=2, preload=["drive_irl.sources.highway", "highway_env"])
+    pool_startup = time.perf_counter() - t
+    print(f"2-worker pool start-up: {pool_startup:.2f} s", flush=True)
     runs = {"baseline": [], "fast-1": [], "fast-2": []}
+    cpu = {"baseline": [], "fast-1": []}
     tables = {}
     for _ in range(args.repeats):
         for label in runs:
+            c = time.process_time()
             t = time.perf_counter()
             if label == "baseline":
                 from drive_irl.sources import highway
@@ -111,13 +121,15 @@ def main() -> None:
             else:
                 df = collect_chunked(sc, pol, workers=2, **kw)
             runs[label].append(time.perf_counter() - t)
+            if label in cpu:  # the 2-worker CPU time is spent in the workers, not measured here
+                cpu[label].append(time.process_time() - c)
             tables[label] = df
             print(f"{label}: {len(df)} rows in {runs[label][-1]:.1f} s", flush=True)
     steps = int(tables["baseline"]["action"].notna().sum())
     same = all(tables[k].equals(tables["baseline"]) for k in ("fast-1", "fast-2"))
     best = {k: min(v) for k, v in runs.items()}
     res = {"scenario": args.scenario, "episodes": args.episodes, "ego_steps": steps, "repeats": args.repeats,
-           "identical_tables": same, "seconds": runs,
+           "identical_tables": same, "seconds": runs, "cpu_seconds": cpu, "pool_startup_s": pool_startup,
            "steps_per_s": {k: steps / v for k, v in best.items()},
            "speedup_vs_baseline": {k: best["baseline"] / v for k, v in best.items()},
            "two_workers_vs_one": best["fast-1"] / best["fast-2"],
@@ -126,11 +138,14 @@ def main() -> None:
     b = res["breakdown"]
     lines = [f"`bench/bench_rollouts.py --scenario {args.scenario} --episodes {args.episodes} --repeats "
              f"{args.repeats}`: {steps} ego steps per run, {os.cpu_count()} CPUs, load average "
-             f"{res['load_avg'][0]:.1f} at the end; identical tables: {'yes' if same else 'NO'}.", "",
-             "| loop | workers | best wall [s] | ego steps / s | vs baseline |", "|---|---|---|---|---|"]
+             f"{res['load_avg'][0]:.1f} at the end; identical tables: {'yes' if same else 'NO'}; 2-worker pool "
+             f"start-up {pool_startup:.2f} s (once per process, not in the rows below).", "",
+             "| loop | workers | best wall [s] | CPU [s] | ego steps / s | vs baseline |", "|---|---|---|---|---|---|"]
     for k, w in (("baseline", 1), ("fast-1", 1), ("fast-2", 2)):
-        lines.append(f"| {k} | {w} | {best[k]:.1f} | {res['steps_per_s'][k]:.1f} | "
+        c = f"{min(cpu[k]):.1f}" if k in cpu else "(in workers)"
+        lines.append(f"| {k} | {w} | {best[k]:.1f} | {c} | {res['steps_per_s'][k]:.1f} | "
                      f"{res['speedup_vs_baseline'][k]:.2f}x |")
+    lines += ["", f"2 workers vs 1: {res['two_workers_vs_one']:.2f}x steps per second (fast-2 against fast-1)."]
     lines += ["", "| per step (1 process) | total [ms] | env.step [ms] | observe [ms] | expert policy [ms] | "
               "policy share |", "|---|---|---|---|---|---|"]
     for k, v in b.items():
@@ -142,7 +157,7 @@ def main() -> None:
         from quick import write_quick
 
         write_quick("rollouts", {**{f"steps_per_s.{k}": v for k, v in res["steps_per_s"].items()},
-                                 "two_workers_vs_one": res["two_workers_vs_one"],
+                                 "two_workers_vs_one": res["two_workers_vs_one"], "pool_startup_s": pool_startup,
                                  "ms_per_step.without_env_observation": b["without"]["ms_per_step"],
                                  "identical_tables": float(same)},
                     lower_is_better={"steps_per_s.baseline": False, "steps_per_s.fast-1": False,

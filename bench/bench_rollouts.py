@@ -68,12 +68,48 @@ def breakdown(sc, pol, *, seeds: list[int]) -> dict:
     return out
 
 
+def profile_step(sc, pol, *, seeds: list[int], top: int = 8) -> list[dict]:
+    """cProfile of the rollout loop (env observation skipped): where a step's time goes, by function."""
+    import cProfile
+    import pstats
+
+    from drive_irl.sources.highway import _skip_env_observation, make_env, observe
+
+    env = make_env(sc)
+    prof = cProfile.Profile()
+    for seed in seeds:
+        env.reset(seed=seed)
+        _skip_env_observation(env)
+        rng = np.random.default_rng(seed)
+        prof.enable()
+        for _ in range(1000):
+            _, _, term, trunc, _ = env.step(pol(observe(env), rng))
+            if term or trunc:
+                break
+        prof.disable()
+    env.close()
+    st = pstats.Stats(prof)
+    total = sum(v[3] for k, v in st.stats.items() if k[2] == "step" and k[0].endswith("abstract.py"))
+    rows = []
+    for (f, line, name), (_, _, tt, ct, _) in sorted(st.stats.items(), key=lambda kv: -kv[1][3]):
+        if "highway_env" in f or "drive_irl" in f:
+            rows.append({"function": f"{f.split('site-packages/')[-1]}:{line}({name})", "cumulative_s": ct,
+                         "share_of_env_step": ct / total if total else float("nan")})
+        if len(rows) >= top:
+            break
+    for r in rows:
+        print(f"{100 * r['share_of_env_step']:6.1f} %  {r['function']}", flush=True)
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--scenario", default="default", help="highway scenario (default: default, 30 vehicles)")
     ap.add_argument("--episodes", type=int, default=6, help="episodes per measured run")
     ap.add_argument("--repeats", type=int, default=2, help="interleaved rounds; the best of each is reported")
     ap.add_argument("--quick", action="store_true", help="tiny scenario, 4 episodes, 1 round")
+    ap.add_argument("--profile", action="store_true",
+                    help="only profile the loop (cProfile; shares of env.step by function) and exit")
     args = ap.parse_args()
     if args.quick:
         args.scenario, args.episodes, args.repeats = "tiny", 4, 1
@@ -90,6 +126,10 @@ def main() -> None:
     sc = load_scenario(args.scenario)
     model, _ = world_model(sc, episodes=2)  # the planner's cost does not depend on the model's quality
     pol = ExpertPolicy(model, load_style("cautious").weights)
+    if args.profile:
+        rows = profile_step(sc, pol, seeds=[101, 102], top=12)
+        (ROOT / "bench" / "results" / f"rollouts_profile_{args.scenario}.json").write_text(json.dumps(rows, indent=2))
+        return
     kw = dict(episodes=args.episodes, seed=7, style="cautious")
     # the 2-process pool is shared by every later call (as in `drive-irl collect --workers 2`): its start-up (a fork
     # server importing highway-env and pandas, then 2 forks) is measured once here, apart from the rounds

@@ -42,8 +42,8 @@ SEARCHES = ("auto", "astar", "dijkstra")
 
 #: ``search="auto"`` uses A* from this many edges on. Measured (``bench/bench_routes_predict.py --part search``):
 #: A* settles 2.7x fewer nodes than Dijkstra on a 19,320-edge grid, but reweighting the graph for each destination
-#: (O(S + T) numpy work) costs as much as the search it saves, so A* is no faster there (0.97x) nor on 3,480 edges
-#: (0.6x), and "auto" stays with Dijkstra on every size.
+#: (O(S + T) numpy work) costs as much as the search it saves: A* took 1.03x Dijkstra's time there and about 2x on
+#: 3,480 edges, so "auto" stays with Dijkstra on every size.
 ASTAR_MIN_EDGES: int | None = None
 
 #: Dijkstra runs on :mod:`heapq` when (distinct origins) x (edges + turns) is at most this: about 0.2 s of Python,

@@ -147,8 +147,8 @@ def _job_key(args: argparse.Namespace, n_rows: int) -> dict[str, Any]:
 
 
 def _predict(args: argparse.Namespace) -> int:
-    from drive_irl.route_costs import network_costs  # not irl.routes: that imports scipy.sparse.linalg to fit
     from drive_irl.reward import load_reward
+    from drive_irl.route_costs import network_costs  # not irl.routes: that imports scipy.sparse.linalg to fit
     from drive_irl.route_table import RouteFileError, coerce_routes, iter_chunks, read_routes, write_routes
     from drive_irl.schema import atomic_write
     from drive_irl.validate import check_output, nonneg_int, positive_int

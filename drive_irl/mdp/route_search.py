@@ -1,8 +1,9 @@
 """Exact least-cost routes on a road network's turn graph: Dijkstra, and goal-directed A* with landmarks (ALT).
 
-Both searches run in C (``scipy.sparse.csgraph.dijkstra``); this module only prepares arrays for it, which is why
-there is no hand-written heap here: a priority queue in Python is slower per trip than csgraph's full Dijkstra on
-networks of a few thousand edges. A* is Dijkstra on *reduced* costs ``c'(u, v) = c(u, v) - h(u) + h(v)`` for a
+Both searches run in C (``scipy.sparse.csgraph.dijkstra``); this module only prepares arrays for it. A priority
+queue in Python is slower per trip than csgraph's full Dijkstra on networks of a few thousand edges, so the one
+hand-written heap here (:mod:`heapq`) serves only small jobs, where importing scipy.sparse would cost more than
+the whole search (``HEAP_MAX_WORK``). A* is Dijkstra on *reduced* costs ``c'(u, v) = c(u, v) - h(u) + h(v)`` for a
 consistent lower bound ``h`` of the cost to the destination (Goldberg & Harrelson 2005, "Computing the Shortest
 Path: A* Search Meets Graph Theory", SODA). ``h`` comes from landmarks and the triangle inequality (ALT):
 
@@ -23,9 +24,8 @@ short ones.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import heapq
+from dataclasses import dataclass
 
 import numpy as np
 

@@ -42,7 +42,7 @@ SEARCHES = ("auto", "astar", "dijkstra")
 
 #: ``search="auto"`` uses A* from this many edges on. Measured (``bench/bench_routes_predict.py --part search``):
 #: A* settles 2.7x fewer nodes than Dijkstra on a 19,320-edge grid, but reweighting the graph for each destination
-#: (O(S + T) numpy work) costs as much as the search it saves: A* took 1.03x Dijkstra's time there and about 2x on
+#: (O(S + T) numpy work) costs as much as the search it saves: A* took 1.02x Dijkstra's time there and 2.1-2.2x on
 #: 3,480 edges, so "auto" stays with Dijkstra on every size.
 ASTAR_MIN_EDGES: int | None = None
 

@@ -64,6 +64,55 @@ def test_level_scheduled_solves_match_the_matrix():
     np.testing.assert_allclose(A.T @ fac.lu.solve(B, trans="T"), B, atol=1e-12)
 
 
+BACKENDS = ["levels", pytest.param("numba", marks=pytest.mark.skipif(not rl.HAVE_NUMBA, reason="numba not installed"))]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_block_solves_of_each_backend_match_the_matrix(backend):
+    # 70 columns: two full compiled chunks of 32 and a partial one; unit columns (zero above the destination's
+    # row, where the compiled forward substitution starts late) and dense columns
+    net = grid_network(6, seed=0)
+    c = net.turn_costs(np.ones(len(net.feature_names)))
+    fac = rl.factorize(net, c, backend=backend)
+    assert type(fac.lu).__name__ == ("_CompiledFactor" if backend == "numba" else "_Factor")
+    S = net.n_states
+    A = sp.identity(S) - sp.csr_matrix((np.exp(-c), net.turn_to, net.out_ptr), shape=(S, S))
+    rng = np.random.default_rng(1)
+    B = rng.random((S, 70))
+    B[:, :40] = 0.0
+    B[rng.choice(S, 40), np.arange(40)] = 1.0
+    for trans, Am in (("N", A), ("T", A.T)):
+        X = fac.lu.solve(B, trans=trans)
+        np.testing.assert_allclose(Am @ X, B, atol=1e-12)
+        np.testing.assert_allclose(fac.lu.solve(B[:, 5], trans=trans), X[:, 5], atol=1e-14)
+
+
+def test_compiled_and_level_scheduled_gradients_agree():
+    if not rl.HAVE_NUMBA:
+        pytest.skip("numba not installed")
+    net = grid_network(6, seed=3)
+    w, demos = _population(net, 60, 2)
+    c = net.turn_costs(w)
+    dests, col = np.unique(demos.dest, return_inverse=True)
+    res = {}
+    for b in ("levels", "numba"):
+        fac = rl.factorize(net, c, backend=b)
+        res[b] = (rl.batch_gradient_terms(fac, dests, demos.origin, col),
+                  rl.batch_gradient_terms(fac, dests, demos.origin, col, per_destination=True))
+    (v1, D1), (_, P1) = res["levels"]
+    (v2, D2), (_, P2) = res["numba"]
+    assert len(dests) > 32 and abs(v1 - v2) < 1e-10
+    np.testing.assert_allclose(D2, D1, atol=1e-11)
+    np.testing.assert_allclose(P2, P1, atol=1e-11)  # per destination, in the caller's column order
+    np.testing.assert_allclose(P1.sum(axis=1), D1, atol=1e-11)
+
+
+def test_unknown_backend_is_refused():
+    net = grid_network(3, seed=0)
+    with pytest.raises(ValueError, match="backend"):
+        rl.factorize(net, np.ones(net.n_turns), backend="cuda")
+
+
 def test_divergent_path_sums_are_a_clear_error():
     net = grid_network(4, seed=1)
     c = np.full(net.n_turns, 0.05)  # exp(-0.05) ~ 0.95 per turn, three out-turns per junction: sums diverge

@@ -49,6 +49,7 @@ import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError
+from drive_irl.mdp.triangular import HAVE_NUMBA, solve_lu_block, solve_triangular_block, turn_products
 
 __all__ = [
     "PathSumDivergence",
@@ -126,8 +127,47 @@ def _levels(off: sp.csr_matrix) -> list[np.ndarray]:
     return out
 
 
+class _Triangular:
+    """One triangular factor as the arrays :func:`drive_irl.mdp.triangular.solve_triangular_block` takes."""
+
+    def __init__(self, T: sp.spmatrix, *, lower: bool):
+        T = T.tocsr()
+        off = (sp.tril(T, k=-1) if lower else sp.triu(T, k=1)).tocsr()
+        self.indptr = off.indptr.astype(np.int64)
+        self.indices = off.indices.astype(np.int64)
+        self.data = off.data.astype(np.float64)
+        self.inv_diag = 1.0 / T.diagonal()
+        self.lower = lower
+        self.arrays = (self.indptr, self.indices, self.data, self.inv_diag)
+
+    def solve(self, X: np.ndarray) -> np.ndarray:
+        return solve_triangular_block(*self.arrays, X, lower=self.lower)
+
+
+class _CompiledFactor:
+    """``A = Pr^T L U Pc^T`` from SuperLU, solved with the compiled kernels of :mod:`drive_irl.mdp.triangular`."""
+
+    def __init__(self, lu):
+        self.perm_r, self.perm_c = lu.perm_r.astype(np.int64), lu.perm_c.astype(np.int64)
+        L, U = lu.L.tocsr(), lu.U.tocsr()
+        self.nnz = int(L.nnz + U.nnz)
+        self.L, self.U = _Triangular(L, lower=True), _Triangular(U, lower=False)
+        self.Ut, self.Lt = _Triangular(U.T, lower=True), _Triangular(L.T, lower=False)
+
+    def solve(self, B: np.ndarray, trans: str = "N") -> np.ndarray:
+        B = np.asarray(B, dtype=float)
+        if B.ndim == 1:
+            return self.solve(B[:, None], trans)[:, 0]
+        if trans == "N":  # L U (Pc^T x) = Pr b
+            return solve_lu_block(B, self.L.arrays, self.U.arrays, self.perm_r, self.perm_c)
+        return solve_lu_block(B, self.Ut.arrays, self.Lt.arrays, self.perm_c, self.perm_r)  # U^T L^T (Pr x) = Pc^T b
+
+
 class _Factor:
-    """``A = Pr^T L U Pc^T`` from SuperLU, with level-scheduled solves of ``A X = B`` and ``A^T X = B``."""
+    """``A = Pr^T L U Pc^T`` from SuperLU, with level-scheduled solves of ``A X = B`` and ``A^T X = B``.
+
+    The scipy-only path (numba not installed, or ``backend="levels"``).
+    """
 
     def __init__(self, lu, *, levels: bool = True):
         self.perm_r, self.perm_c = lu.perm_r, lu.perm_c
@@ -143,6 +183,8 @@ class _Factor:
 
     def solve(self, B: np.ndarray, trans: str = "N") -> np.ndarray:
         B = np.asarray(B, dtype=float)
+        if B.ndim == 1 and self.superlu is None:
+            return self.solve(B[:, None], trans)[:, 0]
         if self.superlu is not None:
             return self.superlu.solve(B, trans=trans)
         if trans == "N":  # L U (Pc^T x) = Pr b
@@ -200,9 +242,12 @@ class RecursiveLogit:
 
 
 def _check(Z: np.ndarray, dests: np.ndarray, net: RoadNetwork) -> None:
-    ok_finite = np.isfinite(Z).all(axis=0)
-    scale = np.where(ok_finite, np.abs(np.where(np.isfinite(Z), Z, 0.0)).max(axis=0, initial=1.0), 1.0)
-    ok_sign = (np.where(np.isfinite(Z), Z, 0.0) >= -NEGATIVE_TOL * scale[None, :]).all(axis=0)
+    # two reductions along rows (min and max propagate NaN, so a non-finite column fails `isfinite`); a column is
+    # divergent when it has an entry below -NEGATIVE_TOL * max(1, max |Z|)
+    mn, mx = Z.min(axis=0, initial=np.inf), Z.max(axis=0, initial=-np.inf)
+    ok_finite = np.isfinite(mn) & np.isfinite(mx)
+    with np.errstate(invalid="ignore"):
+        ok_sign = mn >= -NEGATIVE_TOL * np.maximum(1.0, np.maximum(mx, -mn))
     bad = ~(ok_finite & ok_sign)
     if bad.any():
         m = int(np.flatnonzero(bad)[0])
@@ -213,7 +258,12 @@ def _check(Z: np.ndarray, dests: np.ndarray, net: RoadNetwork) -> None:
         )
 
 
-def factorize(net: RoadNetwork, costs: np.ndarray, *, many_columns: bool = True) -> RecursiveLogit:
+#: Block-solve backends of :func:`factorize`: compiled kernels (numba), scipy level scheduling, or "auto".
+BACKENDS = ("auto", "numba", "levels")
+
+
+def factorize(net: RoadNetwork, costs: np.ndarray, *, many_columns: bool = True,
+              backend: str = "auto") -> RecursiveLogit:
     """Build ``A = I - M`` with ``M[s, b] = exp(-c(s -> b))`` and factorise it once (sparse LU).
 
     Parameters
@@ -221,13 +271,23 @@ def factorize(net: RoadNetwork, costs: np.ndarray, *, many_columns: bool = True)
     costs : numpy.ndarray, shape (T,)
         Turn costs; floored at :data:`~drive_irl.mdp.roads.COST_FLOOR`.
     many_columns : bool
-        Build the level structure for block solves (many destinations); False for one or two columns.
+        Prepare block solves (many destinations); False for one or two columns (SuperLU's own solve).
+    backend : {"auto", "numba", "levels"}
+        How block solves run: ``"numba"`` the compiled kernels of :mod:`drive_irl.mdp.triangular` (parallel over
+        columns; needs the ``fast`` extra), ``"levels"`` level-scheduled scipy CSR products, ``"auto"`` numba when
+        it is installed. Both give the same numbers (to round-off).
 
     Raises
     ------
     PathSumDivergence
         If ``A`` is singular (spectral radius exactly 1).
+    ValueError
+        For an unknown backend, or ``"numba"`` without numba installed.
     """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend: expected one of {list(BACKENDS)}, got {backend!r}")
+    if backend == "numba" and not HAVE_NUMBA:
+        raise ValueError("backend='numba' needs numba: pip install 'drive_irl[fast]'")
     costs = np.maximum(np.asarray(costs, dtype=float), COST_FLOOR)
     S = net.n_states
     expc = np.exp(-costs)
@@ -240,6 +300,8 @@ def factorize(net: RoadNetwork, costs: np.ndarray, *, many_columns: bool = True)
     except RuntimeError as exc:  # "Factor is exactly singular"
         raise PathSumDivergence(f"I - exp(-cost) is singular ({exc}): route costs are too small for the network's "
                                 "cycles; raise the weights or use a finite RHIP horizon") from None
+    if many_columns and backend != "levels" and HAVE_NUMBA:
+        return RecursiveLogit(net, costs, expc, _CompiledFactor(lu))
     return RecursiveLogit(net, costs, expc, _Factor(lu, levels=many_columns))
 
 
@@ -286,6 +348,14 @@ def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndar
     cols = np.asarray(cols, dtype=np.int64)
     S, M = net.n_states, len(dests)
     ar = np.arange(M)
+    unsort = None
+    if isinstance(rl.lu, _CompiledFactor):
+        # destinations in the order of their rows in L: each chunk of columns e_d then starts its forward
+        # substitution near its own first non-zero row (about half of L's rows skipped on average)
+        order = np.argsort(rl.lu.perm_r[dests], kind="stable")
+        unsort = np.empty_like(order)
+        unsort[order] = ar
+        dests, cols = dests[order], unsort[cols]
     Z = rl.solve_z(dests)
     zo = Z[origins, cols]
     if not (zo > 0).all():
@@ -305,7 +375,10 @@ def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndar
         raise PathSumDivergence("MaxEnt adjoint solution is not finite: route costs are too small for the cycles")
     # expected visits of turn t = (s -> b): exp(-c_t) * sum_m W[s, m] Z[b, m]; row blocks bound the memory
     if per_destination:
-        return vsum, rl.expc[:, None] * W[net.turn_from] * Z[net.turn_to]
+        out = rl.expc[:, None] * W[net.turn_from] * Z[net.turn_to]
+        return vsum, out if unsort is None else out[:, unsort]
+    if isinstance(rl.lu, _CompiledFactor):
+        return vsum, turn_products(rl.expc, net.turn_from, net.turn_to, W, Z)
     D = np.empty(net.n_turns)
     step = max(1, 4_000_000 // max(M, 1))
     for t0 in range(0, net.n_turns, step):

@@ -151,3 +151,43 @@ def test_link_size_attribute_and_nested_fit():
     res = evaluate_routes(net, demos.routes, model=ls.reward)
     assert res["model"]["mean_log_likelihood"] == pytest.approx(-ls.diagnostics["final_loss"], abs=1e-6)
     assert res["model"]["log_likelihood_per_decision"] < 0
+
+
+def test_destination_subsample_keeps_whole_destinations():
+    from drive_irl.irl.routes import destination_subsample
+
+    net = grid_network(5, seed=1)
+    _, demos = _population(net, 80, 6)
+    sub = destination_subsample(net, demos, 6)
+    ud = np.unique(demos.dest)
+    assert 0 < len(np.unique(sub.dest)) <= 7 and set(sub.dest) <= set(ud)
+    # every trip to a kept destination is kept, and the turn counts are those of the kept routes
+    assert len(sub) == int(np.isin(demos.dest, sub.dest).sum())
+    full = prepare_demos(net, routes_to_table(net, sub.routes))
+    np.testing.assert_array_equal(sub.turn_counts, full.turn_counts)
+
+
+def test_warm_start_reaches_the_same_optimum(monkeypatch):
+    import drive_irl.irl.routes as R
+
+    net = grid_network(5, seed=1)
+    _, demos = _population(net, 80, 6)
+    monkeypatch.setattr(R, "WARM_START_DESTINATIONS", 8)
+    seen = []
+    inner = R.route_objective
+
+    def counting(net_, demos_, costs, **kw):
+        seen.append((len(demos_), costs.copy()))
+        return inner(net_, demos_, costs, **kw)
+
+    monkeypatch.setattr(R, "route_objective", counting)
+    cold = fit_routes(net, demos, max_iter=200, tol=1e-12, warm_start=False)
+    warm = fit_routes(net, demos, max_iter=200, tol=1e-12, warm_start=True)
+    assert cold.diagnostics["warm_start"] is None
+    ws = warm.diagnostics["warm_start"]
+    assert ws["destinations"] <= 9 and ws["evaluations"] > 0
+    assert warm.diagnostics["final_objective"] == pytest.approx(cold.diagnostics["final_objective"], abs=1e-8)
+    np.testing.assert_allclose(warm.reward.weights, cold.reward.weights, atol=1e-3)
+    # the memo: no solve is repeated at the same point (L-BFGS-B's first call and the final read use the cache)
+    assert len(seen) > 10
+    assert not any(a[0] == b[0] and np.array_equal(a[1], b[1]) for a, b in zip(seen, seen[1:]))

@@ -48,6 +48,7 @@ __all__ = [
     "RouteDemos",
     "RouteFit",
     "check_model_network",
+    "destination_subsample",
     "fit_routes",
     "fit_routes_deep",
     "link_size_attribute",
@@ -203,6 +204,30 @@ class RouteFit:
     diagnostics: dict[str, Any] = field(default_factory=dict)
 
 
+#: Destinations of the warm-start subsample of :func:`fit_routes` (one block solve of this many columns).
+WARM_START_DESTINATIONS = 256
+#: Above this many destinations :func:`fit_routes` warm-starts MaxEnt from a subsample fit by default.
+WARM_START_MIN_DESTINATIONS = 1000
+
+
+def destination_subsample(net: RoadNetwork, demos: RouteDemos, n_destinations: int) -> RouteDemos:
+    """The trips to every k-th destination (sorted edge index), about ``n_destinations`` of them.
+
+    Sampling whole destinations (not trips) is what makes the subsample cheap: an evaluation costs two solves
+    per destination.
+    """
+    ud = np.unique(demos.dest)
+    k = max(1, -(-len(ud) // n_destinations))
+    keep = np.isin(demos.dest, ud[::k])
+    idx = np.flatnonzero(keep)
+    counts = np.zeros_like(demos.turn_counts)
+    routes = [demos.routes[i] for i in idx]
+    for r in routes:
+        if len(r) > 1:
+            np.add.at(counts, net.turn_index(r[:-1], r[1:]), 1.0)
+    return RouteDemos([demos.ids[i] for i in idx], demos.origin[idx], demos.dest[idx], counts, routes)
+
+
 def _initial_weights(net: RoadNetwork) -> np.ndarray:
     """Fastest-path costs scaled to about 2 per turn: high enough that MaxEnt's partition function is finite."""
     w = np.zeros(len(net.feature_specs))
@@ -249,6 +274,7 @@ def fit_routes(
     soft_max_iter: int = 500,
     solver: str = "linear",
     link_size: bool = False,
+    warm_start: bool | None = None,
 ) -> RouteFit:
     """Learn route-cost weights from observed routes (MaxEnt for ``horizon=None``, RHIP for a finite H).
 
@@ -280,6 +306,13 @@ def fit_routes(
         (starting-weight, fastest-path-like) logit -- large on links that many overlapping paths share. Its
         weight is >= 0 like the others. Costs then depend on the destination, so each destination gets its own
         factorisation (MaxEnt, linear solver only). See :func:`link_size_attribute`.
+    warm_start : bool or None
+        First fit the trips of a subsample of about :data:`WARM_START_DESTINATIONS` destinations (every k-th),
+        and start the full fit from its weights: each of its evaluations costs a fraction of a full one
+        (the cost grows with the destinations), and the full fit then needs fewer iterations. It changes the
+        path to the optimum, not the optimum (the objective is convex). None (default): on for MaxEnt with the
+        linear solver and more than :data:`WARM_START_MIN_DESTINATIONS` destinations when ``w0`` is not given.
+        Recorded in ``diagnostics["warm_start"]``.
 
     Returns
     -------
@@ -311,12 +344,30 @@ def fit_routes(
         return _fit_link_size(net, demos, l2=l2, max_iter=max_iter, tol=tol, w0=w0, progress=progress)
     X = net.features
     w = _initial_weights(net) if w0 is None else np.asarray(w0, dtype=float).copy()
+    n_dest = len(np.unique(demos.dest))
+    if warm_start is None:
+        warm_start = (horizon is None and solver == "linear" and w0 is None and client is None
+                      and n_dest > WARM_START_MIN_DESTINATIONS)
+    warm: dict[str, Any] | None = None
+    if warm_start:
+        t = time.perf_counter()
+        sub = destination_subsample(net, demos, WARM_START_DESTINATIONS)
+        pre = fit_routes(net, sub, horizon=horizon, l2=l2, max_iter=max_iter, tol=tol, w0=w0, batch_size=batch_size,
+                         client=client, soft_max_iter=soft_max_iter, solver=solver, warm_start=False)
+        warm = {"trips": len(sub), "destinations": pre.diagnostics["n_destinations"],
+                "iterations": pre.diagnostics["iterations"], "evaluations": pre.diagnostics["evaluations"],
+                "seconds": time.perf_counter() - t, "weights": pre.reward.weights.tolist()}
     net_future = client.scatter(net, broadcast=True) if client is not None else None
     rows: list[dict[str, Any]] = []
     state = {"evals": 0, "converged": True, "eval_seconds": 0.0, "last": None, "diverged": 0}
     t0 = time.perf_counter()
 
     def fun(wv: np.ndarray) -> tuple[float, np.ndarray]:
+        memo = state.get("memo")
+        if memo is not None and np.array_equal(memo[0], wv):
+            # L-BFGS-B evaluates the start point again, and the fit re-reads the final point: one solve each
+            state["last"] = memo[3]
+            return memo[1], memo[2].copy()
         t = time.perf_counter()
         costs = np.maximum(X @ wv, COST_FLOOR)
         try:
@@ -336,7 +387,9 @@ def fit_routes(
         state["eval_seconds"] += time.perf_counter() - t
         state["last"] = (loss, conv)
         obj = loss + 0.5 * l2 * float(wv @ wv)
-        return obj, X.T @ gc + l2 * wv
+        grad = X.T @ gc + l2 * wv
+        state["memo"] = (wv.copy(), obj, grad.copy(), state["last"])
+        return obj, grad
 
     def callback(wv: np.ndarray) -> None:
         loss, _ = state["last"]
@@ -346,7 +399,16 @@ def fit_routes(
         if progress is not None:
             progress(len(rows), loss)
 
+    if warm is not None:
+        try:
+            obj0, g0 = fun(np.asarray(warm["weights"]))
+            w = np.asarray(warm["weights"])
+        except rl.PathSumDivergence:  # the subsample's optimum is outside the full problem's finite region
+            warm["diverged"] = True
+            state["evals"] = 0
     for doubling in range(31):
+        if state["evals"]:  # the warm start was evaluated
+            break
         try:
             obj0, g0 = fun(w)
             break
@@ -374,7 +436,8 @@ def fit_routes(
         "projected_grad_norm": float(np.linalg.norm(np.where((w <= 0) & (final_g > 0), 0.0, final_g))),
         "maxent_converged": bool(state["last"][1]), "solver": solver if horizon is None else "rhip",
         "diverged_evaluations": state["diverged"], "initial_weight_doublings": state["initial_doublings"],
-        "n_trips": len(demos), "n_destinations": len(np.unique(demos.dest)),
+        "n_trips": len(demos), "n_destinations": n_dest,
+        "warm_start": None if warm is None else {k: v for k, v in warm.items() if k != "weights"},
     }
     reward = make_reward(net, w, method="rhip" if horizon is not None else "maxent", horizon=horizon, l2=l2,
                          diagnostics=diag, curve=curve)

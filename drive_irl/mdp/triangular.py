@@ -26,9 +26,9 @@ import numpy as np
 
 __all__ = ["HAVE_NUMBA", "CHUNK", "solve_lu_block", "solve_triangular_block", "turn_products"]
 
-#: Columns per parallel task (compiled in): 32 float64 columns of one row are 256 bytes (4 cache lines); a chunk of
-#: a 10^4-row block (2.5 MB) about fits in L2, and 2,500 destinations still give ~80 tasks to balance over cores.
-CHUNK = 32
+#: Columns per parallel task (compiled in): 64 float64 columns of one row are 512 bytes (8 cache lines, 8 AVX-512
+#: vectors). Measured on the 7,600-link city (bench/bench_routes_scale.py): 16 and 32 were 1.7-2x slower, 128 alike.
+CHUNK = 64
 
 try:  # numba is an optional extra; the import is the only way to know
     import numba as _nb
@@ -40,39 +40,47 @@ except ImportError:  # pragma: no cover - exercised where numba is not installed
 
 
 if HAVE_NUMBA:
-    # The chunk width is a compile-time constant (CHUNK): with a fixed trip count LLVM unrolls and vectorises the
-    # inner loops, about 2x faster than a run-time width. Blocks are padded to whole chunks.
+    # Full chunks run with the compile-time width CHUNK: with a fixed trip count LLVM unrolls and vectorises the
+    # inner loops, 2-4x faster than a run-time width (measured on the 7,600-link city). A last partial chunk, or
+    # a block of few columns, runs with its own width (no padding: a 10^6-row chunk of 64 would be 512 MB).
 
     @_nb.njit(inline="always", fastmath={"contract"})
-    def _row(indptr, indices, data, inv_diag, X, acc, i):  # pragma: no cover - compiled
-        for m in range(CHUNK):  # a local accumulator: X[i] and X[j] could alias as far as LLVM knows
+    def _row_w(indptr, indices, data, inv_diag, X, acc, i, w):  # pragma: no cover - compiled
+        for m in range(w):  # a local accumulator: X[i] and X[j] could alias as far as LLVM knows
             acc[m] = X[i, m]
         for k in range(indptr[i], indptr[i + 1]):
             j = indices[k]
             v = data[k]
-            for m in range(CHUNK):
+            for m in range(w):
                 acc[m] -= v * X[j, m]
         d = inv_diag[i]
-        for m in range(CHUNK):
+        for m in range(w):
             X[i, m] = acc[m] * d
 
     @_nb.njit(inline="always")
+    def _row(indptr, indices, data, inv_diag, X, acc, i, w):  # pragma: no cover - compiled
+        if w == CHUNK:  # the literal width: the loops are unrolled and vectorised
+            _row_w(indptr, indices, data, inv_diag, X, acc, i, CHUNK)
+        else:
+            _row_w(indptr, indices, data, inv_diag, X, acc, i, w)
+
+    @_nb.njit(inline="always")
     def _substitute(indptr, indices, data, inv_diag, X, acc, lower):  # pragma: no cover - compiled
-        n = X.shape[0]
+        n, w = X.shape
         if lower:
             first = n  # rows above the chunk's first non-zero stay zero
             for i in range(n):
                 nz = False
-                for m in range(CHUNK):
+                for m in range(w):
                     nz |= X[i, m] != 0.0
                 if nz:
                     first = i
                     break
             for i in range(first, n):
-                _row(indptr, indices, data, inv_diag, X, acc, i)
+                _row(indptr, indices, data, inv_diag, X, acc, i, w)
         else:
             for i in range(n - 1, -1, -1):
-                _row(indptr, indices, data, inv_diag, X, acc, i)
+                _row(indptr, indices, data, inv_diag, X, acc, i, w)
 
     @_nb.njit(parallel=True, cache=True, nogil=True)
     def _solve(indptr, indices, data, inv_diag, X, lower):  # pragma: no cover - compiled
@@ -81,11 +89,11 @@ if HAVE_NUMBA:
         for c in _nb.prange(nch):
             m0 = c * CHUNK
             w = min(M, m0 + CHUNK) - m0
-            buf = np.zeros((n, CHUNK))  # the chunk's columns, contiguous: a chunk-local working set
+            buf = np.zeros((n, w))  # the chunk's columns, contiguous: a chunk-local working set
             for i in range(n):
                 for m in range(w):
                     buf[i, m] = X[i, m0 + m]
-            acc = np.empty(CHUNK)
+            acc = np.empty(w)
             _substitute(indptr, indices, data, inv_diag, buf, acc, lower)
             for i in range(n):
                 for m in range(w):
@@ -99,12 +107,12 @@ if HAVE_NUMBA:
         for c in _nb.prange(nch):
             m0 = c * CHUNK
             w = min(M, m0 + CHUNK) - m0
-            buf = np.zeros((n, CHUNK))
+            buf = np.zeros((n, w))
             for s in range(n):
                 ps = pos_in[s]
                 for m in range(w):
                     buf[ps, m] = B[s, m0 + m]
-            acc = np.empty(CHUNK)
+            acc = np.empty(w)
             _substitute(p1, i1, v1, d1, buf, acc, True)
             _substitute(p2, i2, v2, d2, buf, acc, False)
             for s in range(n):

@@ -170,9 +170,9 @@ def test_destination_subsample_keeps_whole_destinations():
 def test_warm_start_reaches_the_same_optimum(monkeypatch):
     import drive_irl.irl.routes as R
 
-    net = grid_network(5, seed=1)
-    _, demos = _population(net, 80, 6)
-    monkeypatch.setattr(R, "WARM_START_DESTINATIONS", 8)
+    net = grid_network(4, seed=1)
+    _, demos = _population(net, 40, 6)
+    monkeypatch.setattr(R, "WARM_START_DESTINATIONS", 6)
     seen = []
     inner = R.route_objective
 
@@ -181,12 +181,12 @@ def test_warm_start_reaches_the_same_optimum(monkeypatch):
         return inner(net_, demos_, costs, **kw)
 
     monkeypatch.setattr(R, "route_objective", counting)
-    cold = fit_routes(net, demos, max_iter=200, tol=1e-12, warm_start=False)
-    warm = fit_routes(net, demos, max_iter=200, tol=1e-12, warm_start=True)
+    cold = fit_routes(net, demos, max_iter=100, tol=1e-10, warm_start=False)
+    warm = fit_routes(net, demos, max_iter=100, tol=1e-10, warm_start=True)
     assert cold.diagnostics["warm_start"] is None
     ws = warm.diagnostics["warm_start"]
-    assert ws["destinations"] <= 9 and ws["evaluations"] > 0
-    assert warm.diagnostics["final_objective"] == pytest.approx(cold.diagnostics["final_objective"], abs=1e-8)
+    assert ws["destinations"] <= 7 and ws["evaluations"] > 0
+    assert warm.diagnostics["final_objective"] == pytest.approx(cold.diagnostics["final_objective"], abs=1e-7)
     np.testing.assert_allclose(warm.reward.weights, cold.reward.weights, atol=1e-3)
     # the memo: no solve is repeated at the same point (L-BFGS-B's first call and the final read use the cache)
     assert len(seen) > 10

@@ -22,9 +22,12 @@ their scipy path.
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
-__all__ = ["HAVE_NUMBA", "CHUNK", "solve_lu_block", "solve_triangular_block", "turn_products"]
+__all__ = ["HAVE_NUMBA", "CHUNK", "THREADS", "solve_lu_block", "solve_triangular_block", "threads", "turn_products"]
 
 #: Columns per parallel task (compiled in): 64 float64 columns of one row are 512 bytes (8 cache lines, 8 AVX-512
 #: vectors). Measured on the 7,600-link city (bench/bench_routes_scale.py): 16 and 32 were 1.7-2x slower, 128 alike.
@@ -82,11 +85,11 @@ if HAVE_NUMBA:
             for i in range(n - 1, -1, -1):
                 _row(indptr, indices, data, inv_diag, X, acc, i, w)
 
-    @_nb.njit(parallel=True, cache=True, nogil=True)
+    @_nb.njit(cache=True, nogil=True)
     def _solve(indptr, indices, data, inv_diag, X, lower):  # pragma: no cover - compiled
         n, M = X.shape
         nch = (M + CHUNK - 1) // CHUNK
-        for c in _nb.prange(nch):
+        for c in range(nch):
             m0 = c * CHUNK
             w = min(M, m0 + CHUNK) - m0
             buf = np.zeros((n, w))  # the chunk's columns, contiguous: a chunk-local working set
@@ -99,12 +102,14 @@ if HAVE_NUMBA:
                 for m in range(w):
                     X[i, m0 + m] = buf[i, m]
 
-    @_nb.njit(parallel=True, cache=True, nogil=True)
-    def _lu_solve(B, pos_in, pos_out, p1, i1, v1, d1, p2, i2, v2, d2, out):  # pragma: no cover
-        # out[pos_out^-1] = T2^{-1} T1^{-1} (B permuted by pos_in), chunk by chunk of columns; T1 lower, T2 upper
+    @_nb.njit(cache=True, nogil=True)
+    def _lu_solve(B, pos_in, pos_out, p1, i1, v1, d1, p2, i2, v2, d2, out, c0, step):  # pragma: no cover
+        # out[pos_out^-1] = T2^{-1} T1^{-1} (B permuted by pos_in) for the column chunks c0, c0 + step, ...;
+        # T1 lower, T2 upper. Releases the GIL: interleaved chunk sets run in parallel Python threads (interleaved
+        # because sorted columns make early chunks costlier).
         n, M = B.shape
         nch = (M + CHUNK - 1) // CHUNK
-        for c in _nb.prange(nch):
+        for c in range(c0, nch, step):
             m0 = c * CHUNK
             w = min(M, m0 + CHUNK) - m0
             buf = np.zeros((n, w))
@@ -120,11 +125,10 @@ if HAVE_NUMBA:
                 for m in range(w):
                     out[s, m0 + m] = buf[ps, m]
 
-    @_nb.njit(parallel=True, cache=True, nogil=True)
-    def _turn_products(expc, tfrom, tto, W, Z, out):  # pragma: no cover - compiled
-        T = len(expc)
+    @_nb.njit(cache=True, nogil=True)
+    def _turn_products(expc, tfrom, tto, W, Z, out, t0, t1):  # pragma: no cover - compiled
         M = W.shape[1]
-        for t in _nb.prange(T):
+        for t in range(t0, t1):
             a = tfrom[t]
             b = tto[t]
             acc = 0.0
@@ -187,7 +191,9 @@ def solve_lu_block(B: np.ndarray, first: tuple, second: tuple, pos_in: np.ndarra
         raise RuntimeError("numba is not installed: pip install 'drive_irl[fast]'")
     B = np.ascontiguousarray(B, dtype=np.float64)
     out = np.empty_like(B)
-    _lu_solve(B, pos_in, pos_out, *first, *second, out)
+    nch = -(-B.shape[1] // CHUNK)
+    _in_threads(lambda k, K: _lu_solve(B, pos_in, pos_out, *first, *second, out, k, K), nch, B.size,
+                interleaved=True)
     return out
 
 
@@ -200,5 +206,43 @@ def turn_products(expc: np.ndarray, turn_from: np.ndarray, turn_to: np.ndarray, 
     if not HAVE_NUMBA:
         raise RuntimeError("numba is not installed: pip install 'drive_irl[fast]'")
     out = np.empty(len(expc))
-    _turn_products(expc, turn_from, turn_to, np.ascontiguousarray(W), np.ascontiguousarray(Z), out)
+    W, Z = np.ascontiguousarray(W), np.ascontiguousarray(Z)
+    _in_threads(lambda a, b: _turn_products(expc, turn_from, turn_to, W, Z, out, a, b), len(expc), W.size)
     return out
+
+
+#: Threads for the kernels: the CPUs this process may run on (``threads(n)`` changes it).
+THREADS = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+#: Below this many array elements a block is solved in the calling thread (thread start-up costs more).
+MIN_PARALLEL_SIZE = 200_000
+_POOL: dict[int, ThreadPoolExecutor] = {}
+
+
+def threads(n: int) -> None:
+    """Set how many threads the kernels use (1: no threads)."""
+    global THREADS
+    THREADS = max(1, int(n))
+
+
+def _in_threads(fn, n_items: int, size: int, *, interleaved: bool = False) -> None:
+    """``fn(a, b)`` over ``range(n_items)`` split into :data:`THREADS` contiguous parts ``[a, b)``, in a thread
+    pool; ``interleaved``: ``fn(k, K)`` for thread ``k`` of ``K`` (items ``k, k + K, ...``).
+
+    Why Python threads, not ``numba.prange``: the kernels release the GIL, and a plain pool neither spins
+    worker threads between calls (numba's workqueue layer does, which starves other processes on a shared
+    machine) nor clashes with torch's OpenMP runtime in the same process.
+    """
+    k = min(THREADS, n_items)
+    if k <= 1 or size < MIN_PARALLEL_SIZE:
+        fn(0, 1) if interleaved else fn(0, n_items)
+        return
+    pool = _POOL.get(k)
+    if pool is None:
+        pool = _POOL[k] = ThreadPoolExecutor(max_workers=k, thread_name_prefix="drive_irl_tri")
+    if interleaved:
+        parts = [(i, k) for i in range(k)]
+    else:
+        bounds = np.linspace(0, n_items, k + 1).astype(int)
+        parts = [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:])]
+    for f in [pool.submit(fn, a, b) for a, b in parts]:
+        f.result()

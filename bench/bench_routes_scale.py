@@ -82,9 +82,38 @@ def fit_row(name, net, demos, solver, **kw):
 
     s, peak, fit = measured(lambda: fit_routes(net, demos, solver=solver, **kw))
     d = fit.diagnostics
+    ws = d.get("warm_start") or {}
     return {"case": name, "solver": solver, "seconds": s, "cpu_seconds": CPU["last"], "iterations": d["iterations"], "evaluations": d["evaluations"],
             "seconds_per_evaluation": d["seconds_per_evaluation"], "final_loss": d["final_loss"],
+            "final_objective": d["final_objective"], "warm_start": ws or None,
             "numpy_peak_mb": peak, "weights": fit.reward.weights.tolist()}
+
+
+def compile_kernels():
+    """Wall and CPU seconds of compiling (or loading from numba's cache) the solver's kernels, on a tiny grid."""
+    from drive_irl.mdp import recursive_logit as rl
+    from drive_irl.mdp.roads import grid_network
+
+    t, c = time.perf_counter(), time.process_time()
+    net = grid_network(3, seed=0)
+    fac = rl.factorize(net, net.turn_costs(np.ones(len(net.feature_names))))
+    rl.batch_gradient_terms(fac, np.array([1, 2]), np.array([5, 6]), np.array([0, 1]))
+    return {"seconds": time.perf_counter() - t, "cpu_seconds": time.process_time() - c, "numba": rl.HAVE_NUMBA}
+
+
+def backend_eval_row(name, net, demos, costs, backend):
+    """One objective + gradient with the linear solver and a given block-solve backend (``numba`` / ``levels``)."""
+    from drive_irl.irl.routes import _batches
+    from drive_irl.mdp import recursive_logit as rl
+
+    def run():
+        fac = rl.factorize(net, costs, backend=backend)
+        parts = [rl.batch_gradient_terms(fac, *b) for b in _batches(demos, 256)]
+        return sum(p[0] for p in parts), sum(p[1] for p in parts), fac.factor_nnz
+
+    s, peak, (vsum, D, nnz) = measured(run)
+    return {"case": name, "solver": f"linear ({backend})", "seconds_per_evaluation": s, "cpu_seconds": CPU["last"],
+            "vsum": vsum, "visits": D, "numpy_peak_mb": peak, "factor_nnz": nnz}
 
 
 def eval_row(name, net, demos, solver, costs, **kw):
@@ -115,6 +144,17 @@ def sumo_city(quick: bool) -> tuple[Path, Path]:
                         "--seed", "3", "--ignore-errors", "-o", str(routes), "--no-step-log"],
                        check=True, capture_output=True)
     return net, routes
+
+
+SUMMARY: dict[str, str] = {}
+FIT_ONLY = {"b": False}
+COMPILE: dict = {"seconds": 0.0, "cpu_seconds": 0.0}
+
+
+def rl_have_numba() -> bool:
+    from drive_irl.mdp.recursive_logit import HAVE_NUMBA
+
+    return HAVE_NUMBA
 
 
 def beijing_data():
@@ -165,30 +205,46 @@ def part_b(quick):
     t0 = time.perf_counter()
     netf, routesf = sumo_city(quick)
     gen = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     net = road_network(netf)
     demos = prepare_demos(net, read_routes(routesf))
     load = time.perf_counter() - t0
     info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
             "destinations": len(np.unique(demos.dest)), "generate_seconds_once": gen, "load_seconds": load,
-            "load_cpu_seconds": time.process_time()}
+            "load_cpu_seconds": time.process_time() - c0}
     rows = []
     r = fit_row("b: SUMO random city", net, demos, "linear", batch_size=256)
     print("b", {k: v for k, v in r.items() if k != "weights"}, flush=True)
-    r["end_to_end_seconds"] = r["seconds"] + load
-    r["end_to_end_cpu_seconds"] = r["cpu_seconds"] + info["load_cpu_seconds"]
+    r["end_to_end_seconds"] = r["seconds"] + load + COMPILE["seconds"]
+    r["end_to_end_cpu_seconds"] = r["cpu_seconds"] + info["load_cpu_seconds"] + COMPILE["cpu_seconds"]
     rows.append(r)
+    SUMMARY["b"] = (f"(b) city fit end to end: {r['end_to_end_seconds']:.1f} s wall, {r['end_to_end_cpu_seconds']:.1f} s CPU "
+                    f"(kernels {COMPILE['seconds']:.1f} s, network + routes {load:.1f} s, fit {r['seconds']:.1f} s wall / "
+                    f"{r['cpu_seconds']:.1f} s CPU); {r['evaluations']} evaluations ({r['iterations']} iterations) "
+                    f"+ warm start {(r['warm_start'] or {}).get('evaluations', 0)} on {(r['warm_start'] or {}).get('destinations', 0)} "
+                    f"destinations; final loss {r['final_loss']:.6f}, objective {r['final_objective']:.9f}")
+    print(SUMMARY["b"], flush=True)
+    if FIT_ONLY["b"]:
+        return {"network": info, "rows": rows, "compile": COMPILE}
     c = net.turn_costs(_initial_weights(net))
-    sub = demos
-    if quick:  # the former fit on a tenth of the trips (its evaluation costs grow with the destinations)
-        from drive_irl.irl.routes import RouteDemos
+    full = [backend_eval_row("b: one evaluation, all trips", net, demos, c, b) for b in ("numba", "levels")
+            if b == "levels" or rl_have_numba()]
+    if len(full) == 2:
+        full[0]["visits_max_abs_diff"] = float(np.abs(full[0]["visits"] - full[1]["visits"]).max())
+        full[0]["vsum_abs_diff"] = abs(full[0]["vsum"] - full[1]["vsum"])
+    for e in full:
+        e.pop("visits")
+        print("b", e, flush=True)
+    # the former solver on a tenth of the trips, quick or not: its memory grows with the destinations (2.9 GB
+    # for 277 of them), so all 2,470 would need ~25 GB
+    from drive_irl.irl.routes import RouteDemos
 
-        k = np.arange(0, len(demos), 10)
-        sub = RouteDemos([demos.ids[i] for i in k], demos.origin[k], demos.dest[k],
-                         np.zeros(net.n_turns), [demos.routes[i] for i in k])
-        for i in k:
-            rr = demos.routes[i]
-            np.add.at(sub.turn_counts, net.turn_index(rr[:-1], rr[1:]), 1.0)
+    k = np.arange(0, len(demos), 10)
+    sub = RouteDemos([demos.ids[i] for i in k], demos.origin[k], demos.dest[k],
+                     np.zeros(net.n_turns), [demos.routes[i] for i in k])
+    for i in k:
+        rr = demos.routes[i]
+        np.add.at(sub.turn_counts, net.turn_index(rr[:-1], rr[1:]), 1.0)
     lin = eval_row("b: one evaluation", net, sub, "linear", c, batch_size=256)
     vi = eval_row("b: one evaluation", net, sub, "value-iteration", c, batch_size=256)
     lin["grad_max_abs_diff"] = float(np.abs(lin["grad"] - vi["grad"]).max())
@@ -196,7 +252,8 @@ def part_b(quick):
     info["evaluation_trips"] = len(sub)
     for e in (lin, vi):
         e.pop("grad")
-    return {"network": info, "rows": rows, "evaluations": [lin, vi]}
+    return {"network": info, "rows": rows, "evaluations": [lin, vi], "backend_evaluations": full,
+            "compile": COMPILE}
 
 
 def part_c(quick):
@@ -237,30 +294,38 @@ def part_growth(quick):
     from drive_irl.mdp.roads import grid_network, road_network
 
     out = {"links": [], "destinations": []}
-    sizes = [16, 50, 100] if quick else [16, 50, 158, 500]
+    # grids of 1k .. 1M links; one evaluation each (a factorisation, then the forward and adjoint solves and the
+    # expected visits of k destinations: 64, and 8 at 10^6 links where one dense column is 8 MB)
+    sizes = [16, 50, 158] if quick else [16, 50, 158, 500]
     rng = np.random.default_rng(0)
     for n in sizes:
         net = grid_network(n, seed=0)
         c = net.turn_costs(_initial_weights(net))
         sf, pf, fac = measured(lambda: rl.factorize(net, c))
-        dests = rng.choice(net.n_states, 64, replace=False)
-        origins = rng.choice(net.n_states, 64)
-        ss, ps, _ = measured(lambda: rl.batch_gradient_terms(fac, dests, origins, np.arange(64)))
+        cf = CPU["last"]
+        k = 64 if net.n_states < 500_000 else 8
+        dests = rng.choice(net.n_states, k, replace=False)
+        origins = rng.choice(net.n_states, k)
+        ss, ps, _ = measured(lambda: rl.batch_gradient_terms(fac, dests, origins, np.arange(k)))
         out["links"].append({"grid": n, "links": net.n_states, "turns": net.n_turns, "factor_seconds": sf,
+                             "factor_cpu_seconds": cf, "destinations": k,
                              "factor_nnz": fac.factor_nnz, "factor_mb": fac.factor_nnz * 12 / 2**20,
-                             "solve_64_destinations_seconds": ss, "numpy_peak_mb": max(pf, ps), "rss_mb": rss_mb()})
+                             "solve_seconds": ss, "solve_cpu_seconds": CPU["last"],
+                             "solve_seconds_per_destination": ss / k,
+                             "numpy_peak_mb": max(pf, ps), "rss_mb": rss_mb()})
         print("growth", out["links"][-1], flush=True)
         del fac, net
     netf, _ = sumo_city(quick)
     net = road_network(netf)
     c = net.turn_costs(_initial_weights(net))
     fac = rl.factorize(net, c)
-    for M in ([100, 400] if quick else [100, 300, 1000, 2500]):
+    for M in ([100, 400, 1000] if quick else [100, 300, 1000, 2500]):
         dests = rng.choice(net.n_states, M, replace=False)
         s, p, _ = measured(lambda: [rl.batch_gradient_terms(fac, dests[b:b + 256], dests[b:b + 256] * 0 + 1,
                                                             np.arange(len(dests[b:b + 256])))
                                     for b in range(0, M, 256)])
-        out["destinations"].append({"links": net.n_states, "destinations": M, "seconds": s, "numpy_peak_mb": p})
+        out["destinations"].append({"links": net.n_states, "destinations": M, "seconds": s,
+                                    "cpu_seconds": CPU["last"], "numpy_peak_mb": p})
         print("dests", out["destinations"][-1], flush=True)
     return out
 
@@ -290,8 +355,7 @@ def part_models(quick):
                                                                 link_size=True).reward))
         for H in ([3, 10] if quick or big else [3, 10, 30]):
             models.append((f"RHIP H={H}", lambda H=H: fit_routes(n, train, horizon=H, max_iter=30).reward))
-        if not big:
-            models.append(("deep MaxEnt (MLP)", lambda: fit_routes_deep(n, train, epochs=20 if quick else 60)))
+        models.append(("deep MaxEnt (MLP)", lambda: fit_routes_deep(n, train, epochs=20 if quick or big else 60)))
         rows = []
         for label, make in models:
             t = time.perf_counter()
@@ -355,6 +419,24 @@ def write(res, quick):
                          f"{r['final_loss']:.6f} | {r['numpy_peak_mb']:.0f} |")
         if "weights_max_abs_diff" in p["rows"][0]:
             lines.append(f"\nmax |w_linear - w_value_iteration| = {p['rows'][0]['weights_max_abs_diff']:.2e}")
+        for e in p.get("backend_evaluations", []):
+            if e is p.get("backend_evaluations")[0]:
+                lines += ["", f"One objective + gradient at the start weights, all {p['network']['trips']} trips, "
+                          "linear solver, by block-solve backend:", "",
+                          "| backend | s (CPU s) | sum of V(o; d) | factor nnz (L+U) | numpy peak MB |", "|---|---|---|---|---|"]
+            lines.append(f"| {e['solver']} | {e['seconds_per_evaluation']:.2f} ({e['cpu_seconds']:.2f}) | {e['vsum']:.8f} | "
+                         f"{e['factor_nnz']} | {e['numpy_peak_mb']:.0f} |")
+        if p.get("backend_evaluations") and "visits_max_abs_diff" in p["backend_evaluations"][0]:
+            e = p["backend_evaluations"][0]
+            lines.append(f"\nbackends agree: |sum V difference| = {e['vsum_abs_diff']:.1e}, "
+                         f"max |expected visits difference| = {e['visits_max_abs_diff']:.1e}")
+        if p.get("compile"):
+            lines.append(f"\nkernel compile / cache load: {p['compile']['seconds']:.1f} s wall, "
+                         f"{p['compile']['cpu_seconds']:.1f} s CPU (numba: {p['compile'].get('numba')})")
+        if p["rows"] and p["rows"][0].get("warm_start"):
+            w = p["rows"][0]["warm_start"]
+            lines.append(f"\nwarm start: {w['trips']} trips to {w['destinations']} destinations, {w['iterations']} "
+                         f"iterations / {w['evaluations']} evaluations, {w['seconds']:.1f} s (included in the fit)")
         if "evaluations" in p:
             lines += ["", f"One objective + gradient at the start weights ({p['network'].get('evaluation_trips', p['network']['trips'])} trips):", "",
                       "| solver | s (CPU s) | loss | numpy peak MB |", "|---|---|---|---|"]
@@ -367,16 +449,19 @@ def write(res, quick):
         lines.append("")
     if "growth" in res:
         g = res["growth"]
-        lines += ["## Growth with links (synthetic grids): one factorisation + solves for 64 destinations", "",
-                  "| links | turns | factor s | factor nnz | factor MB | 64-destination solve s | numpy peak MB | max RSS MB |",
-                  "|---|---|---|---|---|---|---|---|"]
+        lines += ["## Growth with links (synthetic grids): one evaluation = one factorisation + solves and visits for k destinations", "",
+                  "| links | turns | factor s (CPU s) | factor nnz (L+U) | factor MB | k | solve s (CPU s) | solve s per destination | numpy peak MB | max RSS MB |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
         for r in g["links"]:
-            lines.append(f"| {r['links']} | {r['turns']} | {r['factor_seconds']:.2f} | {r['factor_nnz']} | "
-                         f"{r['factor_mb']:.0f} | {r['solve_64_destinations_seconds']:.2f} | {r['numpy_peak_mb']:.0f} | {r['rss_mb']:.0f} |")
-        lines += ["", "## Growth with destinations ((b)'s network, one factor)", "",
-                  "| destinations | solve s | numpy peak MB |", "|---|---|---|"]
+            lines.append(f"| {r['links']} | {r['turns']} | {r['factor_seconds']:.2f} ({r.get('factor_cpu_seconds', float('nan')):.2f}) | "
+                         f"{r['factor_nnz']} | {r['factor_mb']:.0f} | {r.get('destinations', 64)} | "
+                         f"{r.get('solve_seconds', r.get('solve_64_destinations_seconds', float('nan'))):.2f} "
+                         f"({r.get('solve_cpu_seconds', float('nan')):.2f}) | {r.get('solve_seconds_per_destination', float('nan')):.4f} | "
+                         f"{r['numpy_peak_mb']:.0f} | {r['rss_mb']:.0f} |")
+        lines += ["", "## Growth with destinations ((b)'s network, one factor, batches of 256)", "",
+                  "| destinations | solve + visits s (CPU s) | numpy peak MB |", "|---|---|---|"]
         for r in g["destinations"]:
-            lines.append(f"| {r['destinations']} | {r['seconds']:.2f} | {r['numpy_peak_mb']:.0f} |")
+            lines.append(f"| {r['destinations']} | {r['seconds']:.2f} ({r.get('cpu_seconds', float('nan')):.2f}) | {r['numpy_peak_mb']:.0f} |")
         lines.append("")
     if "models" in res:
         for case in res["models"]:
@@ -404,7 +489,11 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="smaller growth sizes; the former fit on a tenth of (b)")
     ap.add_argument("--parts", default="a,b,c,growth,models", help="comma-separated: a, b, c, growth, models")
     ap.add_argument("--suffix", default="", help="results file suffix (parts run in separate processes)")
+    ap.add_argument("--fit-only", action="store_true",
+                    help="(b): the end-to-end fit only, without the one-evaluation comparisons afterwards")
     args = ap.parse_args()
+    FIT_ONLY["b"] = args.fit_only
+    COMPILE.update(compile_kernels())  # numba compiles once per machine (cached after); reported in (b)'s total
 
     res = {"cpus": os.cpu_count(), "quick": args.quick, "suffix": args.suffix}
     prev = RESULTS / (("routes_scale_quick" if args.quick else "routes_scale") + args.suffix + ".json")
@@ -414,6 +503,8 @@ def main() -> None:
         fn = {"a": part_a, "b": part_b, "c": part_c, "growth": part_growth, "models": part_models}[part.strip()]
         res[part.strip()] = fn(args.quick)
         write(res, args.quick)
+    for line in SUMMARY.values():  # the one line the lead re-measures
+        print(line)
 
 
 if __name__ == "__main__":

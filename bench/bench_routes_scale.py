@@ -421,8 +421,8 @@ def write(res, quick):
             lines.append(f"\nmax |w_linear - w_value_iteration| = {p['rows'][0]['weights_max_abs_diff']:.2e}")
         for e in p.get("backend_evaluations", []):
             if e is p.get("backend_evaluations")[0]:
-                lines += ["", f"One objective + gradient at the start weights, all {p['network']['trips']} trips, "
-                          "linear solver, by block-solve backend:", "",
+                lines += ["", (f"One objective + gradient at the start weights, all {p['network']['trips']} trips, "
+                               "linear solver, by block-solve backend:"), "",
                           "| backend | s (CPU s) | sum of V(o; d) | factor nnz (L+U) | numpy peak MB |", "|---|---|---|---|---|"]
             lines.append(f"| {e['solver']} | {e['seconds_per_evaluation']:.2f} ({e['cpu_seconds']:.2f}) | {e['vsum']:.8f} | "
                          f"{e['factor_nnz']} | {e['numpy_peak_mb']:.0f} |")

@@ -1,5 +1,6 @@
 """Exact MaxEnt as the recursive logit (drive_irl.mdp.recursive_logit) against soft value iteration."""
 
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -190,4 +191,4 @@ def test_warm_start_reaches_the_same_optimum(monkeypatch):
     np.testing.assert_allclose(warm.reward.weights, cold.reward.weights, atol=1e-3)
     # the memo: no solve is repeated at the same point (L-BFGS-B's first call and the final read use the cache)
     assert len(seen) > 10
-    assert not any(a[0] == b[0] and np.array_equal(a[1], b[1]) for a, b in zip(seen, seen[1:]))
+    assert not any(a[0] == b[0] and np.array_equal(a[1], b[1]) for a, b in itertools.pairwise(seen))

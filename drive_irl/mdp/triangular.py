@@ -22,12 +22,13 @@ their scipy path.
 
 from __future__ import annotations
 
+import itertools
 import os
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-__all__ = ["HAVE_NUMBA", "CHUNK", "THREADS", "solve_lu_block", "solve_triangular_block", "threads", "turn_products"]
+__all__ = ["CHUNK", "HAVE_NUMBA", "THREADS", "solve_lu_block", "solve_triangular_block", "threads", "turn_products"]
 
 #: Columns per parallel task (compiled in): 64 float64 columns of one row are 512 bytes (8 cache lines, 8 AVX-512
 #: vectors). Measured on the 7,600-link city (bench/bench_routes_scale.py): 16 and 32 were 1.7-2x slower, 128 alike.
@@ -243,6 +244,6 @@ def _in_threads(fn, n_items: int, size: int, *, interleaved: bool = False) -> No
         parts = [(i, k) for i in range(k)]
     else:
         bounds = np.linspace(0, n_items, k + 1).astype(int)
-        parts = [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:])]
+        parts = [(int(a), int(b)) for a, b in itertools.pairwise(bounds)]
     for f in [pool.submit(fn, a, b) for a, b in parts]:
         f.result()

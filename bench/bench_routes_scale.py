@@ -296,11 +296,27 @@ def part_growth(quick):
     out = {"links": [], "destinations": []}
     # grids of 1k .. 1M links; one evaluation each (a factorisation, then the forward and adjoint solves and the
     # expected visits of k destinations: 64, and 8 at 10^6 links where one dense column is 8 MB)
-    sizes = [16, 50, 158] if quick else [16, 50, 158, 500]
+    sizes = [16, 50, 158] if quick else [16, 50, 158, 250, 500]
     rng = np.random.default_rng(0)
+    from drive_irl.irl.routes import RouteDemos, route_objective
+
     for n in sizes:
         net = grid_network(n, seed=0)
         c = net.turn_costs(_initial_weights(net))
+        if net.n_states >= 100_000:  # RHIP H=10 at the same size, 8 destinations: the choice where LU fill is too big
+            k = 8
+            o8, d8 = rng.choice(net.n_states, k), rng.choice(net.n_states, k, replace=False)
+            dem = RouteDemos([str(i) for i in range(k)], o8, d8, np.zeros(net.n_turns), [])
+            sr, pr, _ = measured(lambda: route_objective(net, dem, c, horizon=10, batch_size=k))
+            out.setdefault("rhip", []).append({"links": net.n_states, "destinations": k, "seconds": sr,
+                                               "cpu_seconds": CPU["last"], "numpy_peak_mb": pr, "rss_mb": rss_mb()})
+            print("growth rhip", out["rhip"][-1], flush=True)
+        if net.n_states > 300_000:
+            # the LU fill of COLAMD on grids grows ~n^1.35 (12M non-zeros at 99k links): ~270M at 1M links, about
+            # 3 GB for SuperLU's factor plus the kernels' CSR copies -- more than the shared machine's free memory
+            out["links"].append({"grid": n, "links": net.n_states, "turns": net.n_turns, "skipped":
+                                 "linear solver not run: the LU factor would not fit in memory (see RHIP row)"})
+            continue
         sf, pf, fac = measured(lambda: rl.factorize(net, c))
         cf = CPU["last"]
         k = 64 if net.n_states < 500_000 else 8
@@ -453,11 +469,19 @@ def write(res, quick):
                   "| links | turns | factor s (CPU s) | factor nnz (L+U) | factor MB | k | solve s (CPU s) | solve s per destination | numpy peak MB | max RSS MB |",
                   "|---|---|---|---|---|---|---|---|---|---|"]
         for r in g["links"]:
+            if "skipped" in r:
+                lines.append(f"| {r['links']} | {r['turns']} | {r['skipped']} | | | | | | | |")
+                continue
             lines.append(f"| {r['links']} | {r['turns']} | {r['factor_seconds']:.2f} ({r.get('factor_cpu_seconds', float('nan')):.2f}) | "
                          f"{r['factor_nnz']} | {r['factor_mb']:.0f} | {r.get('destinations', 64)} | "
                          f"{r.get('solve_seconds', r.get('solve_64_destinations_seconds', float('nan'))):.2f} "
                          f"({r.get('solve_cpu_seconds', float('nan')):.2f}) | {r.get('solve_seconds_per_destination', float('nan')):.4f} | "
                          f"{r['numpy_peak_mb']:.0f} | {r['rss_mb']:.0f} |")
+        if g.get("rhip"):
+            lines += ["", "RHIP H=10, one objective + gradient for 8 destinations (Dijkstra + local soft backups):", "",
+                      "| links | s (CPU s) | numpy peak MB | max RSS MB |", "|---|---|---|---|"]
+            for r in g["rhip"]:
+                lines.append(f"| {r['links']} | {r['seconds']:.2f} ({r['cpu_seconds']:.2f}) | {r['numpy_peak_mb']:.0f} | {r['rss_mb']:.0f} |")
         lines += ["", "## Growth with destinations ((b)'s network, one factor, batches of 256)", "",
                   "| destinations | solve + visits s (CPU s) | numpy peak MB |", "|---|---|---|"]
         for r in g["destinations"]:

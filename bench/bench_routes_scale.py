@@ -260,15 +260,16 @@ def part_c(quick):
     from drive_irl.irl.routes import _initial_weights, prepare_demos
     from drive_irl.mdp.roads import road_network_from_tables
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     links, turns, nodes, routes = beijing_data()
     net = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
     demos = prepare_demos(net, routes)
-    load = time.perf_counter() - t0
+    load, load_cpu = time.perf_counter() - t0, time.process_time() - c0
     info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
             "destinations": len(np.unique(demos.dest)), "load_seconds": load}
     r = fit_row("c: Beijing (tables)", net, demos, "linear")
     r["end_to_end_seconds"] = r["seconds"] + load
+    r["end_to_end_cpu_seconds"] = r["cpu_seconds"] + load_cpu
     from drive_irl.mdp import recursive_logit as rl
 
     c = net.turn_costs(_initial_weights(net))
@@ -279,6 +280,8 @@ def part_c(quick):
         except rl.PathSumDivergence:
             c = 2.0 * c
     print("c", {k: v for k, v in r.items() if k != "weights"}, flush=True)
+    if FIT_ONLY["b"]:
+        return {"network": info, "rows": [r]}
     lin = eval_row("c: one evaluation", net, demos, "linear", c)
     vi = eval_row("c: one evaluation", net, demos, "value-iteration", c)
     lin["grad_max_abs_diff"] = float(np.abs(lin["grad"] - vi["grad"]).max())
@@ -514,7 +517,8 @@ def main() -> None:
     ap.add_argument("--parts", default="a,b,c,growth,models", help="comma-separated: a, b, c, growth, models")
     ap.add_argument("--suffix", default="", help="results file suffix (parts run in separate processes)")
     ap.add_argument("--fit-only", action="store_true",
-                    help="(b): the end-to-end fit only, without the one-evaluation comparisons afterwards")
+                    help="(b), (c): the fit only, without the one-evaluation comparisons with the former solver "
+                         "(on Beijing one value-iteration evaluation ran > 10 min on the shared machine)")
     args = ap.parse_args()
     FIT_ONLY["b"] = args.fit_only
     COMPILE.update(compile_kernels())  # numba compiles once per machine (cached after); reported in (b)'s total

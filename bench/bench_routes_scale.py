@@ -315,8 +315,9 @@ def part_growth(quick):
                                                "cpu_seconds": CPU["last"], "numpy_peak_mb": pr, "rss_mb": rss_mb()})
             print("growth rhip", out["rhip"][-1], flush=True)
         if net.n_states > 300_000:
-            # the LU fill of COLAMD on grids grows ~n^1.35 (12M non-zeros at 99k links): ~270M at 1M links, about
-            # 3 GB for SuperLU's factor plus the kernels' CSR copies -- more than the shared machine's free memory
+            # the LU fill of COLAMD on grids grows ~n^1.3 (measured: 12.2M non-zeros at 99k links, 39.9M at 249k):
+            # extrapolated ~240M at 1M links, ~3 GB for SuperLU's factor plus as much again for the kernels' CSR
+            # copies -- more than the shared development machine's free memory
             out["links"].append({"grid": n, "links": net.n_states, "turns": net.n_turns, "skipped":
                                  "linear solver not run: the LU factor would not fit in memory (see RHIP row)"})
             continue

@@ -15,6 +15,7 @@ Parts:
   ``beijing_set60`` and ``beijing_sparse``: the full linear fit, one evaluation of the former fit;
 * growth: per-iteration cost (one factorisation + the solves of 64 destinations) on synthetic grids of 1k to
   1M links (:func:`drive_irl.mdp.roads.grid_network`), and on (b)'s network with 100 .. all destinations;
+* solvers: (b)'s LU fill by SuperLU ordering, and one block solve by SuperLU / scipy levels / compiled kernels;
 * models: held-out log-likelihood and accuracy of linear MaxEnt, MaxEnt + link size, RHIP horizons and the deep
   model on the shipped SUMO population (``train`` / ``test.rou.xml``) and on Beijing (alternate paths held out).
 
@@ -350,6 +351,60 @@ def part_growth(quick):
     return out
 
 
+def part_solvers(quick):
+    """(b)'s network at the start weights: LU fill by SuperLU ordering, and one 256-column block solve (forward,
+    unit columns e_d) by SuperLU's own solve, the scipy level-scheduled solves and the compiled kernels."""
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import splu
+
+    from drive_irl.irl.routes import _initial_weights
+    from drive_irl.mdp import recursive_logit as rl
+    from drive_irl.mdp import triangular
+    from drive_irl.mdp.roads import road_network
+
+    netf, _ = sumo_city(quick)
+    net = road_network(netf)
+    c = net.turn_costs(_initial_weights(net))
+    S = net.n_states
+    A = (sp.identity(S, format="csr") - sp.csr_matrix((np.exp(-c), net.turn_to, net.out_ptr), shape=(S, S))).tocsc()
+    out = {"a_nnz": int(A.nnz), "orderings": [], "block_solve": []}
+    for spec in ("COLAMD", "MMD_ATA", "MMD_AT_PLUS_A", "NATURAL"):
+        s_, _, lu = measured(lambda spec=spec: splu(A, diag_pivot_thresh=0.0, permc_spec=spec))
+        out["orderings"].append({"permc_spec": spec, "lu_nnz": int(lu.L.nnz + lu.U.nnz), "seconds": s_,
+                                 "cpu_seconds": CPU["last"]})
+        print("solvers", out["orderings"][-1], flush=True)
+    rng = np.random.default_rng(0)
+    d = rng.choice(S, 256, replace=False)
+    fac_n, fac_l = rl.factorize(net, c, backend="numba" if rl.HAVE_NUMBA else "levels"), rl.factorize(net, c, backend="levels")
+    d = d[np.argsort(fac_n.lu.perm_r[d], kind="stable")]  # the order batch_gradient_terms uses
+    E = np.zeros((S, 256))
+    E[d, np.arange(256)] = 1.0
+    lu = splu(A, diag_pivot_thresh=0.0)
+    cases = [("SuperLU.solve", lambda: lu.solve(E)), ("levels (scipy)", lambda: fac_l.lu.solve(E))]
+    if rl.HAVE_NUMBA:
+        fac_n.lu.solve(E)  # compiled already; the first call loads the kernels
+
+        def one_thread():
+            k = triangular.THREADS
+            triangular.threads(1)
+            try:
+                return fac_n.lu.solve(E)
+            finally:
+                triangular.threads(k)
+
+        cases += [("numba, 1 thread", one_thread), (f"numba, {triangular.THREADS} threads", lambda: fac_n.lu.solve(E))]
+    ref = fac_l.lu.solve(E)
+    for name, fn in cases:
+        best = None
+        for _ in range(3):  # best of 3: the machine is shared
+            s_, _, X = measured(fn)
+            row = {"method": name, "seconds": s_, "cpu_seconds": CPU["last"], "max_abs_diff": float(np.abs(X - ref).max())}
+            best = row if best is None or row["seconds"] < best["seconds"] else best
+        out["block_solve"].append(best)
+        print("solvers", best, flush=True)
+    return out
+
+
 def part_models(quick):
     """Held-out log-likelihood and accuracy: linear MaxEnt vs link size, RHIP horizons, deep; same run."""
     from drive_irl.evaluate.routes import evaluate_routes
@@ -491,6 +546,17 @@ def write(res, quick):
         for r in g["destinations"]:
             lines.append(f"| {r['destinations']} | {r['seconds']:.2f} ({r.get('cpu_seconds', float('nan')):.2f}) | {r['numpy_peak_mb']:.0f} |")
         lines.append("")
+    if "solvers" in res:
+        v = res["solvers"]
+        lines += [f"## Solvers on (b)'s network (A = I - M: {v['a_nnz']} non-zeros)", "",
+                  "| SuperLU ordering | nnz(L+U) | factorise s (CPU s) |", "|---|---|---|"]
+        for r in v["orderings"]:
+            lines.append(f"| {r['permc_spec']} | {r['lu_nnz']} | {r['seconds']:.2f} ({r['cpu_seconds']:.2f}) |")
+        lines += ["", "One block solve A X = E, 256 unit columns (best of 3):", "",
+                  "| method | s (CPU s) | max abs difference to levels |", "|---|---|---|"]
+        for r in v["block_solve"]:
+            lines.append(f"| {r['method']} | {r['seconds']:.3f} ({r['cpu_seconds']:.3f}) | {r['max_abs_diff']:.1e} |")
+        lines.append("")
     if "models" in res:
         for case in res["models"]:
             lines += [f"## Models: {case['case']} ({case['train']} train, {case['test']} test routes)", "",
@@ -515,7 +581,8 @@ def write(res, quick):
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller growth sizes; the former fit on a tenth of (b)")
-    ap.add_argument("--parts", default="a,b,c,growth,models", help="comma-separated: a, b, c, growth, models")
+    ap.add_argument("--parts", default="a,b,c,growth,models,solvers",
+                    help="comma-separated: a, b, c, growth, models, solvers")
     ap.add_argument("--suffix", default="", help="results file suffix (parts run in separate processes)")
     ap.add_argument("--fit-only", action="store_true",
                     help="(b), (c): the fit only, without the one-evaluation comparisons with the former solver "
@@ -529,7 +596,8 @@ def main() -> None:
     if prev.exists():  # parts run separately accumulate in one results file
         res = {**json.loads(prev.read_text()), **res}
     for part in args.parts.split(","):
-        fn = {"a": part_a, "b": part_b, "c": part_c, "growth": part_growth, "models": part_models}[part.strip()]
+        fn = {"a": part_a, "b": part_b, "c": part_c, "growth": part_growth, "models": part_models,
+              "solvers": part_solvers}[part.strip()]
         res[part.strip()] = fn(args.quick)
         write(res, args.quick)
     for line in SUMMARY.values():  # the one line the lead re-measures

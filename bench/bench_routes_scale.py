@@ -149,6 +149,7 @@ def sumo_city(quick: bool) -> tuple[Path, Path]:
 
 SUMMARY: dict[str, str] = {}
 FIT_ONLY = {"b": False}
+SELECT = {"cases": ("grid", "beijing"), "models": ("maxent", "link_size", "rhip", "deep")}
 COMPILE: dict = {"seconds": 0.0, "cpu_seconds": 0.0}
 
 
@@ -413,15 +414,17 @@ def part_models(quick):
     from drive_irl.route_table import read_routes
 
     cases = []
-    net = road_network(SCEN / "grid.net.xml")
-    cases.append(("shipped SUMO population (grid, train/test)", net,
-                  prepare_demos(net, read_routes(SCEN / "train.rou.xml")),
-                  prepare_demos(net, read_routes(SCEN / "test.rou.xml"))))
-    links, turns, nodes, routes = beijing_data()
-    bnet = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
-    tr, te = routes.iloc[0::2], routes.iloc[1::2]
-    cases.append(("Beijing matched paths (even rows train, odd rows test)", bnet, prepare_demos(bnet, tr),
-                  prepare_demos(bnet, te)))
+    if "grid" in SELECT["cases"]:
+        net = road_network(SCEN / "grid.net.xml")
+        cases.append(("shipped SUMO population (grid, train/test)", net,
+                      prepare_demos(net, read_routes(SCEN / "train.rou.xml")),
+                      prepare_demos(net, read_routes(SCEN / "test.rou.xml"))))
+    if "beijing" in SELECT["cases"]:
+        links, turns, nodes, routes = beijing_data()
+        bnet = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
+        tr, te = routes.iloc[0::2], routes.iloc[1::2]
+        cases.append(("Beijing matched paths (even rows train, odd rows test)", bnet, prepare_demos(bnet, tr),
+                      prepare_demos(bnet, te)))
     out = []
     for name, n, train, test in cases:
         big = n.n_states > 10_000
@@ -431,7 +434,10 @@ def part_models(quick):
         for H in ([3, 10] if quick or big else [3, 10, 30]):
             models.append((f"RHIP H={H}", lambda H=H: fit_routes(n, train, horizon=H, max_iter=30).reward))
         models.append(("deep MaxEnt (MLP)", lambda: fit_routes_deep(n, train, epochs=20 if quick or big else 60)))
+        keys = {"MaxEnt (linear)": "maxent", "MaxEnt + link size": "link_size", "deep MaxEnt (MLP)": "deep"}
+        models = [m for m in models if keys.get(m[0], "rhip") in SELECT["models"]]
         rows = []
+        base = None
         for label, make in models:
             t = time.perf_counter()
             try:
@@ -448,7 +454,8 @@ def part_models(quick):
             rows.append({"model": label, "fit_seconds": fit_s, **res["model"]})
             base = res["baseline_fastest"]
             print(name, rows[-1], flush=True)
-        rows.append({"model": "fastest path", **base})
+        if base is not None:
+            rows.append({"model": "fastest path", **base})
         out.append({"case": name, "train": len(train), "test": len(test), "rows": rows})
     return out
 
@@ -587,8 +594,13 @@ def main() -> None:
     ap.add_argument("--fit-only", action="store_true",
                     help="(b), (c): the fit only, without the one-evaluation comparisons with the former solver "
                          "(on Beijing one value-iteration evaluation ran > 10 min on the shared machine)")
+    ap.add_argument("--cases", default="grid,beijing", help="models part: comma-separated cases (grid, beijing)")
+    ap.add_argument("--models", default="maxent,link_size,rhip,deep",
+                    help="models part: comma-separated models (maxent, link_size, rhip, deep)")
     args = ap.parse_args()
     FIT_ONLY["b"] = args.fit_only
+    SELECT["cases"] = tuple(x.strip() for x in args.cases.split(","))
+    SELECT["models"] = tuple(x.strip() for x in args.models.split(","))
     COMPILE.update(compile_kernels())  # numba compiles once per machine (cached after); reported in (b)'s total
 
     res = {"cpus": os.cpu_count(), "quick": args.quick, "suffix": args.suffix}

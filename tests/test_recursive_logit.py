@@ -192,3 +192,16 @@ def test_warm_start_reaches_the_same_optimum(monkeypatch):
     # the memo: no solve is repeated at the same point (L-BFGS-B's first call and the final read use the cache)
     assert len(seen) > 10
     assert not any(a[0] == b[0] and np.array_equal(a[1], b[1]) for a, b in itertools.pairwise(seen))
+
+
+def test_deep_fit_scales_a_divergent_start_up(monkeypatch):
+    import drive_irl.irl.routes as R
+
+    net = grid_network(4, seed=1)
+    _, demos = _population(net, 10, 2)
+    # a start 100x too cheap: exp(-cost) sums over the grid's cycles diverge
+    monkeypatch.setattr(R, "_initial_weights", lambda n: 0.01 * np.ones(len(n.feature_names)))
+    with pytest.raises(rl.PathSumDivergence):
+        rl.log_partition(net, 0.01 * net.turn_costs(np.ones(len(net.feature_names))), np.array([3]))
+    reward, curve, _model = R.fit_routes_deep(net, demos, epochs=2, hidden=4)
+    assert np.isfinite(curve["loss"]).all() and reward.network["cost_scale"] > 0

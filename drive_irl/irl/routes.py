@@ -639,6 +639,18 @@ def fit_routes_deep(
     model = route_mlp(X.shape[1], hidden)
     # start near the fastest-path costs used by the linear fit, so MaxEnt's values are finite from the start
     cost_scale = float(np.mean(net.features @ _initial_weights(net))) / float(np.log(2.0))
+    if horizon is None:
+        # as in fit_routes: where the start's path sums diverge (cycles of short links), scale the start up
+        for doubling in range(31):
+            with torch.no_grad():
+                c0 = np.maximum((model(X).squeeze(1) * cost_scale).double().numpy(), COST_FLOOR)
+            try:
+                route_objective(net, demos, c0, horizon=None, batch_size=batch_size)
+                break
+            except rl.PathSumDivergence:
+                if doubling == 30:
+                    raise
+                cost_scale *= 2.0
     opt = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=weight_decay)
     rows = []
     t0 = time.perf_counter()

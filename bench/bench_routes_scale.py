@@ -15,6 +15,7 @@ Parts:
   ``beijing_set60`` and ``beijing_sparse``: the full linear fit, one evaluation of the former fit;
 * growth: per-iteration cost (one factorisation + the solves of 64 destinations) on synthetic grids of 1k to
   1M links (:func:`drive_irl.mdp.roads.grid_network`), and on (b)'s network with 100 .. all destinations;
+* solvers: (b)'s LU fill by SuperLU ordering, and one block solve by SuperLU / scipy levels / compiled kernels;
 * models: held-out log-likelihood and accuracy of linear MaxEnt, MaxEnt + link size, RHIP horizons and the deep
   model on the shipped SUMO population (``train`` / ``test.rou.xml``) and on Beijing (alternate paths held out).
 
@@ -82,9 +83,38 @@ def fit_row(name, net, demos, solver, **kw):
 
     s, peak, fit = measured(lambda: fit_routes(net, demos, solver=solver, **kw))
     d = fit.diagnostics
+    ws = d.get("warm_start") or {}
     return {"case": name, "solver": solver, "seconds": s, "cpu_seconds": CPU["last"], "iterations": d["iterations"], "evaluations": d["evaluations"],
             "seconds_per_evaluation": d["seconds_per_evaluation"], "final_loss": d["final_loss"],
+            "final_objective": d["final_objective"], "warm_start": ws or None,
             "numpy_peak_mb": peak, "weights": fit.reward.weights.tolist()}
+
+
+def compile_kernels():
+    """Wall and CPU seconds of compiling (or loading from numba's cache) the solver's kernels, on a tiny grid."""
+    from drive_irl.mdp import recursive_logit as rl
+    from drive_irl.mdp.roads import grid_network
+
+    t, c = time.perf_counter(), time.process_time()
+    net = grid_network(3, seed=0)
+    fac = rl.factorize(net, net.turn_costs(np.ones(len(net.feature_names))))
+    rl.batch_gradient_terms(fac, np.array([1, 2]), np.array([5, 6]), np.array([0, 1]))
+    return {"seconds": time.perf_counter() - t, "cpu_seconds": time.process_time() - c, "numba": rl.HAVE_NUMBA}
+
+
+def backend_eval_row(name, net, demos, costs, backend):
+    """One objective + gradient with the linear solver and a given block-solve backend (``numba`` / ``levels``)."""
+    from drive_irl.irl.routes import _batches
+    from drive_irl.mdp import recursive_logit as rl
+
+    def run():
+        fac = rl.factorize(net, costs, backend=backend)
+        parts = [rl.batch_gradient_terms(fac, *b) for b in _batches(demos, 256)]
+        return sum(p[0] for p in parts), sum(p[1] for p in parts), fac.factor_nnz
+
+    s, peak, (vsum, D, nnz) = measured(run)
+    return {"case": name, "solver": f"linear ({backend})", "seconds_per_evaluation": s, "cpu_seconds": CPU["last"],
+            "vsum": vsum, "visits": D, "numpy_peak_mb": peak, "factor_nnz": nnz}
 
 
 def eval_row(name, net, demos, solver, costs, **kw):
@@ -115,6 +145,18 @@ def sumo_city(quick: bool) -> tuple[Path, Path]:
                         "--seed", "3", "--ignore-errors", "-o", str(routes), "--no-step-log"],
                        check=True, capture_output=True)
     return net, routes
+
+
+SUMMARY: dict[str, str] = {}
+FIT_ONLY = {"b": False}
+SELECT = {"cases": ("grid", "beijing"), "models": ("maxent", "link_size", "rhip", "deep")}
+COMPILE: dict = {"seconds": 0.0, "cpu_seconds": 0.0}
+
+
+def rl_have_numba() -> bool:
+    from drive_irl.mdp.recursive_logit import HAVE_NUMBA
+
+    return HAVE_NUMBA
 
 
 def beijing_data():
@@ -165,30 +207,46 @@ def part_b(quick):
     t0 = time.perf_counter()
     netf, routesf = sumo_city(quick)
     gen = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     net = road_network(netf)
     demos = prepare_demos(net, read_routes(routesf))
     load = time.perf_counter() - t0
     info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
             "destinations": len(np.unique(demos.dest)), "generate_seconds_once": gen, "load_seconds": load,
-            "load_cpu_seconds": time.process_time()}
+            "load_cpu_seconds": time.process_time() - c0}
     rows = []
     r = fit_row("b: SUMO random city", net, demos, "linear", batch_size=256)
     print("b", {k: v for k, v in r.items() if k != "weights"}, flush=True)
-    r["end_to_end_seconds"] = r["seconds"] + load
-    r["end_to_end_cpu_seconds"] = r["cpu_seconds"] + info["load_cpu_seconds"]
+    r["end_to_end_seconds"] = r["seconds"] + load + COMPILE["seconds"]
+    r["end_to_end_cpu_seconds"] = r["cpu_seconds"] + info["load_cpu_seconds"] + COMPILE["cpu_seconds"]
     rows.append(r)
+    SUMMARY["b"] = (f"(b) city fit end to end: {r['end_to_end_seconds']:.1f} s wall, {r['end_to_end_cpu_seconds']:.1f} s CPU "
+                    f"(kernels {COMPILE['seconds']:.1f} s, network + routes {load:.1f} s, fit {r['seconds']:.1f} s wall / "
+                    f"{r['cpu_seconds']:.1f} s CPU); {r['evaluations']} evaluations ({r['iterations']} iterations) "
+                    f"+ warm start {(r['warm_start'] or {}).get('evaluations', 0)} on {(r['warm_start'] or {}).get('destinations', 0)} "
+                    f"destinations; final loss {r['final_loss']:.6f}, objective {r['final_objective']:.9f}")
+    print(SUMMARY["b"], flush=True)
+    if FIT_ONLY["b"]:
+        return {"network": info, "rows": rows, "compile": COMPILE}
     c = net.turn_costs(_initial_weights(net))
-    sub = demos
-    if quick:  # the former fit on a tenth of the trips (its evaluation costs grow with the destinations)
-        from drive_irl.irl.routes import RouteDemos
+    full = [backend_eval_row("b: one evaluation, all trips", net, demos, c, b) for b in ("numba", "levels")
+            if b == "levels" or rl_have_numba()]
+    if len(full) == 2:
+        full[0]["visits_max_abs_diff"] = float(np.abs(full[0]["visits"] - full[1]["visits"]).max())
+        full[0]["vsum_abs_diff"] = abs(full[0]["vsum"] - full[1]["vsum"])
+    for e in full:
+        e.pop("visits")
+        print("b", e, flush=True)
+    # the former solver on a tenth of the trips, quick or not: its memory grows with the destinations (2.9 GB
+    # for 277 of them), so all 2,470 would need ~25 GB
+    from drive_irl.irl.routes import RouteDemos
 
-        k = np.arange(0, len(demos), 10)
-        sub = RouteDemos([demos.ids[i] for i in k], demos.origin[k], demos.dest[k],
-                         np.zeros(net.n_turns), [demos.routes[i] for i in k])
-        for i in k:
-            rr = demos.routes[i]
-            np.add.at(sub.turn_counts, net.turn_index(rr[:-1], rr[1:]), 1.0)
+    k = np.arange(0, len(demos), 10)
+    sub = RouteDemos([demos.ids[i] for i in k], demos.origin[k], demos.dest[k],
+                     np.zeros(net.n_turns), [demos.routes[i] for i in k])
+    for i in k:
+        rr = demos.routes[i]
+        np.add.at(sub.turn_counts, net.turn_index(rr[:-1], rr[1:]), 1.0)
     lin = eval_row("b: one evaluation", net, sub, "linear", c, batch_size=256)
     vi = eval_row("b: one evaluation", net, sub, "value-iteration", c, batch_size=256)
     lin["grad_max_abs_diff"] = float(np.abs(lin["grad"] - vi["grad"]).max())
@@ -196,22 +254,24 @@ def part_b(quick):
     info["evaluation_trips"] = len(sub)
     for e in (lin, vi):
         e.pop("grad")
-    return {"network": info, "rows": rows, "evaluations": [lin, vi]}
+    return {"network": info, "rows": rows, "evaluations": [lin, vi], "backend_evaluations": full,
+            "compile": COMPILE}
 
 
 def part_c(quick):
     from drive_irl.irl.routes import _initial_weights, prepare_demos
     from drive_irl.mdp.roads import road_network_from_tables
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     links, turns, nodes, routes = beijing_data()
     net = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
     demos = prepare_demos(net, routes)
-    load = time.perf_counter() - t0
+    load, load_cpu = time.perf_counter() - t0, time.process_time() - c0
     info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(demos),
             "destinations": len(np.unique(demos.dest)), "load_seconds": load}
     r = fit_row("c: Beijing (tables)", net, demos, "linear")
     r["end_to_end_seconds"] = r["seconds"] + load
+    r["end_to_end_cpu_seconds"] = r["cpu_seconds"] + load_cpu
     from drive_irl.mdp import recursive_logit as rl
 
     c = net.turn_costs(_initial_weights(net))
@@ -222,6 +282,8 @@ def part_c(quick):
         except rl.PathSumDivergence:
             c = 2.0 * c
     print("c", {k: v for k, v in r.items() if k != "weights"}, flush=True)
+    if FIT_ONLY["b"]:
+        return {"network": info, "rows": [r]}
     lin = eval_row("c: one evaluation", net, demos, "linear", c)
     vi = eval_row("c: one evaluation", net, demos, "value-iteration", c)
     lin["grad_max_abs_diff"] = float(np.abs(lin["grad"] - vi["grad"]).max())
@@ -237,31 +299,110 @@ def part_growth(quick):
     from drive_irl.mdp.roads import grid_network, road_network
 
     out = {"links": [], "destinations": []}
-    sizes = [16, 50, 100] if quick else [16, 50, 158, 500]
+    # grids of 1k .. 1M links; one evaluation each (a factorisation, then the forward and adjoint solves and the
+    # expected visits of k destinations: 64, and 8 at 10^6 links where one dense column is 8 MB)
+    sizes = [16, 50, 158] if quick else [16, 50, 158, 250, 500]
     rng = np.random.default_rng(0)
+    from drive_irl.irl.routes import RouteDemos, route_objective
+
     for n in sizes:
         net = grid_network(n, seed=0)
         c = net.turn_costs(_initial_weights(net))
+        if net.n_states >= 100_000:  # RHIP H=10 at the same size, 8 destinations: the choice where LU fill is too big
+            k = 8
+            o8, d8 = rng.choice(net.n_states, k), rng.choice(net.n_states, k, replace=False)
+            dem = RouteDemos([str(i) for i in range(k)], o8, d8, np.zeros(net.n_turns), [])
+            sr, pr, _ = measured(lambda: route_objective(net, dem, c, horizon=10, batch_size=k))
+            out.setdefault("rhip", []).append({"links": net.n_states, "destinations": k, "seconds": sr,
+                                               "cpu_seconds": CPU["last"], "numpy_peak_mb": pr, "rss_mb": rss_mb()})
+            print("growth rhip", out["rhip"][-1], flush=True)
+        if net.n_states > 300_000:
+            # the LU fill of COLAMD on grids grows ~n^1.3 (measured: 12.2M non-zeros at 99k links, 39.9M at 249k):
+            # extrapolated ~240M at 1M links, ~3 GB for SuperLU's factor plus as much again for the kernels' CSR
+            # copies -- more than the shared development machine's free memory
+            out["links"].append({"grid": n, "links": net.n_states, "turns": net.n_turns, "skipped":
+                                 "linear solver not run: the LU factor would not fit in memory (see RHIP row)"})
+            continue
         sf, pf, fac = measured(lambda: rl.factorize(net, c))
-        dests = rng.choice(net.n_states, 64, replace=False)
-        origins = rng.choice(net.n_states, 64)
-        ss, ps, _ = measured(lambda: rl.batch_gradient_terms(fac, dests, origins, np.arange(64)))
+        cf = CPU["last"]
+        k = 64 if net.n_states < 500_000 else 8
+        dests = rng.choice(net.n_states, k, replace=False)
+        origins = rng.choice(net.n_states, k)
+        ss, ps, _ = measured(lambda: rl.batch_gradient_terms(fac, dests, origins, np.arange(k)))
         out["links"].append({"grid": n, "links": net.n_states, "turns": net.n_turns, "factor_seconds": sf,
+                             "factor_cpu_seconds": cf, "destinations": k,
                              "factor_nnz": fac.factor_nnz, "factor_mb": fac.factor_nnz * 12 / 2**20,
-                             "solve_64_destinations_seconds": ss, "numpy_peak_mb": max(pf, ps), "rss_mb": rss_mb()})
+                             "solve_seconds": ss, "solve_cpu_seconds": CPU["last"],
+                             "solve_seconds_per_destination": ss / k,
+                             "numpy_peak_mb": max(pf, ps), "rss_mb": rss_mb()})
         print("growth", out["links"][-1], flush=True)
         del fac, net
     netf, _ = sumo_city(quick)
     net = road_network(netf)
     c = net.turn_costs(_initial_weights(net))
     fac = rl.factorize(net, c)
-    for M in ([100, 400] if quick else [100, 300, 1000, 2500]):
+    for M in ([100, 400, 1000] if quick else [100, 300, 1000, 2500]):
         dests = rng.choice(net.n_states, M, replace=False)
         s, p, _ = measured(lambda: [rl.batch_gradient_terms(fac, dests[b:b + 256], dests[b:b + 256] * 0 + 1,
                                                             np.arange(len(dests[b:b + 256])))
                                     for b in range(0, M, 256)])
-        out["destinations"].append({"links": net.n_states, "destinations": M, "seconds": s, "numpy_peak_mb": p})
+        out["destinations"].append({"links": net.n_states, "destinations": M, "seconds": s,
+                                    "cpu_seconds": CPU["last"], "numpy_peak_mb": p})
         print("dests", out["destinations"][-1], flush=True)
+    return out
+
+
+def part_solvers(quick):
+    """(b)'s network at the start weights: LU fill by SuperLU ordering, and one 256-column block solve (forward,
+    unit columns e_d) by SuperLU's own solve, the scipy level-scheduled solves and the compiled kernels."""
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import splu
+
+    from drive_irl.irl.routes import _initial_weights
+    from drive_irl.mdp import recursive_logit as rl
+    from drive_irl.mdp import triangular
+    from drive_irl.mdp.roads import road_network
+
+    netf, _ = sumo_city(quick)
+    net = road_network(netf)
+    c = net.turn_costs(_initial_weights(net))
+    S = net.n_states
+    A = (sp.identity(S, format="csr") - sp.csr_matrix((np.exp(-c), net.turn_to, net.out_ptr), shape=(S, S))).tocsc()
+    out = {"a_nnz": int(A.nnz), "orderings": [], "block_solve": []}
+    for spec in ("COLAMD", "MMD_ATA", "MMD_AT_PLUS_A", "NATURAL"):
+        s_, _, lu = measured(lambda spec=spec: splu(A, diag_pivot_thresh=0.0, permc_spec=spec))
+        out["orderings"].append({"permc_spec": spec, "lu_nnz": int(lu.L.nnz + lu.U.nnz), "seconds": s_,
+                                 "cpu_seconds": CPU["last"]})
+        print("solvers", out["orderings"][-1], flush=True)
+    rng = np.random.default_rng(0)
+    d = rng.choice(S, 256, replace=False)
+    fac_n, fac_l = rl.factorize(net, c, backend="numba" if rl.HAVE_NUMBA else "levels"), rl.factorize(net, c, backend="levels")
+    d = d[np.argsort(fac_n.lu.perm_r[d], kind="stable")]  # the order batch_gradient_terms uses
+    E = np.zeros((S, 256))
+    E[d, np.arange(256)] = 1.0
+    lu = splu(A, diag_pivot_thresh=0.0)
+    cases = [("SuperLU.solve", lambda: lu.solve(E)), ("levels (scipy)", lambda: fac_l.lu.solve(E))]
+    if rl.HAVE_NUMBA:
+        fac_n.lu.solve(E)  # compiled already; the first call loads the kernels
+
+        def one_thread():
+            k = triangular.THREADS
+            triangular.threads(1)
+            try:
+                return fac_n.lu.solve(E)
+            finally:
+                triangular.threads(k)
+
+        cases += [("numba, 1 thread", one_thread), (f"numba, {triangular.THREADS} threads", lambda: fac_n.lu.solve(E))]
+    ref = fac_l.lu.solve(E)
+    for name, fn in cases:
+        best = None
+        for _ in range(3):  # best of 3: the machine is shared
+            s_, _, X = measured(fn)
+            row = {"method": name, "seconds": s_, "cpu_seconds": CPU["last"], "max_abs_diff": float(np.abs(X - ref).max())}
+            best = row if best is None or row["seconds"] < best["seconds"] else best
+        out["block_solve"].append(best)
+        print("solvers", best, flush=True)
     return out
 
 
@@ -273,15 +414,17 @@ def part_models(quick):
     from drive_irl.route_table import read_routes
 
     cases = []
-    net = road_network(SCEN / "grid.net.xml")
-    cases.append(("shipped SUMO population (grid, train/test)", net,
-                  prepare_demos(net, read_routes(SCEN / "train.rou.xml")),
-                  prepare_demos(net, read_routes(SCEN / "test.rou.xml"))))
-    links, turns, nodes, routes = beijing_data()
-    bnet = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
-    tr, te = routes.iloc[0::2], routes.iloc[1::2]
-    cases.append(("Beijing matched paths (even rows train, odd rows test)", bnet, prepare_demos(bnet, tr),
-                  prepare_demos(bnet, te)))
+    if "grid" in SELECT["cases"]:
+        net = road_network(SCEN / "grid.net.xml")
+        cases.append(("shipped SUMO population (grid, train/test)", net,
+                      prepare_demos(net, read_routes(SCEN / "train.rou.xml")),
+                      prepare_demos(net, read_routes(SCEN / "test.rou.xml"))))
+    if "beijing" in SELECT["cases"]:
+        links, turns, nodes, routes = beijing_data()
+        bnet = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
+        tr, te = routes.iloc[0::2], routes.iloc[1::2]
+        cases.append(("Beijing matched paths (even rows train, odd rows test)", bnet, prepare_demos(bnet, tr),
+                      prepare_demos(bnet, te)))
     out = []
     for name, n, train, test in cases:
         big = n.n_states > 10_000
@@ -290,9 +433,11 @@ def part_models(quick):
                                                                 link_size=True).reward))
         for H in ([3, 10] if quick or big else [3, 10, 30]):
             models.append((f"RHIP H={H}", lambda H=H: fit_routes(n, train, horizon=H, max_iter=30).reward))
-        if not big:
-            models.append(("deep MaxEnt (MLP)", lambda: fit_routes_deep(n, train, epochs=20 if quick else 60)))
+        models.append(("deep MaxEnt (MLP)", lambda: fit_routes_deep(n, train, epochs=20 if quick or big else 60)))
+        keys = {"MaxEnt (linear)": "maxent", "MaxEnt + link size": "link_size", "deep MaxEnt (MLP)": "deep"}
+        models = [m for m in models if keys.get(m[0], "rhip") in SELECT["models"]]
         rows = []
+        base = None
         for label, make in models:
             t = time.perf_counter()
             try:
@@ -309,7 +454,8 @@ def part_models(quick):
             rows.append({"model": label, "fit_seconds": fit_s, **res["model"]})
             base = res["baseline_fastest"]
             print(name, rows[-1], flush=True)
-        rows.append({"model": "fastest path", **base})
+        if base is not None:
+            rows.append({"model": "fastest path", **base})
         out.append({"case": name, "train": len(train), "test": len(test), "rows": rows})
     return out
 
@@ -355,6 +501,24 @@ def write(res, quick):
                          f"{r['final_loss']:.6f} | {r['numpy_peak_mb']:.0f} |")
         if "weights_max_abs_diff" in p["rows"][0]:
             lines.append(f"\nmax |w_linear - w_value_iteration| = {p['rows'][0]['weights_max_abs_diff']:.2e}")
+        for e in p.get("backend_evaluations", []):
+            if e is p.get("backend_evaluations")[0]:
+                lines += ["", (f"One objective + gradient at the start weights, all {p['network']['trips']} trips, "
+                               "linear solver, by block-solve backend:"), "",
+                          "| backend | s (CPU s) | sum of V(o; d) | factor nnz (L+U) | numpy peak MB |", "|---|---|---|---|---|"]
+            lines.append(f"| {e['solver']} | {e['seconds_per_evaluation']:.2f} ({e['cpu_seconds']:.2f}) | {e['vsum']:.8f} | "
+                         f"{e['factor_nnz']} | {e['numpy_peak_mb']:.0f} |")
+        if p.get("backend_evaluations") and "visits_max_abs_diff" in p["backend_evaluations"][0]:
+            e = p["backend_evaluations"][0]
+            lines.append(f"\nbackends agree: |sum V difference| = {e['vsum_abs_diff']:.1e}, "
+                         f"max |expected visits difference| = {e['visits_max_abs_diff']:.1e}")
+        if p.get("compile"):
+            lines.append(f"\nkernel compile / cache load: {p['compile']['seconds']:.1f} s wall, "
+                         f"{p['compile']['cpu_seconds']:.1f} s CPU (numba: {p['compile'].get('numba')})")
+        if p["rows"] and p["rows"][0].get("warm_start"):
+            w = p["rows"][0]["warm_start"]
+            lines.append(f"\nwarm start: {w['trips']} trips to {w['destinations']} destinations, {w['iterations']} "
+                         f"iterations / {w['evaluations']} evaluations, {w['seconds']:.1f} s (included in the fit)")
         if "evaluations" in p:
             lines += ["", f"One objective + gradient at the start weights ({p['network'].get('evaluation_trips', p['network']['trips'])} trips):", "",
                       "| solver | s (CPU s) | loss | numpy peak MB |", "|---|---|---|---|"]
@@ -367,16 +531,38 @@ def write(res, quick):
         lines.append("")
     if "growth" in res:
         g = res["growth"]
-        lines += ["## Growth with links (synthetic grids): one factorisation + solves for 64 destinations", "",
-                  "| links | turns | factor s | factor nnz | factor MB | 64-destination solve s | numpy peak MB | max RSS MB |",
-                  "|---|---|---|---|---|---|---|---|"]
+        lines += ["## Growth with links (synthetic grids): one evaluation = one factorisation + solves and visits for k destinations", "",
+                  "| links | turns | factor s (CPU s) | factor nnz (L+U) | factor MB | k | solve s (CPU s) | solve s per destination | numpy peak MB | max RSS MB |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
         for r in g["links"]:
-            lines.append(f"| {r['links']} | {r['turns']} | {r['factor_seconds']:.2f} | {r['factor_nnz']} | "
-                         f"{r['factor_mb']:.0f} | {r['solve_64_destinations_seconds']:.2f} | {r['numpy_peak_mb']:.0f} | {r['rss_mb']:.0f} |")
-        lines += ["", "## Growth with destinations ((b)'s network, one factor)", "",
-                  "| destinations | solve s | numpy peak MB |", "|---|---|---|"]
+            if "skipped" in r:
+                lines.append(f"| {r['links']} | {r['turns']} | {r['skipped']} | | | | | | | |")
+                continue
+            lines.append(f"| {r['links']} | {r['turns']} | {r['factor_seconds']:.2f} ({r.get('factor_cpu_seconds', float('nan')):.2f}) | "
+                         f"{r['factor_nnz']} | {r['factor_mb']:.0f} | {r.get('destinations', 64)} | "
+                         f"{r.get('solve_seconds', r.get('solve_64_destinations_seconds', float('nan'))):.2f} "
+                         f"({r.get('solve_cpu_seconds', float('nan')):.2f}) | {r.get('solve_seconds_per_destination', float('nan')):.4f} | "
+                         f"{r['numpy_peak_mb']:.0f} | {r['rss_mb']:.0f} |")
+        if g.get("rhip"):
+            lines += ["", "RHIP H=10, one objective + gradient for 8 destinations (Dijkstra + local soft backups):", "",
+                      "| links | s (CPU s) | numpy peak MB | max RSS MB |", "|---|---|---|---|"]
+            for r in g["rhip"]:
+                lines.append(f"| {r['links']} | {r['seconds']:.2f} ({r['cpu_seconds']:.2f}) | {r['numpy_peak_mb']:.0f} | {r['rss_mb']:.0f} |")
+        lines += ["", "## Growth with destinations ((b)'s network, one factor, batches of 256)", "",
+                  "| destinations | solve + visits s (CPU s) | numpy peak MB |", "|---|---|---|"]
         for r in g["destinations"]:
-            lines.append(f"| {r['destinations']} | {r['seconds']:.2f} | {r['numpy_peak_mb']:.0f} |")
+            lines.append(f"| {r['destinations']} | {r['seconds']:.2f} ({r.get('cpu_seconds', float('nan')):.2f}) | {r['numpy_peak_mb']:.0f} |")
+        lines.append("")
+    if "solvers" in res:
+        v = res["solvers"]
+        lines += [f"## Solvers on (b)'s network (A = I - M: {v['a_nnz']} non-zeros)", "",
+                  "| SuperLU ordering | nnz(L+U) | factorise s (CPU s) |", "|---|---|---|"]
+        for r in v["orderings"]:
+            lines.append(f"| {r['permc_spec']} | {r['lu_nnz']} | {r['seconds']:.2f} ({r['cpu_seconds']:.2f}) |")
+        lines += ["", "One block solve A X = E, 256 unit columns (best of 3):", "",
+                  "| method | s (CPU s) | max abs difference to levels |", "|---|---|---|"]
+        for r in v["block_solve"]:
+            lines.append(f"| {r['method']} | {r['seconds']:.3f} ({r['cpu_seconds']:.3f}) | {r['max_abs_diff']:.1e} |")
         lines.append("")
     if "models" in res:
         for case in res["models"]:
@@ -402,18 +588,32 @@ def write(res, quick):
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller growth sizes; the former fit on a tenth of (b)")
-    ap.add_argument("--parts", default="a,b,c,growth,models", help="comma-separated: a, b, c, growth, models")
+    ap.add_argument("--parts", default="a,b,c,growth,models,solvers",
+                    help="comma-separated: a, b, c, growth, models, solvers")
     ap.add_argument("--suffix", default="", help="results file suffix (parts run in separate processes)")
+    ap.add_argument("--fit-only", action="store_true",
+                    help="(b), (c): the fit only, without the one-evaluation comparisons with the former solver "
+                         "(on Beijing one value-iteration evaluation ran > 10 min on the shared machine)")
+    ap.add_argument("--cases", default="grid,beijing", help="models part: comma-separated cases (grid, beijing)")
+    ap.add_argument("--models", default="maxent,link_size,rhip,deep",
+                    help="models part: comma-separated models (maxent, link_size, rhip, deep)")
     args = ap.parse_args()
+    FIT_ONLY["b"] = args.fit_only
+    SELECT["cases"] = tuple(x.strip() for x in args.cases.split(","))
+    SELECT["models"] = tuple(x.strip() for x in args.models.split(","))
+    COMPILE.update(compile_kernels())  # numba compiles once per machine (cached after); reported in (b)'s total
 
     res = {"cpus": os.cpu_count(), "quick": args.quick, "suffix": args.suffix}
     prev = RESULTS / (("routes_scale_quick" if args.quick else "routes_scale") + args.suffix + ".json")
     if prev.exists():  # parts run separately accumulate in one results file
         res = {**json.loads(prev.read_text()), **res}
     for part in args.parts.split(","):
-        fn = {"a": part_a, "b": part_b, "c": part_c, "growth": part_growth, "models": part_models}[part.strip()]
+        fn = {"a": part_a, "b": part_b, "c": part_c, "growth": part_growth, "models": part_models,
+              "solvers": part_solvers}[part.strip()]
         res[part.strip()] = fn(args.quick)
         write(res, args.quick)
+    for line in SUMMARY.values():  # the one line the lead re-measures
+        print(line)
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 """Exact MaxEnt as the recursive logit (drive_irl.mdp.recursive_logit) against soft value iteration."""
 
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -64,6 +65,55 @@ def test_level_scheduled_solves_match_the_matrix():
     np.testing.assert_allclose(A.T @ fac.lu.solve(B, trans="T"), B, atol=1e-12)
 
 
+BACKENDS = ["levels", pytest.param("numba", marks=pytest.mark.skipif(not rl.HAVE_NUMBA, reason="numba not installed"))]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_block_solves_of_each_backend_match_the_matrix(backend):
+    # 70 columns: two full compiled chunks of 32 and a partial one; unit columns (zero above the destination's
+    # row, where the compiled forward substitution starts late) and dense columns
+    net = grid_network(6, seed=0)
+    c = net.turn_costs(np.ones(len(net.feature_names)))
+    fac = rl.factorize(net, c, backend=backend)
+    assert type(fac.lu).__name__ == ("_CompiledFactor" if backend == "numba" else "_Factor")
+    S = net.n_states
+    A = sp.identity(S) - sp.csr_matrix((np.exp(-c), net.turn_to, net.out_ptr), shape=(S, S))
+    rng = np.random.default_rng(1)
+    B = rng.random((S, 70))
+    B[:, :40] = 0.0
+    B[rng.choice(S, 40), np.arange(40)] = 1.0
+    for trans, Am in (("N", A), ("T", A.T)):
+        X = fac.lu.solve(B, trans=trans)
+        np.testing.assert_allclose(Am @ X, B, atol=1e-12)
+        np.testing.assert_allclose(fac.lu.solve(B[:, 5], trans=trans), X[:, 5], atol=1e-14)
+
+
+def test_compiled_and_level_scheduled_gradients_agree():
+    if not rl.HAVE_NUMBA:
+        pytest.skip("numba not installed")
+    net = grid_network(6, seed=3)
+    w, demos = _population(net, 60, 2)
+    c = net.turn_costs(w)
+    dests, col = np.unique(demos.dest, return_inverse=True)
+    res = {}
+    for b in ("levels", "numba"):
+        fac = rl.factorize(net, c, backend=b)
+        res[b] = (rl.batch_gradient_terms(fac, dests, demos.origin, col),
+                  rl.batch_gradient_terms(fac, dests, demos.origin, col, per_destination=True))
+    (v1, D1), (_, P1) = res["levels"]
+    (v2, D2), (_, P2) = res["numba"]
+    assert len(dests) > 32 and abs(v1 - v2) < 1e-10
+    np.testing.assert_allclose(D2, D1, atol=1e-11)
+    np.testing.assert_allclose(P2, P1, atol=1e-11)  # per destination, in the caller's column order
+    np.testing.assert_allclose(P1.sum(axis=1), D1, atol=1e-11)
+
+
+def test_unknown_backend_is_refused():
+    net = grid_network(3, seed=0)
+    with pytest.raises(ValueError, match="backend"):
+        rl.factorize(net, np.ones(net.n_turns), backend="cuda")
+
+
 def test_divergent_path_sums_are_a_clear_error():
     net = grid_network(4, seed=1)
     c = np.full(net.n_turns, 0.05)  # exp(-0.05) ~ 0.95 per turn, three out-turns per junction: sums diverge
@@ -102,3 +152,56 @@ def test_link_size_attribute_and_nested_fit():
     res = evaluate_routes(net, demos.routes, model=ls.reward)
     assert res["model"]["mean_log_likelihood"] == pytest.approx(-ls.diagnostics["final_loss"], abs=1e-6)
     assert res["model"]["log_likelihood_per_decision"] < 0
+
+
+def test_destination_subsample_keeps_whole_destinations():
+    from drive_irl.irl.routes import destination_subsample
+
+    net = grid_network(5, seed=1)
+    _, demos = _population(net, 80, 6)
+    sub = destination_subsample(net, demos, 6)
+    ud = np.unique(demos.dest)
+    assert 0 < len(np.unique(sub.dest)) <= 7 and set(sub.dest) <= set(ud)
+    # every trip to a kept destination is kept, and the turn counts are those of the kept routes
+    assert len(sub) == int(np.isin(demos.dest, sub.dest).sum())
+    full = prepare_demos(net, routes_to_table(net, sub.routes))
+    np.testing.assert_array_equal(sub.turn_counts, full.turn_counts)
+
+
+def test_warm_start_reaches_the_same_optimum(monkeypatch):
+    import drive_irl.irl.routes as R
+
+    net = grid_network(4, seed=1)
+    _, demos = _population(net, 40, 6)
+    monkeypatch.setattr(R, "WARM_START_DESTINATIONS", 6)
+    seen = []
+    inner = R.route_objective
+
+    def counting(net_, demos_, costs, **kw):
+        seen.append((len(demos_), costs.copy()))
+        return inner(net_, demos_, costs, **kw)
+
+    monkeypatch.setattr(R, "route_objective", counting)
+    cold = fit_routes(net, demos, max_iter=100, tol=1e-10, warm_start=False)
+    warm = fit_routes(net, demos, max_iter=100, tol=1e-10, warm_start=True)
+    assert cold.diagnostics["warm_start"] is None
+    ws = warm.diagnostics["warm_start"]
+    assert ws["destinations"] <= 7 and ws["evaluations"] > 0
+    assert warm.diagnostics["final_objective"] == pytest.approx(cold.diagnostics["final_objective"], abs=1e-7)
+    np.testing.assert_allclose(warm.reward.weights, cold.reward.weights, atol=1e-3)
+    # the memo: no solve is repeated at the same point (L-BFGS-B's first call and the final read use the cache)
+    assert len(seen) > 10
+    assert not any(a[0] == b[0] and np.array_equal(a[1], b[1]) for a, b in itertools.pairwise(seen))
+
+
+def test_deep_fit_scales_a_divergent_start_up(monkeypatch):
+    import drive_irl.irl.routes as R
+
+    net = grid_network(4, seed=1)
+    _, demos = _population(net, 10, 2)
+    # a start 100x too cheap: exp(-cost) sums over the grid's cycles diverge
+    monkeypatch.setattr(R, "_initial_weights", lambda n: 0.01 * np.ones(len(n.feature_names)))
+    with pytest.raises(rl.PathSumDivergence):
+        rl.log_partition(net, 0.01 * net.turn_costs(np.ones(len(net.feature_names))), np.array([3]))
+    reward, curve, _model = R.fit_routes_deep(net, demos, epochs=2, hidden=4)
+    assert np.isfinite(curve["loss"]).all() and reward.network["cost_scale"] > 0

@@ -47,6 +47,9 @@ class Network:
     reverse : ndarray, shape (E,), optional
         Index of each edge's reverse (the edge between the same two nodes the other way; -1 for none): turns
         onto it are U-turns, which the matcher penalises.
+    length_source : str
+        Where ``length`` comes from: ``"lanes"`` (SUMO), ``"column"`` or ``"geometry"`` (table networks, see
+        :func:`drive_irl.sources.road_geometry.network_from_tables`).
     """
 
     path: Path
@@ -61,6 +64,7 @@ class Network:
     offset: np.ndarray
     index: dict[str, int] = field(default_factory=dict)
     reverse: np.ndarray | None = None
+    length_source: str = "lanes"
     _tree: Any = None
     _tree_seg: np.ndarray | None = None
     _sumolib_net: Any = None

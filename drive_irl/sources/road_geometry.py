@@ -9,6 +9,14 @@ through :func:`drive_irl.sources.traces.load_network`; this module builds the sa
   ``shape`` (the link's polyline, ``"x,y x,y ..."`` in the nodes' coordinates, SUMO's notation; default: the
   straight line between its nodes).
 
+The matcher compares driving distances along links with distances between GPS fixes, so both must be metres of
+the same frame. A ``length`` column that is not (the Beijing benchmark's lengths are "scaled by some parameter":
+a quarter of its links are "shorter" than the straight line between their own end nodes, by up to 50x) would
+make the transition model prefer detours whose scaled length happens to match. With ``lengths="auto"`` the
+column is used only when it is consistent with the geometry (at most 1% of the links shorter than 95% of their
+polyline; a road cannot be shorter than its drawing), else the polyline lengths are used and
+``Network.length_source`` says so.
+
 Link ``f`` follows link ``e`` where ``e.to_node == f.from_node`` (the table networks of the route issue, the
 Beijing benchmark, OpenStreetMap graphs such as kubicka's). A link whose end nodes are the reverse of ``e``'s is
 ``e``'s U-turn; the matcher penalises those turns. Networks in lon/lat are projected to a local azimuthal
@@ -66,6 +74,7 @@ def network_from_tables(
     *,
     name: str = "tables",
     proj=None,
+    lengths: str = "auto",
 ):
     """Build the matcher's :class:`~drive_irl.sources.traces.Network` from link and node tables.
 
@@ -79,6 +88,9 @@ def network_from_tables(
         Shown in messages in place of a file name.
     proj : pyproj.Proj, optional
         With ``lon, lat`` nodes: the projection to use (default :func:`local_projection` of the nodes).
+    lengths : {"auto", "column", "geometry"}
+        Where link lengths [m] come from: the ``length`` column, the polylines, or (``auto``) the column when it
+        is consistent with the polylines (see the module docstring) and the polylines otherwise.
 
     Returns
     -------
@@ -94,6 +106,8 @@ def network_from_tables(
     """
     from drive_irl.sources.match_network import Network
 
+    if lengths not in ("auto", "column", "geometry"):
+        raise NetworkTableError(f"{name}: lengths must be 'auto', 'column' or 'geometry', got {lengths!r}")
     for tab, need in (("links", ("id", "from_node", "to_node")), ("nodes", ("id",))):
         df = links if tab == "links" else nodes
         miss = [c for c in need if c not in df.columns]
@@ -155,11 +169,20 @@ def network_from_tables(
         edge_parts.append(np.full(len(d), i))
         off_parts.append(np.concatenate([[0.0], np.cumsum(d)[:-1]]))
     segs, seg_edge, seg_off = seg_parts, edge_parts, off_parts
-    if "length" in links.columns:
+    source = "geometry"
+    if "length" in links.columns and lengths != "geometry":
         length = _numeric(links, "length", f"{name}: links")
         if (length < 0).any():
             i = int(np.flatnonzero(length < 0)[0])
             raise NetworkTableError(f"{name}: links: row {i} (id {ids[i]!r}): length {length[i]:g} m is negative")
+        # A road is never shorter than its drawing: many such links mean the column is not metres of this frame
+        # (tolerance 5% for rounding and projection; 1% of the links for drawing errors).
+        short = float(np.mean(length < 0.95 * poly_len - 1.0))
+        if lengths == "column" or short <= 0.01:
+            source = "column"
+        else:
+            length = poly_len.copy()
+            source = f"geometry ({short:.0%} of the length column shorter than the drawn links)"
     else:
         length = poly_len.copy()
     length = np.maximum(length, 1e-3)  # a zero-length link (duplicate nodes) still needs a positive weight
@@ -178,8 +201,10 @@ def network_from_tables(
     # The U-turn partner: the link from e's end node back to its start node.
     key = {(a, b): i for i, (a, b) in enumerate(zip(fi.tolist(), ti.tolist()))}
     reverse = np.array([key.get((b, a), -1) if a != b else -1 for a, b in zip(fi.tolist(), ti.tolist())])
-    return Network(Path(name), list(ids), length, graph, np.concatenate(segs), seg_edge_a, np.concatenate(seg_off),
-                   seg_scale, proj, np.zeros(2), reverse=reverse)
+    out = Network(Path(name), list(ids), length, graph, np.concatenate(segs), seg_edge_a, np.concatenate(seg_off),
+                  seg_scale, proj, np.zeros(2), reverse=reverse)
+    out.length_source = source
+    return out
 
 
 def write_sumo_net(links: pd.DataFrame, nodes: pd.DataFrame, path, *, speed: float = 13.89,

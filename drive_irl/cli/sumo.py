@@ -341,7 +341,8 @@ def register(reg) -> None:
     p.add_argument("--beta", type=float, help="transition scale [m] (default: estimated per trace, median "
                                               "|route - straight line| / ln 2)")
     p.add_argument("--radius", type=float, help="candidate search radius [m] (default max(50, 5 sigma))")
-    p.add_argument("--candidates", type=int, default=8, help="candidate edges per fix (default 8)")
+    p.add_argument("--candidates", type=int, default=32,
+                   help="candidate edges per fix, at most this many distinct distances (default 32)")
     p.add_argument("--max-dropped", type=float, default=0.1,
                    help="outlier fixes a trace may lose to mend breaks: count (>=1) or share (default 0.1)")
     p.add_argument("--uturn-penalty", type=float, default=100.0, metavar="M",

@@ -361,8 +361,8 @@ class MapMatcher:
       paper's 4.1: standing at a light, or noise);
     - a fix with no road within the search radius is dropped (``far``), not the trace;
     - a break in the chain (no candidate of fix ``j`` reachable from any candidate of the last kept fix) is
-      mended by dropping one fix as an ``outlier`` when that reconnects the chain (the previous fix, else
-      ``j``); otherwise the trace is split at ``j`` and the pieces are joined by the shortest route between
+      mended by dropping the shortest run of at most ``max_run`` fixes around it as ``outlier`` that
+      reconnects the chain (fixes before the break first); otherwise the trace is split at ``j`` and the pieces are joined by the shortest route between
       them (a tunnel gap, a missing road);
     - U-turns onto the reverse link cost ``uturn_penalty`` metres of extra route, and a transition whose route
       exceeds ``max_speed * dt + 2 * radius`` is impossible (implausible detours);
@@ -387,7 +387,10 @@ class MapMatcher:
     thin : bool
         Collapse fixes within ``2 sigma`` of the last kept fix (Newson & Krumm, section 4.1).
     max_candidates : int
-        Keep the nearest ``K`` candidate edges per fix.
+        Keep the candidate edges at the ``K`` nearest distinct distances per fix (links meeting at one node are
+        equally near and share a place). Newson & Krumm keep every road within the radius; 32 bounds the cost
+        and on the kubicka tracks keeps the driven road wherever it is within the radius (8 did not, near
+        junctions of dual carriageways).
     max_speed : float
         [m/s] Bounds plausible routes between fixes (``max_speed * dt + 2 * radius``) and the route searches.
     min_sigma, min_beta, min_radius : float
@@ -397,6 +400,8 @@ class MapMatcher:
     max_dropped : float
         Most fixes of one trace that may be dropped as outliers to mend breaks: a count when >= 1, else a
         share of the trace's fixes (default 10%); further breaks split the trace.
+    max_run : int
+        Longest run of consecutive fixes dropped together as outliers to mend one break (default 3).
     """
 
     def __init__(
@@ -407,13 +412,14 @@ class MapMatcher:
         beta: float | None = None,
         radius: float | None = None,
         thin: bool = True,
-        max_candidates: int = 8,
+        max_candidates: int = 32,
         max_speed: float = 50.0,
         min_sigma: float = 3.0,
         min_beta: float = 2.0,
         min_radius: float = 50.0,
         uturn_penalty: float = 100.0,
         max_dropped: float = 0.1,
+        max_run: int = 3,
     ) -> None:
         from drive_irl.validate import finite_float, optional, positive_float, positive_int
 
@@ -425,6 +431,7 @@ class MapMatcher:
             positive_float("max_speed", max_speed)
             positive_float("min_sigma", min_sigma)
             finite_float("max_dropped", max_dropped, min=0.0)
+            positive_int("max_run", max_run)
         except DriveIRLError as exc:
             raise TraceError(str(exc)) from None
         self.net = load_network(net) if isinstance(net, (str, os.PathLike)) else net
@@ -438,7 +445,7 @@ class MapMatcher:
         self.sigma, self.beta, self.radius, self.thin = sigma, beta, radius, thin
         self.max_candidates, self.max_speed, self.min_sigma = max_candidates, max_speed, min_sigma
         self.min_beta, self.min_radius, self.uturn_penalty = min_beta, min_radius, uturn_penalty
-        self.max_dropped = max_dropped
+        self.max_dropped, self.max_run = max_dropped, max_run
         graph = self.net.graph.tocoo(copy=True)
         rev = getattr(self.net, "reverse", None)
         if rev is not None and uturn_penalty > 0:
@@ -550,8 +557,13 @@ class MapMatcher:
         pt, e, d, pos = pt[keep], e[keep], d[keep], pos[keep]
         o = np.lexsort((d, pt))
         pt, e, d, pos = pt[o], e[o], d[o], pos[o]
+        # Rank by distinct distance (1 cm), not by link: near a junction every link at the node is equally near,
+        # and ranking links would let the links of one node fill the K places and push the driven road out
+        # (kubicka 00000016: the true link was 9th at 25 m behind three links of one node at 12 m).
+        new_d = np.concatenate([[True], (pt[1:] != pt[:-1]) | (np.round(d[1:], 2) != np.round(d[:-1], 2))])
+        dense = np.cumsum(new_d)
         start = np.searchsorted(pt, np.arange(P))
-        rank = np.arange(len(pt)) - start[pt]
+        rank = dense - dense[start[pt]]
         keep = rank < self.max_candidates
         pt, e, d, pos = pt[keep], e[keep], d[keep], pos[keep]
         cuts = np.searchsorted(pt, np.arange(1, P))
@@ -730,23 +742,31 @@ class MapMatcher:
                 kept.append(j), deltas.append(new), backs.append(best), gaps.append(gap)
                 j += 1
                 continue
-            if dropped < budget:
-                # The previous fix an outlier? Then j is reachable from the one before it.
-                if len(kept) >= 2:
-                    new2, best2, gap2 = step(kept[-2], j, deltas[-2])
-                    if np.isfinite(new2).any():
+            # A run of up to ``max_run`` outliers (multipath near buildings gives runs, not single fixes): the
+            # shortest run whose removal mends the break is dropped. A run may hold the last kept fixes (``b``
+            # of them) and the next ones (``f``): the fixes before the break are tried first.
+            mended = False
+            for run in range(1, self.max_run + 1):
+                if dropped + run > budget or mended:
+                    break
+                for b in range(min(run, len(kept) - 1), -1, -1):
+                    f = run - b
+                    if j + f >= P:
+                        continue
+                    new2, best2, gap2 = step(kept[-1 - b], j + f, deltas[-1 - b])
+                    if not np.isfinite(new2).any():
+                        continue
+                    for _ in range(b):
                         status[fixes[kept[-1]]] = "outlier"
                         kept.pop(), deltas.pop(), backs.pop(), gaps.pop()
-                        kept.append(j), deltas.append(new2), backs.append(best2), gaps.append(gap2)
-                        dropped += 1
-                        j += 1
-                        continue
-                # Fix j an outlier? Then the next fix is reachable from the last kept one.
-                if j + 1 < P and np.isfinite(step(kept[-1], j + 1, deltas[-1])[0]).any():
-                    status[fixes[j]] = "outlier"
-                    dropped += 1
-                    j += 1
-                    continue
+                    status[fixes[j:j + f]] = "outlier"
+                    kept.append(j + f), deltas.append(new2), backs.append(best2), gaps.append(gap2)
+                    dropped += run
+                    j += f + 1
+                    mended = True
+                    break
+            if mended:
+                continue
             # No plausible route: allow any route (the trace has a gap, or the last fixes sat on a wrong road
             # that the decoding can still leave); a transition of any length is then merely improbable.
             new, best, gap = step(kept[-1], j, deltas[-1], uncapped=True)

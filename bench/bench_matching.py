@@ -17,8 +17,11 @@ candidate radius, the same as drive_irl's minimum) and ``fillGaps`` 5000 m; leuv
 DistanceMatcher gets ``max_dist`` 50 m, ``obs_noise`` 10 m, non-emitting states on.
 
 Columns: mean edge-set Jaccard, exact-route share, Newson & Krumm's route mismatch fraction ((length added +
-length missed) / true length), rejected (traces with no route), traces per second (matching only; building
-the matcher's network is timed apart, ``build s``). A trace a matcher rejects or fails on counts as Jaccard 0,
+length missed) / true length, in metres of the drawn links: Beijing's ``length`` column is "scaled by some
+parameter" (its README) and a quarter of its links are shorter than the straight line between their nodes, so
+the links' polyline lengths are used, for every matcher alike), rejected (traces with no route), traces per second (matching only; building
+the matcher's network is timed apart, ``build s``; ``cpu s`` is the process CPU time of the matching, which
+shared cores inflate less than wall time). A trace a matcher rejects or fails on counts as Jaccard 0,
 mismatch 1; so does a peer taking longer on one trace than the larger of ``--peer-timeout`` seconds and
 ``--peer-per-fix`` seconds per fix (counted apart as
 "timeouts": sumolib's path search is pure Python and slow on the 70,000-edge Beijing graph).
@@ -133,6 +136,14 @@ def _time_limit(seconds: int):
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, old)
+
+
+def _lengths(case: dict, cache: dict) -> dict[str, float]:
+    """Edge id -> length [m] of the drawn link (see the module docstring), the same for every matcher."""
+    if case["key"] not in cache:
+        net = network_from_tables(case["links"], case["nodes"], name=case["key"])
+        cache[case["key"]] = dict(zip(net.edge_ids, net.length.tolist()))
+    return cache[case["key"]]
 
 
 def run_ours(case: dict, cache: dict) -> tuple[dict, float, float]:
@@ -252,20 +263,26 @@ def main() -> None:
         except ImportError:
             print("leuvenmapmatching is not installed: left out", file=sys.stderr)
     caches: dict[str, dict] = {k: {} for _, k in matchers}
+    length_cache: dict[str, dict] = {}
     acc: dict[tuple[str, str], dict] = {}
+    res = ROOT / "bench" / "results"
+    res.mkdir(parents=True, exist_ok=True)
+    name = args.out + ("_quick" if args.quick else "") + ("_ours" if args.no_leuven and args.no_sumolib else "")
     with tempfile.TemporaryDirectory() as tmpd:
         tmp = Path(tmpd)
         for case in cases:
-            lengths = dict(zip(case["links"]["id"].astype(str), case["links"]["length"].astype(float)))
+            lengths = _lengths(case, length_cache)
             for label, key in matchers:
+                c0 = time.process_time()
                 if key == "ours":
                     pred, build, match = run_ours(case, caches[key])
                 elif key == "sumolib":
                     pred, build, match = run_sumolib(case, caches[key], tmp)
                 else:
                     pred, build, match = run_leuven(case, caches[key])
+                cpu = time.process_time() - c0
                 a = acc.setdefault((case["set"], label), {"J": [], "exact": [], "mis": [], "rejected": 0, "n": 0,
-                                                          "build": 0.0, "match": 0.0})
+                                                          "build": 0.0, "match": 0.0, "cpu": 0.0})
                 for tid, truth in case["truth"].items():
                     r = route_accuracy({tid: pred[tid]} if tid in pred else {}, {tid: truth}, lengths=lengths)
                     a["J"].append(r["jaccard"])
@@ -275,31 +292,63 @@ def main() -> None:
                     a["n"] += 1
                 a["build"] += build
                 a["match"] += match
+                a["cpu"] += cpu
                 print(f"{case['set']:<22} {case['key']:<9} {label:<18} J={np.mean(a['J']):.3f} "
                       f"({a['n']} traces so far) {match:.1f} s", file=sys.stderr, flush=True)
-    rows = []
-    for (s, label), a in acc.items():
-        rows.append({"set": s, "matcher": label, "traces": a["n"], "jaccard": float(np.mean(a["J"])),
-                     "exact": float(np.mean(a["exact"])), "mismatch": float(np.mean(a["mis"])),
-                     "rejected": a["rejected"], "timeouts": TIMEOUTS.get(f"{s}|{label}", 0), "traces_per_s": a["n"] / max(a["match"], 1e-9),
-                     "build_s": a["build"]})
-    df = pd.DataFrame(rows)
-    lines = ["| set | matcher | traces | mean Jaccard | exact | mismatch | rejected (timeouts) | traces/s | build s |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
-    for r in df.itertuples():
-        lines.append(f"| {r.set} | {r.matcher} | {r.traces} | {r.jaccard:.3f} | {r.exact:.2f} | {r.mismatch:.3f} | "
-                     f"{r.rejected} ({r.timeouts}) | {r.traces_per_s:.2f} | {r.build_s:.1f} |")
+            _write(acc, args, res, name, partial=True)  # a long run leaves what it has measured so far
+    md = _write(acc, args, res, name, partial=False)
+    print(md)
+    print(_headline(acc))
+
+
+def _rows(acc: dict) -> list[dict]:
+    return [{"set": s, "matcher": label, "traces": a["n"], "jaccard": float(np.mean(a["J"])),
+             "exact": float(np.mean(a["exact"])), "mismatch": float(np.mean(a["mis"])), "rejected": a["rejected"],
+             "timeouts": TIMEOUTS.get(f"{s}|{label}", 0), "traces_per_s": a["n"] / max(a["match"], 1e-9),
+             "build_s": a["build"], "cpu_s": a["cpu"], "per_trace_jaccard": [float(v) for v in a["J"]]}
+            for (s, label), a in acc.items()]
+
+
+def _write(acc: dict, args: argparse.Namespace, res: Path, name: str, *, partial: bool) -> str:
+    rows = _rows(acc)
+    lines = ["| set | matcher | traces | mean Jaccard | exact | mismatch | rejected (timeouts) | traces/s | cpu s | "
+             "build s |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r['set']} | {r['matcher']} | {r['traces']} | {r['jaccard']:.3f} | {r['exact']:.2f} | "
+                     f"{r['mismatch']:.3f} | {r['rejected']} ({r['timeouts']}) | {r['traces_per_s']:.2f} | "
+                     f"{r['cpu_s']:.1f} | {r['build_s']:.1f} |")
     cmd = "bench/bench_matching.py" + (" --quick" if args.quick else "")
     md = "\n".join([f"Command: `nice .venv/bin/python {cmd}` (peer time limit per trace: the larger of "
-                    f"{args.peer_timeout:g} s and {args.peer_per_fix:g} s per fix)",
-                    "", *lines, ""])
-    print(md)
-    res = ROOT / "bench" / "results"
-    res.mkdir(parents=True, exist_ok=True)
-    name = args.out + ("_quick" if args.quick else "") + ("_ours" if args.no_leuven and args.no_sumolib else "")
+                    f"{args.peer_timeout:g} s and {args.peer_per_fix:g} s per fix)"
+                    + (" -- PARTIAL: the run has not finished" if partial else ""), "", *lines, ""])
     (res / f"{name}.md").write_text(md)
-    (res / f"{name}.json").write_text(json.dumps({"quick": args.quick, "nominal_dt_beijing_s": NOMINAL_DT,
-                                                  "rows": rows}, indent=1))
+    (res / f"{name}.json").write_text(json.dumps({"quick": args.quick, "partial": partial,
+                                                  "nominal_dt_beijing_s": NOMINAL_DT, "rows": rows}, indent=1))
+    return md
+
+
+def _headline(acc: dict) -> str:
+    """The issue's targets: kubicka mean Jaccard >= 0.97 with no track rejected; at 30 s better than both peers
+    on every column (higher Jaccard and exact share, lower mismatch, more traces/s)."""
+    rows = {(r["set"], r["matcher"]): r for r in _rows(acc)}
+    out = ["headline:"]
+    k = rows.get(("kubicka 1 Hz", "drive_irl"))
+    if k:
+        ok = k["jaccard"] >= 0.97 and k["rejected"] == 0
+        out.append(f"  kubicka 1 Hz: drive_irl mean Jaccard {k['jaccard']:.3f}, {k['rejected']} of {k['traces']} "
+                   f"rejected -> target (>= 0.97, none rejected) {'MET' if ok else 'NOT MET'}")
+    for s in sorted({s for s, _ in rows if s.endswith(" 30 s")}):
+        ours = rows.get((s, "drive_irl"))
+        peers = [r for (s2, m), r in rows.items() if s2 == s and m != "drive_irl"]
+        if not ours or not peers:
+            continue
+        cols = []
+        for col, better in (("jaccard", max), ("exact", max), ("mismatch", min), ("traces_per_s", max)):
+            best_peer = better(r[col] for r in peers)
+            won = ours[col] > best_peer if better is max else ours[col] < best_peer
+            cols.append(f"{col} {ours[col]:.3f} vs best peer {best_peer:.3f} {'better' if won else 'NOT better'}")
+        out.append(f"  {s}: " + "; ".join(cols))
+    return "\n".join(out)
 
 
 if __name__ == "__main__":

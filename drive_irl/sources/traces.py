@@ -694,11 +694,13 @@ class MapMatcher:
         cands = [cand_of[i] for i in kept_fix]
         # A fix on a node is as near the links entering it as the links leaving it. At the start of a trip it
         # is on the link that leaves, at the end on the link that enters (else the route gains a link the
-        # driver never drove): a millimetre breaks the tie.
-        e0, d0, p0 = cands[0]
-        cands[0] = (e0, d0 + 1e-3 * (p0 >= self.net.length[e0] - 0.5), p0)
-        e1, d1, p1 = cands[-1]
-        cands[-1] = (e1, d1 + 1e-3 * (p1 <= 0.5), p1)
+        # driver never drove). The tie is broken in the log-probability (1e-3), not by moving the fix: the
+        # route distances differ by rounding (~1e-6 m) between the two, which a tiny distance would not beat.
+        tie = {j: np.zeros(len(cands[j][0])) for j in (0, len(cands) - 1)}
+        e0, _, p0 = cands[0]
+        tie[0] -= 1e-3 * (p0 >= self.net.length[e0] - 0.5)
+        e1, _, p1 = cands[-1]
+        tie[len(cands) - 1] -= 1e-3 * (p1 <= 0.5)
         P = len(fixes)
         length = self.net.length
         tf, xf = t[fixes], xy[fixes]
@@ -727,9 +729,9 @@ class MapMatcher:
             score = delta[:, None] + logt
             best = np.argmax(score, axis=0)
             cols = np.arange(len(eb))
-            return score[best, cols] - 0.5 * (db / sigma) ** 2, best, gap[best, cols]
+            return score[best, cols] - 0.5 * (db / sigma) ** 2 + tie.get(j, 0.0), best, gap[best, cols]
 
-        emis = lambda j: -0.5 * (cands[j][1] / sigma) ** 2
+        emis = lambda j: -0.5 * (cands[j][1] / sigma) ** 2 + tie.get(j, 0.0)
         budget = self.max_dropped if self.max_dropped >= 1 else int(self.max_dropped * len(live))
         dropped = bridged = 0
         # chains: list of [kept positions, deltas, backs, gaps]; a new chain starts at an unmendable break.

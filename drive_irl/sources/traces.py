@@ -399,7 +399,7 @@ class MapMatcher:
         Extra route length [m] charged for a turn onto the link's reverse (a U-turn at a node).
     max_dropped : float
         Most fixes of one trace that may be dropped as outliers to mend breaks: a count when >= 1, else a
-        share of the trace's fixes (default 10%); further breaks split the trace.
+        share of the trace's fixes (default 10%, and at least ``max_run``); further breaks split the trace.
     max_run : int
         Longest run of consecutive fixes dropped together as outliers to mend one break (default 3).
     """
@@ -732,7 +732,12 @@ class MapMatcher:
             return score[best, cols] - 0.5 * (db / sigma) ** 2 + tie.get(j, 0.0), best, gap[best, cols]
 
         emis = lambda j: -0.5 * (cands[j][1] / sigma) ** 2 + tie.get(j, 0.0)
-        budget = self.max_dropped if self.max_dropped >= 1 else int(self.max_dropped * len(live))
+        # A share allows at least one run of outliers: on a short sparse trace (26 fixes at 30 s) 10% is 2
+        # fixes, fewer than one multipath run.
+        if self.max_dropped >= 1 or self.max_dropped == 0:
+            budget = int(self.max_dropped)
+        else:
+            budget = max(self.max_run, int(self.max_dropped * len(live)))
         dropped = bridged = 0
         # chains: list of [kept positions, deltas, backs, gaps]; a new chain starts at an unmendable break.
         chains = [[[0], [emis(0)], [], []]]
@@ -746,27 +751,30 @@ class MapMatcher:
                 continue
             # A run of up to ``max_run`` outliers (multipath near buildings gives runs, not single fixes): the
             # shortest run whose removal mends the break is dropped. A run may hold the last kept fixes (``b``
-            # of them) and the next ones (``f``): the fixes before the break are tried first.
+            # of them) and the next ones (``f``); of the runs of one length the most probable mend is taken.
             mended = False
             for run in range(1, self.max_run + 1):
-                if dropped + run > budget or mended:
+                if dropped + run > budget:
                     break
+                options = []
                 for b in range(min(run, len(kept) - 1), -1, -1):
                     f = run - b
-                    if j + f >= P:
-                        continue
-                    new2, best2, gap2 = step(kept[-1 - b], j + f, deltas[-1 - b])
-                    if not np.isfinite(new2).any():
-                        continue
-                    for _ in range(b):
-                        status[fixes[kept[-1]]] = "outlier"
-                        kept.pop(), deltas.pop(), backs.pop(), gaps.pop()
-                    status[fixes[j:j + f]] = "outlier"
-                    kept.append(j + f), deltas.append(new2), backs.append(best2), gaps.append(gap2)
-                    dropped += run
-                    j += f + 1
-                    mended = True
-                    break
+                    if j + f < P:
+                        new2, best2, gap2 = step(kept[-1 - b], j + f, deltas[-1 - b])
+                        if np.isfinite(new2).any():
+                            options.append((float(new2.max()), b, f, new2, best2, gap2))
+                if not options:
+                    continue
+                _, b, f, new2, best2, gap2 = max(options, key=lambda o: o[0])
+                for _ in range(b):
+                    status[fixes[kept[-1]]] = "outlier"
+                    kept.pop(), deltas.pop(), backs.pop(), gaps.pop()
+                status[fixes[j:j + f]] = "outlier"
+                kept.append(j + f), deltas.append(new2), backs.append(best2), gaps.append(gap2)
+                dropped += run
+                j += f + 1
+                mended = True
+                break
             if mended:
                 continue
             # No plausible route: allow any route (the trace has a gap, or the last fixes sat on a wrong road

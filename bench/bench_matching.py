@@ -26,7 +26,7 @@ mismatch 1; so does a peer taking longer on one trace than the larger of ``--pee
 ``--peer-per-fix`` seconds per fix (counted apart as
 "timeouts": sumolib's path search is pure Python and slow on the 70,000-edge Beijing graph).
 
-    nice .venv/bin/python bench/bench_matching.py [--quick] [--no-leuven] [--no-sumolib]
+    nice .venv/bin/python bench/bench_matching.py [--quick] [--sets GLOB] [--no-leuven] [--no-sumolib]
 
 Writes bench/results/bench_matching.{json,md}.
 """
@@ -245,13 +245,23 @@ def main() -> None:
     ap.add_argument("--peer-timeout", type=float, default=30.0,
                     help="peers' time limit per trace [s] (default 30), or --peer-per-fix times its fixes if more")
     ap.add_argument("--peer-per-fix", type=float, default=0.15, help="peers' time limit per fix [s] (default 0.15)")
+    ap.add_argument("--sets", default="*", help="only the sets whose name matches this glob, e.g. 'beijing * 30 s' "
+                    "(default: all)")
     ap.add_argument("--out", default="bench_matching", help="result name under bench/results")
     args = ap.parse_args()
     PEER_TIMEOUT[:] = [args.peer_timeout, args.peer_per_fix]
     data = Path(args.data)
     if not data.is_dir():
         data = Path("/work/shared/data/real")
-    cases = kubicka_cases(data, args.quick) + beijing_cases(data, args.quick, [10, 30] if args.quick else [10, 30, 60])
+    import fnmatch
+
+    every = [10, 30] if args.quick else [10, 30, 60]
+    want = lambda s: fnmatch.fnmatch(s, args.sets)
+    cases = ((kubicka_cases(data, args.quick) if want("kubicka 1 Hz") else [])
+             + [c for c in (beijing_cases(data, args.quick, every) if any(want(f"beijing {k} {e} s") for k in
+                ("set60", "sparse") for e in every) else []) if want(c["set"])])
+    if not cases:
+        raise SystemExit(f"--sets {args.sets!r} matches no set")
     matchers = [("drive_irl", "ours")]
     if not args.no_sumolib:
         matchers.append(("sumolib mapTrace", "sumolib"))
@@ -317,7 +327,7 @@ def _write(acc: dict, args: argparse.Namespace, res: Path, name: str, *, partial
         lines.append(f"| {r['set']} | {r['matcher']} | {r['traces']} | {r['jaccard']:.3f} | {r['exact']:.2f} | "
                      f"{r['mismatch']:.3f} | {r['rejected']} ({r['timeouts']}) | {r['traces_per_s']:.2f} | "
                      f"{r['cpu_s']:.1f} | {r['build_s']:.1f} |")
-    cmd = "bench/bench_matching.py" + (" --quick" if args.quick else "")
+    cmd = "bench/bench_matching.py" + (" --quick" if args.quick else "") + (f" --sets '{args.sets}'" if args.sets != "*" else "") + (" --no-leuven" if args.no_leuven else "") + (" --no-sumolib" if args.no_sumolib else "")
     md = "\n".join([f"Command: `nice .venv/bin/python {cmd}` (peer time limit per trace: the larger of "
                     f"{args.peer_timeout:g} s and {args.peer_per_fix:g} s per fix)"
                     + (" -- PARTIAL: the run has not finished" if partial else ""), "", *lines, ""])

@@ -321,8 +321,8 @@ def _rows(acc: dict) -> list[dict]:
 
 def _write(acc: dict, args: argparse.Namespace, res: Path, name: str, *, partial: bool) -> str:
     rows = _rows(acc)
-    lines = ["| set | matcher | traces | mean Jaccard | exact | mismatch | rejected (timeouts) | traces/s | cpu s | "
-             "build s |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = [("| set | matcher | traces | mean Jaccard | exact | mismatch | rejected (timeouts) | traces/s | cpu s | "
+              "build s |"), "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         lines.append(f"| {r['set']} | {r['matcher']} | {r['traces']} | {r['jaccard']:.3f} | {r['exact']:.2f} | "
                      f"{r['mismatch']:.3f} | {r['rejected']} ({r['timeouts']}) | {r['traces_per_s']:.2f} | "

@@ -699,7 +699,7 @@ class MapMatcher:
         tie = {j: np.zeros(len(cands[j][0])) for j in (0, len(cands) - 1)}
         e0, _, p0 = cands[0]
         tie[0] -= 1e-3 * (p0 >= self.net.length[e0] - 0.5)
-        e1, _, p1 = cands[-1]
+        p1 = cands[-1][2]
         tie[len(cands) - 1] -= 1e-3 * (p1 <= 0.5)
         P = len(fixes)
         length = self.net.length

@@ -12,15 +12,18 @@ Every sampler runs 2 chains from the same prior draws; time counts warm-up and s
 ESS is the smallest bulk ESS over the weights (rank-normalised, split chains). The ratio is gradient sampler
 ESS/s over PolicyWalk ESS/s, measured in this one run on this machine.
 
-``--nuts`` adds nutpie's NUTS (https://github.com/pymc-devs/nutpie, Rust; a maintained NUTS that takes a Python
-log density with gradient through ``nutpie.compiled_pyfunc.from_pyfunc``) on the library's own log posterior
-(:func:`drive_irl.irl.bayesian.log_posterior`, the target HMC samples), same chains, draws and seeds as HMC
-(warm-up = its tuning). nutpie runs the Python callback on threads of its own: those get an 64 MiB stack
-(``RUST_MIN_STACK``) because the library's dense LU solve overflows Rust's default 2 MiB thread stack.
-``--nuts`` needs ``pip install nutpie`` (not in any extra: it pulls zarr and obstore for a bench-only
-comparison). ``--states N`` sizes the random MDP (default 1000).
+``--nuts`` adds ``fit_bayesian(sampler="nuts")`` (nutpie's NUTS, https://github.com/pymc-devs/nutpie, on the same
+log posterior as HMC; :mod:`drive_irl.irl.bayes_nuts`), same chains, draws, warm-up and seed as HMC (warm-up = its
+tuning); it needs nutpie (the ``bayes`` extra). ``--samplers hmc`` with ``--nuts`` runs only HMC and NUTS, the
+ratios then being NUTS over HMC. Every row has wall *and* CPU seconds (``time.process_time`` of this process,
+nutpie's sampler thread included) and ESS per each, since wall time on a shared machine says little.
+``--states N`` sizes the random MDP (default 1000).
 
-    nice .venv/bin/python bench/bench_bayesian.py [--quick] [--part samplers|parallel|all] [--nuts] [--states N] [--skip-driving]
+The HMC vs NUTS comparison in docs/bayesian.md and docs/integrations.md::
+
+    nice .venv/bin/python bench/bench_bayesian.py --part samplers --nuts --samplers hmc --states 50 --scale 0.5
+
+    nice .venv/bin/python bench/bench_bayesian.py [--quick] [--part samplers|parallel|all] [--nuts] [--samplers LIST] [--states N] [--skip-driving]
 
 Parallel chains (``--part parallel``, issue 21): the random-1000 posterior, HMC, 2 chains, run with
 ``workers=1`` (one after the other) and ``workers=2`` (two processes), interleaved and repeated; wall seconds
@@ -43,91 +46,53 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from bayes_common import boltzmann, machine, optimal, random_mdp, rollouts, write_result
 
-from drive_irl.irl.bayesian import BoltzmannModel, fit_bayesian, log_posterior, parse_prior
-
-
-def nuts_fit(mdp, demos, *, alpha: float, samples: int, warmup: int, chains: int = 2, seed: int = 11) -> dict:
-    """nutpie NUTS on the library's log posterior; summary numbers like fit_bayesian's."""
-    import os
-
-    os.environ.setdefault("RUST_MIN_STACK", str(64 * 1024 * 1024))  # before nutpie starts its threads
-    import nutpie
-    from nutpie.compiled_pyfunc import from_pyfunc
-
-    from drive_irl.irl.bayes_arviz import ess_bulk, rhat_rank
-
-    model = BoltzmannModel(mdp, demos, prior=parse_prior("gaussian:0,1"), alpha=alpha)
-    f = log_posterior(model)
-
-    def make_logp_fn():
-        def logp(x, **_):
-            lp, g = f(np.array(x, dtype=np.float64))
-            if not np.isfinite(lp):
-                raise ValueError("log density is not finite")  # nutpie rejects the point
-            return lp, np.ascontiguousarray(g, dtype=np.float64)
-        return logp
-
-    def make_expand_fn(seed1, seed2, chain):
-        def expand(x, **_):
-            return {"theta": np.asarray(f.to_params(np.asarray(x, dtype=np.float64))[0], dtype=np.float64)}
-        return expand
-
-    # start every chain from a prior draw, as fit_bayesian does
-    cm = from_pyfunc(f.dim, make_logp_fn, make_expand_fn, [np.dtype("float64")], [(model.K,)], ["theta"],
-                     make_initial_point_fn=lambda s: np.random.default_rng([seed, s]).normal(size=f.dim))
-    t0 = time.perf_counter()
-    idata = nutpie.sample(cm, draws=samples, tune=warmup, chains=chains, cores=1, seed=seed, progress_bar=False)
-    secs = time.perf_counter() - t0
-    th = idata.posterior["theta"].values  # (chain, draw, K)
-    ss = idata.sample_stats
-    return {"seconds": secs, "theta": th, "min_ess": float(np.nanmin(ess_bulk(th))),
-            "max_rhat": float(np.nanmax(rhat_rank(th))), "mdp_solves": model.n_solves,
-            "evaluations": model.n_evaluations, "divergent": int(ss["diverging"].values.sum()),
-            "mean_tree_size": float(ss["n_steps"].values.mean()) if "n_steps" in ss else None,
-            "step_size": float(ss["step_size"].values.mean()) if "step_size" in ss else None}
+from drive_irl.irl.bayesian import fit_bayesian
 
 
 def run_case(name: str, mdp, demos, theta_true, *, alpha: float, pw_samples: int, hmc_samples: int,
-             mala_samples: int, nuts: bool = False) -> dict:
+             mala_samples: int, nuts: bool = False, samplers: tuple[str, ...] = ("policywalk", "hmc", "mala")) -> dict:
     out = {"case": name, "n_states": mdp.n_states, "n_features": mdp.n_features,
            "n_decisions": int(sum(len(a) for a in demos.actions)), "samplers": {}}
     configs = [("policywalk", dict(sampler="policywalk", samples=pw_samples, warmup=pw_samples // 3)),
                ("hmc", dict(sampler="hmc", samples=hmc_samples, warmup=hmc_samples // 2, n_leapfrog=8)),
-               ("mala", dict(sampler="mala", samples=mala_samples, warmup=mala_samples // 2))]
+               ("mala", dict(sampler="mala", samples=mala_samples, warmup=mala_samples // 2)),
+               # fit_bayesian(sampler="nuts"): nutpie on the same posterior, chains, draws, warm-up and seed as HMC
+               ("nuts (nutpie)", dict(sampler="nuts", samples=hmc_samples, warmup=hmc_samples // 2))]
+    configs = [c for c in configs if c[0].split()[0] in samplers or (nuts and c[0].startswith("nuts"))]
     means = {}
     for label, kw in configs:
+        c0 = time.process_time()
         res = fit_bayesian(mdp, demos, prior="gaussian:0,1", chains=2, alpha=alpha, seed=11, compute_map=False,
                            **kw)
+        cpu = time.process_time() - c0  # this process's CPU (nutpie's thread included): fair on a loaded machine
         s = res.summary
         secs = s["seconds"]
         ess = s["min_ess"] or 0.0
         means[label] = res.reward.weights
+        info = s["chain_info"]
         out["samplers"][label] = {
-            "draws_per_chain": kw["samples"], "warmup": kw["warmup"], "seconds": secs, "min_ess": ess,
-            "ess_per_second": ess / secs, "mdp_solves": s["mdp_solves"], "linear_solves": s["evaluations"],
+            "draws_per_chain": kw["samples"], "warmup": kw["warmup"], "seconds": secs, "cpu_seconds": cpu,
+            "min_ess": ess, "ess_per_second": ess / secs, "ess_per_cpu_second": ess / cpu,
+            "divergent": int(sum(c.get("divergent", 0) for c in info)),
+            "mean_tree_size": float(np.mean([c["mean_tree_size"] for c in info])) if label.startswith("nuts") else None,
+            "mdp_solves": s["mdp_solves"], "linear_solves": s["evaluations"],
             "ess_per_1000_solves": 1000 * ess / max(s["mdp_solves"], 1), "max_rhat": s["max_rhat"],
             "accept_rate": [c["accept_rate"] for c in s["chain_info"]], "excluded": s["excluded"],
             "delta": s["chain_info"][0].get("delta"), "step_size": s["chain_info"][0].get("step_size"),
             "mean": res.reward.weights.tolist(),
             "sd": [s["weights"][n]["sd"] for n in mdp.feature_names]}
         print(name, label, {k: v for k, v in out["samplers"][label].items() if k not in ("mean", "sd")}, flush=True)
-    if nuts:
-        r = nuts_fit(mdp, demos, alpha=alpha, samples=hmc_samples, warmup=hmc_samples // 2)
-        th = r.pop("theta")
-        flat = th.reshape(-1, th.shape[-1])
-        out["samplers"]["nuts (nutpie)"] = {
-            "draws_per_chain": hmc_samples, "warmup": hmc_samples // 2, "seconds": r["seconds"],
-            "min_ess": r["min_ess"], "ess_per_second": r["min_ess"] / r["seconds"], "mdp_solves": r["mdp_solves"],
-            "linear_solves": r["evaluations"], "ess_per_1000_solves": 1000 * r["min_ess"] / max(r["mdp_solves"], 1),
-            "max_rhat": r["max_rhat"], "divergent": r["divergent"], "mean_tree_size": r["mean_tree_size"],
-            "step_size": r["step_size"], "mean": flat.mean(axis=0).tolist(), "sd": flat.std(axis=0, ddof=1).tolist()}
-        print(name, "nuts", r, flush=True)
-    pw = out["samplers"]["policywalk"]
-    for label in [k for k in out["samplers"] if k != "policywalk"]:
+    # ratios against the first sampler run (PolicyWalk in the full bench, HMC with --samplers hmc --nuts)
+    base_label = next(iter(out["samplers"]))
+    pw = out["samplers"][base_label]
+    out["baseline"] = base_label
+    for label in [k for k in out["samplers"] if k != base_label]:
         g = out["samplers"][label]
-        g["ratio_ess_per_second_vs_policywalk"] = g["ess_per_second"] / pw["ess_per_second"] if pw["ess_per_second"] else None
-        # same posterior? difference of means in units of the posterior sd
-        g["max_mean_diff_in_sd"] = float(np.max(np.abs(np.array(g["mean"]) - np.array(pw["mean"])) / np.array(g["sd"])))
+        g["ratio_ess_per_second_vs_baseline"] = g["ess_per_second"] / pw["ess_per_second"] if pw["ess_per_second"] else None
+        g["ratio_ess_per_cpu_second_vs_baseline"] = (g["ess_per_cpu_second"] / pw["ess_per_cpu_second"]
+                                                     if pw["ess_per_cpu_second"] else None)
+        # same posterior? difference of means in units of the baseline's posterior sd
+        g["max_mean_diff_in_sd"] = float(np.max(np.abs(np.array(g["mean"]) - np.array(pw["mean"])) / np.array(pw["sd"])))
     out["theta_true"] = list(map(float, theta_true))
     return out
 
@@ -193,10 +158,21 @@ def main() -> None:
     ap.add_argument("--scale", type=float, default=1.0, help="multiply every chain length (0.1 = --quick)")
     ap.add_argument("--nuts", action="store_true", help="also nutpie's NUTS on the same posteriors (needs nutpie)")
     ap.add_argument("--states", type=int, default=1000, help="states of the random MDP (default 1000)")
+    ap.add_argument("--samplers", default="policywalk,hmc,mala",
+                    help="comma-separated samplers of the samplers part (policywalk, hmc, mala; --nuts adds nuts); "
+                         "ratios are against the first")
     ap.add_argument("--part", choices=["samplers", "parallel", "all"], default="all",
                     help="samplers: ESS/s of PolicyWalk, HMC, MALA; parallel: 2 chains serial vs 2 processes")
     ap.add_argument("--repeats", type=int, default=2, help="parallel part: interleaved repetitions")
     args = ap.parse_args()
+    samplers = tuple(x.strip() for x in args.samplers.split(",") if x.strip())
+    bad = sorted(set(samplers) - {"policywalk", "hmc", "mala", "nuts"})
+    if bad or not samplers:
+        ap.error(f"--samplers: unknown sampler(s) {bad}; expected some of policywalk, hmc, mala, nuts")
+    if args.nuts or "nuts" in samplers:
+        from drive_irl.irl.bayes_nuts import require_nutpie
+
+        require_nutpie()  # nutpie missing: say so before minutes of sampling
     if args.quick:
         from quick import write_quick
 
@@ -222,32 +198,38 @@ def main() -> None:
     _, _, Q = optimal(mdp, mdp.reward(theta))
     demos = rollouts(mdp, boltzmann(Q, 2.0), n=args.demos, T=args.steps, seed=6)
     cases.append(run_case(f"random-{args.states}", mdp, demos, theta, alpha=2.0, pw_samples=int(1200 * f),
-                          hmc_samples=int(200 * f), mala_samples=int(800 * f), nuts=args.nuts))
+                          hmc_samples=int(200 * f), mala_samples=int(800 * f), nuts=args.nuts,
+                          samplers=samplers))
     driving_note = ""
     if not args.skip_driving:
         try:
             dmdp, ddemos, w = driving_case(args)
             cases.append(run_case("driving-tiny", dmdp, ddemos, w, alpha=1.0, pw_samples=int(4000 * f),
-                                  hmc_samples=int(200 * f), mala_samples=int(800 * f), nuts=args.nuts))
+                                  hmc_samples=int(200 * f), mala_samples=int(800 * f), nuts=args.nuts,
+                                  samplers=samplers))
         except Exception as exc:  # highway-env missing or failing: say so, do not hide the random-MDP result
             driving_note = f"driving MDP skipped: {type(exc).__name__}: {exc}"
             print(driving_note)
-    lines = ["| posterior | sampler | draws/chain | seconds | min bulk ESS | ESS/s | MDP solves | ESS per 1000 solves "
-             "| max R-hat | ratio ESS/s vs PolicyWalk | mean differs from PolicyWalk's by (sd) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| posterior | sampler | draws/chain | seconds | CPU seconds | min bulk ESS | ESS/s | ESS per CPU s "
+             "| MDP solves | ESS per 1000 solves | divergent | max R-hat | ratio ESS/s (per CPU s) vs first "
+             "| mean differs from the first's by (sd) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in cases:
         for label, s in c["samplers"].items():
-            ratio = s.get("ratio_ess_per_second_vs_policywalk")
+            ratio, rcpu = s.get("ratio_ess_per_second_vs_baseline"), s.get("ratio_ess_per_cpu_second_vs_baseline")
+            rtxt = "" if ratio is None else f"{ratio:.2f}x ({rcpu:.2f}x)"
             lines.append(f"| {c['case']} (S={c['n_states']}, K={c['n_features']}) | {label} | {s['draws_per_chain']} | "
-                         f"{s['seconds']:.1f} | {s['min_ess']:.1f} | {s['ess_per_second']:.2f} | {s['mdp_solves']} | "
-                         f"{s['ess_per_1000_solves']:.1f} | {s['max_rhat']:.3f} | "
-                         f"{'' if ratio is None else format(ratio, '.1f') + 'x'} | "
+                         f"{s['seconds']:.1f} | {s['cpu_seconds']:.1f} | {s['min_ess']:.1f} | {s['ess_per_second']:.2f} | "
+                         f"{s['ess_per_cpu_second']:.2f} | {s['mdp_solves']} | "
+                         f"{s['ess_per_1000_solves']:.1f} | {s['divergent']} | {s['max_rhat']:.3f} | {rtxt} | "
                          f"{format(s['max_mean_diff_in_sd'], '.2f') if 'max_mean_diff_in_sd' in s else ''} |")
     out = {"cases": cases, "driving_note": driving_note, "wall_seconds": time.time() - t0, "machine": machine(),
            "quick": args.quick}
     md = ("# Bayesian IRL samplers: effective samples per second\n\n"
           f"`bench/bench_bayesian.py{' --quick' if args.quick else f' --scale {args.scale}'}"
-          f"{' --nuts' if args.nuts else ''}{f' --states {args.states}' if args.states != 1000 else ''}` on {out['machine']['machine']} "
+          f"{' --nuts' if args.nuts else ''}{f' --states {args.states}' if args.states != 1000 else ''}"
+          f"{f' --samplers {args.samplers}' if args.samplers != 'policywalk,hmc,mala' else ''}"
+          f"{' --skip-driving' if args.skip_driving else ''}` on {out['machine']['machine']} "
           f"({out['machine']['date']}, git {out['machine']['git']}); 2 chains each, times include warm-up.\n\n"
           + "\n".join(lines) + ("\n\n" + driving_note if driving_note else "") + "\n")
     write_result("bench_bayesian" + ("_nuts" if args.nuts else ""), out, md)

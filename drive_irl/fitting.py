@@ -119,14 +119,15 @@ def _fit_maxent(model: DrivingMDP, demos, *, l2: float, progress: Callable | Non
 
 def _fit_bayesian(model: DrivingMDP, demos, *, progress: Callable | None, seed: int = 0, chains: int = 2,
                   samples: int = 1000, prior: str | None = None, trajectory_length: float | None = None,
-                  target_accept: float = 0.75, workers: int = 1, **_: Any) -> tuple[Reward, list, Any]:
+                  target_accept: float = 0.75, workers: int = 1, sampler: str = "hmc",
+                  **_: Any) -> tuple[Reward, list, Any]:
     try:
         from drive_irl.irl import bayesian
     except ImportError as exc:  # pragma: no cover - depends on the optional module being present
         raise DriveIRLError(f"method 'bayesian' is not available: {exc}") from None
     kwargs: dict[str, Any] = {"chains": chains, "samples": samples, "seed": seed,
                               "trajectory_length": trajectory_length, "target_accept": target_accept,
-                              "workers": workers}
+                              "workers": workers, "sampler": sampler}
     if prior is not None:
         kwargs["prior"] = prior
     res = bayesian.fit_bayesian(model.mdp, demos, progress=progress, **kwargs)

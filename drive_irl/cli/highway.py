@@ -81,6 +81,9 @@ def register(reg) -> None:
     p.add_argument("--hidden", default="32,32", help="deep: hidden layer widths (default 32,32)")
     p.add_argument("--iterations", type=int, default=200, help="deep: at most this many L-BFGS iterations")
     p.add_argument("--prior", default=None, help="bayesian: prior spec (see irl/bayesian.py)")
+    p.add_argument("--sampler", default="hmc", choices=["hmc", "nuts", "mala", "policywalk"],
+                   help="bayesian: hmc (default; the library's HMC), nuts (nutpie's No-U-Turn Sampler on the same "
+                        "posterior; the 'bayes' extra), mala or policywalk (Ramachandran & Amir's grid walk)")
     p.add_argument("--chains", type=int, default=2, help="bayesian: chains")
     p.add_argument("--samples", type=int, default=1000, help="bayesian: samples per chain")
     p.add_argument("--trajectory-length", type=float, default=None,
@@ -213,6 +216,12 @@ def _fit(a) -> int:
         finite_float("--holdout", a.holdout, min=0.0, max=1.0, min_open=True, max_open=True)
     finite_float("--horizon", a.horizon, min=0.0, min_open=True)
     finite_float("--decision-every", a.decision_every, min=0.0)
+    if a.method == "bayesian" and a.sampler == "nuts":
+        from drive_irl.irl.bayes_nuts import require_nutpie
+
+        require_nutpie()  # --sampler nuts needs nutpie (the 'bayes' extra): say so before reading or writing
+    if a.method == "bayesian" and a.trajectory_length is not None and a.sampler != "hmc":
+        raise DriveIRLError(f"--trajectory-length is an HMC setting; --sampler is {a.sampler}")
     check_output_dir(a.out, force=a.force)
     df = read_table(a.demos)
     dyn = read_table(a.dynamics) if a.dynamics else None
@@ -239,7 +248,8 @@ def _fit(a) -> int:
 
         workers = a.workers or max(1, min(a.chains, os.cpu_count() or 1))
         kwargs = {"chains": a.chains, "samples": a.samples, "seed": a.seed, "prior": a.prior,
-                  "trajectory_length": a.trajectory_length, "target_accept": a.target_accept, "workers": workers}
+                  "trajectory_length": a.trajectory_length, "target_accept": a.target_accept, "workers": workers,
+                  "sampler": a.sampler}
     deep = a.method == "deep"
     if deep:
         try:

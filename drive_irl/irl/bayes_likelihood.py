@@ -149,6 +149,10 @@ class BoltzmannModel:
         self.n_evaluations = 0
         self._lam: np.ndarray | None = None  # warm start of the adjoint solve
 
+    def reset_warm_start(self) -> None:
+        """Forget the adjoint solve's warm start, so that a chain's numbers do not depend on what ran before."""
+        self._lam = None
+
     @property
     def infer_alpha(self) -> bool:
         return self.alpha_fixed is None

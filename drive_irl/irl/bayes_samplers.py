@@ -484,6 +484,12 @@ def _run_chain(model: BoltzmannModel, *, sampler: str, samples: int, warmup: int
                seed: int, chain: int, theta0: np.ndarray, alpha0: float | None,
                progress: Progress | None = None) -> ChainResult:
     """One chain from a fresh adjoint warm start, drawing from ``default_rng([seed, chain])``."""
+    if sampler == "nuts":
+        # lazy: nutpie is optional, and bayes_nuts imports this module
+        from drive_irl.irl.bayes_nuts import nuts_chain
+
+        return nuts_chain(model, n_samples=samples, n_warmup=warmup, theta0=theta0, alpha0=alpha0,
+                          target_accept=target_accept, seed=seed, chain=chain, progress=progress)
     crng = np.random.default_rng([seed, chain])
     model._lam = None
     if sampler == "policywalk":

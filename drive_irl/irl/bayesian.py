@@ -28,6 +28,9 @@ is fixed, or inferred with a log-normal prior.
   ``theta`` (linear wherever the optimal policy ``pi`` is unique), ``dQ*/dtheta`` is obtained with one adjoint
   (transposed) solve of ``(I - gamma P_pi)``. With ``n_leapfrog=1`` HMC is exactly MALA (Metropolis-adjusted
   Langevin). Step size by dual averaging (Hoffman & Gelman 2014), diagonal mass matrix from warm-up draws.
+* ``sampler="nuts"`` -- the No-U-Turn Sampler of nutpie (a maintained Rust NUTS, the ``bayes`` extra) on the
+  same unconstrained target as HMC (:mod:`drive_irl.irl.bayes_nuts`); it reached 1.4x HMC's effective samples
+  per second in ``bench/bench_bayesian.py --nuts`` (see docs/bayesian.md).
 * :func:`map_estimate` -- L-BFGS-B on the log-posterior with the same gradient.
 
 **Summaries** (:func:`summarize`): mean, sd, MAP, equal-tailed credible intervals, rank-normalised split
@@ -259,7 +262,10 @@ def fit_bayesian(
         Discarded draws per chain (default ``samples // 2``; HMC adapts its step size during these).
     alpha : float, optional
         Fixed demonstrator confidence (> 0); ``None`` infers it (log-normal ``alpha_prior``).
-    sampler : {"hmc", "mala", "policywalk"}
+    sampler : {"hmc", "mala", "policywalk", "nuts"}
+        ``nuts``: nutpie's No-U-Turn Sampler on the same log posterior as HMC (the ``bayes`` extra; see
+        :mod:`drive_irl.irl.bayes_nuts`), tuned for ``warmup`` draws towards ``target_accept``; same result type
+        and ArviZ fields, plus ``tree_depth`` in the sample stats.
     parameterization : {"linear", "state"}
         Linear weights over the MDP's features, or one reward per state (small tabular MDPs).
     q : {"hard", "soft"}
@@ -275,7 +281,7 @@ def fit_bayesian(
         per transition (at most 1000), in posterior standard deviations once the mass matrix is adapted. About 2
         mixes the per-state posteriors of the paper's random MDPs (see :func:`hmc`).
     target_accept : float
-        HMC's (and MALA's) step-size adaptation target, the mean acceptance probability in (0, 1); raise it
+        HMC's (and MALA's, NUTS's) step-size adaptation target, the mean acceptance probability in (0, 1); raise it
         (e.g. 0.9) when a chain reports divergent transitions.
     interval : float
         Credible-interval mass in (0, 1) (default 0.9: the 5 % and 95 % quantiles).
@@ -313,7 +319,9 @@ def fit_bayesian(
     BayesianError
         Before any sampling: non-positive alpha, fewer than 2 chains with ``require_rhat``, a start point outside
         the prior's support, a malformed prior, an undiscounted MDP, demonstrations without a decision,
-        unknown sampler or parameterization, non-positive grid step.
+        unknown sampler or parameterization, non-positive grid step, ``step_size`` with ``sampler="nuts"``.
+    MissingExtraError
+        ``sampler="nuts"`` without nutpie (the ``bayes`` extra).
     DriveIRLError
         Demonstrations that do not fit the MDP.
     """
@@ -325,8 +333,14 @@ def fit_bayesian(
     workers = _check_int("workers", workers, 1)
     if require_rhat and chains < 2:
         raise BayesianError(f"R-hat needs at least 2 chains, got chains={chains} (pass require_rhat=False to run one)")
-    if sampler not in ("hmc", "mala", "policywalk"):
-        raise BayesianError(f"sampler {sampler!r}: expected 'hmc', 'mala' or 'policywalk'")
+    if sampler not in ("hmc", "mala", "policywalk", "nuts"):
+        raise BayesianError(f"sampler {sampler!r}: expected 'hmc', 'mala', 'policywalk' or 'nuts'")
+    if sampler == "nuts":
+        from drive_irl.irl.bayes_nuts import require_nutpie
+
+        require_nutpie()  # the missing extra is named before any MDP solve
+        if step_size is not None:
+            raise BayesianError("step_size is an HMC / MALA setting; NUTS (nutpie) adapts its own step size")
     if not 0.0 < interval < 1.0:
         raise BayesianError(f"interval must lie in (0, 1), got {interval}")
     model = BoltzmannModel(mdp, demos, prior=pr, parameterization=parameterization, alpha=alpha,

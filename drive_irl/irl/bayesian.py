@@ -29,8 +29,8 @@ is fixed, or inferred with a log-normal prior.
   (transposed) solve of ``(I - gamma P_pi)``. With ``n_leapfrog=1`` HMC is exactly MALA (Metropolis-adjusted
   Langevin). Step size by dual averaging (Hoffman & Gelman 2014), diagonal mass matrix from warm-up draws.
 * ``sampler="nuts"`` -- the No-U-Turn Sampler of nutpie (a maintained Rust NUTS, the ``bayes`` extra) on the
-  same unconstrained target as HMC (:mod:`drive_irl.irl.bayes_nuts`); it reached 1.4x HMC's effective samples
-  per second in ``bench/bench_bayesian.py --nuts`` (see docs/bayesian.md).
+  same unconstrained target as HMC (:mod:`drive_irl.irl.bayes_nuts`); its effective samples per second against
+  HMC's: ``bench/bench_bayesian.py --nuts --samplers hmc`` (docs/integrations.md, docs/bayesian.md).
 * :func:`map_estimate` -- L-BFGS-B on the log-posterior with the same gradient.
 
 **Summaries** (:func:`summarize`): mean, sd, MAP, equal-tailed credible intervals, rank-normalised split

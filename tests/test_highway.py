@@ -8,7 +8,7 @@ import pytest
 
 from drive_irl.cli import main
 from drive_irl.reward import load_reward
-from drive_irl.schema import ACTIONS, get_meta, read_table
+from drive_irl.schema import ACTIONS, get_meta, read_table, write_table
 from drive_irl.sources.highway import (
     ExpertPolicy,
     ScenarioError,
@@ -83,11 +83,18 @@ def test_unknown_scenario_style_and_config_key(tmp_path):
         load_style(w)
 
 
-def test_cli_collect_then_fit(tmp_path, capsys):
-    out = tmp_path / "demos.parquet"
+@pytest.fixture(scope="module")
+def collected(tmp_path_factory):
+    """``collect highway`` on tiny: two styles and exploration rows (shared by the fit tests below)."""
+    out = tmp_path_factory.mktemp("collect") / "demos.parquet"
     rc = main(["collect", "highway", "--scenario", "tiny", "--style", "speedy,cautious", "--episodes", "3",
                "--seed", "1", "--explore-episodes", "3", "--out", str(out)])
     assert rc == 0
+    return out
+
+
+def test_cli_collect_then_fit(collected, tmp_path, capsys):
+    out = collected
     df = read_table(out)
     assert set(df["style"]) == {"speedy", "cautious", "explore"}
     assert get_meta(df)["true_weights"]["speedy"]["speed"] == load_style("speedy").weights["speed"]
@@ -98,7 +105,12 @@ def test_cli_collect_then_fit(tmp_path, capsys):
     r = json.loads((tmp_path / "fit" / "speedy.json").read_text())
     assert r["format"] == "drive_irl.reward" and set(r["weights"]) >= {"speed", "collision"}
     assert r["mdp"]["dynamics_from"] == "exploration rows"
-    # deep MaxEnt on the same table: one JSON + network file per group, scoring rows through the network
+
+
+def test_cli_fit_deep_on_a_collected_table(collected, tmp_path, capsys):
+    """Deep MaxEnt on the same table: one JSON + network file per group, scoring rows through the network."""
+    out = collected
+    df = read_table(out)
     rc = main(["fit", "--demos", str(out), "--method", "deep", "--hidden", "4", "--iterations", "5",
                "--out", str(tmp_path / "deep")])
     assert rc == 0
@@ -124,16 +136,24 @@ def test_cli_collect_then_fit(tmp_path, capsys):
     assert np.ptp(deep.score_table(df).to_numpy()) > 0  # a fitted network, not a constant
     assert main(["fit", "--demos", str(out), "--method", "deep", "--hidden", "4,x", "--out", str(tmp_path / "d2")]) == 2
     assert "--hidden: expected comma-separated layer widths" in capsys.readouterr().err
-    # Bayesian IRL with an HMC integration time: the reward JSON records it, and each chain took ceil(T / step)
+
+
+def test_cli_fit_bayesian_on_a_collected_table(collected, tmp_path, capsys):
+    """Bayesian IRL with an HMC integration time: the reward JSON records it, and each chain took ceil(T / step).
+
+    One style (and the exploration rows) is enough for what is checked, and halves the sampling."""
+    df = read_table(collected)
+    out = tmp_path / "cautious.parquet"
+    write_table(df[df["style"] != "speedy"], out)
     rc = main(["fit", "--demos", str(out), "--group-by", "style", "--method", "bayesian", "--samples", "20",
-               "--trajectory-length", "1.0", "--target-accept", "0.9", "--out", str(tmp_path / "bayes")])
+               "--trajectory-length", "0.5", "--target-accept", "0.9", "--out", str(tmp_path / "bayes")])
     assert rc == 0
     printed = capsys.readouterr().out
     assert "2 chains in " in printed and "effective samples per second" in printed  # wall time, worst ESS/s
     b = load_reward(tmp_path / "bayes" / "cautious.json")
-    assert b.provenance["settings"]["trajectory_length"] == 1.0 and b.provenance["settings"]["target_accept"] == 0.9
+    assert b.provenance["settings"]["trajectory_length"] == 0.5 and b.provenance["settings"]["target_accept"] == 0.9
     for info in b.posterior["chain_info"]:
-        assert info["n_leapfrog"] == int(np.ceil(1.0 / info["step_size"]))
+        assert info["n_leapfrog"] == int(np.ceil(0.5 / info["step_size"]))
     # the posterior as ArviZ NetCDF beside the reward, draws per chain with the feature names
     az = pytest.importorskip("arviz")
     idata = az.from_netcdf(tmp_path / "bayes" / "cautious.nc")

@@ -54,13 +54,15 @@ from __future__ import annotations
 
 import time
 import warnings
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
+from drive_irl.irl.bayes_chains import run_chains
 from drive_irl.irl.bayes_diagnostics import (
     ess,
     rhat,
@@ -86,7 +88,6 @@ from drive_irl.irl.bayes_samplers import (
     map_estimate,
     one_blas_thread,
     policy_walk,
-    run_chains,
 )
 from drive_irl.irl.maxent import Demonstrations
 from drive_irl.mdp.tabular import (
@@ -96,24 +97,24 @@ from drive_irl.reward import FeatureSpec, Reward
 from drive_irl.schema import atomic_write
 
 __all__ = [
-    "BayesianError",
-    "Prior",
-    "parse_prior",
     "AlphaPrior",
+    "BayesResult",
+    "BayesianError",
     "BoltzmannModel",
-    "soft_policy_iteration",
-    "Solution",
     "ChainResult",
-    "policy_walk",
+    "Prior",
+    "Solution",
+    "auto_delta",
+    "ess",
+    "fit_bayesian",
     "hmc",
     "log_posterior",
     "map_estimate",
-    "auto_delta",
-    "ess",
+    "parse_prior",
+    "policy_walk",
     "rhat",
+    "soft_policy_iteration",
     "summarize",
-    "BayesResult",
-    "fit_bayesian",
 ]
 
 _RESERVED = ("chain", "draw", "alpha", "log_posterior", "log_likelihood", "accepted", "divergent")

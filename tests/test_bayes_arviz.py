@@ -1,14 +1,25 @@
 """Bayesian IRL with ArviZ: diagnostics agree with the library's own, InferenceData conversion, NetCDF, LOO."""
 
+import importlib.util
+
 import numpy as np
 import pytest
 
-az = pytest.importorskip("arviz", reason="the 'bayes' extra (arviz) is not installed")
+if importlib.util.find_spec("arviz") is None:
+    pytest.skip("the 'bayes' extra (arviz) is not installed", allow_module_level=True)
 
 import reference_diagnostics as own
 from test_bayesian import random_setup
 
 from drive_irl.irl.bayesian import ess, fit_bayesian, rhat
+
+
+@pytest.fixture(scope="module")
+def az():
+    """ArviZ, imported by the tests that use it (6 s of import; collection stays quick on every worker)."""
+    import arviz
+
+    return arviz
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +39,7 @@ def _draws(res, name):
     return np.stack([g[name].to_numpy() for _, g in s.groupby("chain")])
 
 
-def test_own_ess_and_rhat_agree_with_arviz_on_the_samplers_chains(fits):
+def test_own_ess_and_rhat_agree_with_arviz_on_the_samplers_chains(fits, az):
     """Rank-normalised split R-hat (max of bulk and folded) and bulk ESS as in Vehtari et al. 2021: the
     library's retired implementation (tests/reference_diagnostics.py) against ArviZ, and the library's public
     ``ess`` / ``rhat`` (now ArviZ) against ArviZ called directly."""
@@ -50,7 +61,7 @@ def test_own_ess_and_rhat_agree_with_arviz_on_the_samplers_chains(fits):
 
 
 @pytest.mark.parametrize("sampler", ["hmc", "policywalk"])
-def test_inference_data_holds_draws_stats_and_pointwise_loglik(fits, sampler):
+def test_inference_data_holds_draws_stats_and_pointwise_loglik(fits, sampler, az):
     res = fits[sampler]
     idata = res.to_inference_data()
     post = idata.posterior
@@ -80,7 +91,7 @@ def test_inference_data_holds_draws_stats_and_pointwise_loglik(fits, sampler):
     assert len(summ) == len(res.reward.feature_names)
 
 
-def test_netcdf_round_trip(fits, tmp_path):
+def test_netcdf_round_trip(fits, tmp_path, az):
     res = fits["hmc"]
     path = res.save_netcdf(tmp_path / "post.nc")
     back = az.from_netcdf(path)
@@ -103,7 +114,7 @@ def test_missing_arviz_is_one_clear_error(fits, monkeypatch):
         ess(np.random.default_rng(0).normal(size=(2, 100)))
 
 
-def test_compare_two_priors_with_loo(fits):
+def test_compare_two_priors_with_loo(fits, az):
     """What notebook 04 and docs/bayesian.md do: ``az.compare`` (PSIS-LOO) of the same data under two priors.
 
     The ranking is not asserted (both priors fit this small case about equally); what is checked is that the

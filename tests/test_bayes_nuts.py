@@ -1,13 +1,15 @@
 """fit_bayesian(sampler="nuts"): nutpie's NUTS on the library's posterior (drive_irl/irl/bayes_nuts.py)."""
 
+import importlib.util
 import os
 import sys
 
 import numpy as np
 import pytest
 
-pytest.importorskip("nutpie", reason="the 'bayes' extra (nutpie) is not installed")
-pytest.importorskip("arviz", reason="the 'bayes' extra (arviz) is not installed")
+for _extra in ("nutpie", "arviz"):  # found, not imported: collection stays quick on every worker
+    if importlib.util.find_spec(_extra) is None:
+        pytest.skip(f"the 'bayes' extra ({_extra}) is not installed", allow_module_level=True)
 
 from test_bayesian import random_setup
 

@@ -2,9 +2,9 @@
 started from ``notebooks/`` as Jupyter starts them; the committed copies open with their question and carry the
 (small) outputs of a quick run.
 
-Notebooks 01-03 take 5-15 s each on small settings on an idle two-core machine and run in ``make test``; 04
-(Bayesian posteriors, about a minute: six chains of HMC on a driving MDP) and 05 (real-driver transfer, a few
-minutes) are marked ``slow`` and run in CI (``make test-slow``) and ``make test-all``. Their fast stand-ins: the
+Notebooks 02 and 03 take about 10 s each on small settings on an idle two-core machine and run in ``make
+test``; 01 (highway styles, about 25 s), 04 (Bayesian posteriors, about a minute: six chains of HMC on a driving
+MDP) and 05 (real-driver transfer, a few minutes) are marked ``slow`` and run in CI (``make test-slow``) and ``make test-all``. Their fast stand-ins: the
 saved-output checks below, and ``tests/test_bayes_arviz.py`` for what notebook 04 calls (InferenceData, summary,
 ``az.compare``).
 """
@@ -13,14 +13,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import nbformat
 import pytest
-from nbclient import NotebookClient
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 
 
 def _run(name: str, tmp_path: Path, monkeypatch, timeout: int = 600):
+    # imported here: nbformat pulls in jsonschema with its format checkers (seconds), which collection need not pay
+    import nbformat
+    from nbclient import NotebookClient
+
     monkeypatch.setenv("DRIVE_IRL_QUICK", "1")
     monkeypatch.setenv("DRIVE_IRL_NOTEBOOK_OUT", str(tmp_path / "out"))
     monkeypatch.setenv("DRIVE_IRL_CACHE", str(tmp_path / "cache"))
@@ -37,6 +39,7 @@ def _run(name: str, tmp_path: Path, monkeypatch, timeout: int = 600):
     return nb, outputs, images
 
 
+@pytest.mark.slow  # about 25 s idle; tests/test_demo.py runs the same loop (collect, fit, transfer) on tiny
 def test_01_highway_styles(tmp_path, monkeypatch):
     _, outputs, images = _run("01_highway_styles.ipynb", tmp_path, monkeypatch)
     assert len(images) >= 4  # demonstrations, weights, transfer metrics, headway histograms
@@ -72,6 +75,8 @@ def test_04_bayesian_posteriors(tmp_path, monkeypatch):
 
 
 def test_committed_notebooks_open_with_their_question_and_carry_small_outputs():
+    import nbformat
+
     for path in sorted(NOTEBOOKS.glob("*.ipynb")):
         nb = nbformat.read(path, as_version=4)
         first = nb.cells[0]
@@ -95,6 +100,8 @@ def test_05_real_driver_transfer(tmp_path, monkeypatch):
 
 
 def test_05_committed_outputs_show_both_simulators():
+    import nbformat
+
     nb = nbformat.read(NOTEBOOKS / "05_real_driver_transfer.ipynb", as_version=4)
     text = "".join(str(o.get("data", {}).get("text/markdown", "")) + str(o.get("text", ""))
                    for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))

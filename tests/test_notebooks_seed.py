@@ -4,15 +4,16 @@ import os
 import sys
 from pathlib import Path
 
-import nbformat
 import pytest
-from nbclient import NotebookClient
 
 NOTEBOOK = Path(__file__).resolve().parents[1] / "notebooks" / "seed_reproductions.ipynb"
 
 
 @pytest.mark.slow  # about 20 s idle; each reproduction it runs has its own fast test (tests/test_classic*.py)
 def test_seed_reproductions_notebook_executes(tmp_path, monkeypatch):
+    import nbformat
+    from nbclient import NotebookClient
+
     monkeypatch.setenv("DRIVE_IRL_QUICK", "1")
     monkeypatch.setenv("DRIVE_IRL_NOTEBOOK_OUT", str(tmp_path))
     nb = nbformat.read(NOTEBOOK, as_version=4)

@@ -3,7 +3,6 @@
 import json
 from pathlib import Path
 
-import jsonschema
 import numpy as np
 import pandas as pd
 import pytest
@@ -65,6 +64,8 @@ def test_round_trip_is_exact_and_matches_schema(tmp_path):
     r.weights[0] = 0.1 + 0.2  # not representable in short decimal: the file must keep every bit
     p = r.save(tmp_path / "r.json")
     d = json.loads(p.read_text())
+    import jsonschema  # here, not at the top: with its format checkers it takes seconds to import
+
     jsonschema.validate(d, json.loads(SCHEMA_PATH.read_text()))
     assert d["format_version"] == FORMAT_VERSION
     assert {"drive_irl_version", "date", "method", "data", "settings"} <= set(d["provenance"])

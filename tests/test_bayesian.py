@@ -213,6 +213,7 @@ def test_gradient_sampler_matches_hand_computed_posterior(sampler):
     assert res.predictive[1, 0] == pytest.approx(p_exact, abs=0.02)
 
 
+@pytest.mark.slow  # about 13 s idle; the 1-D quadrature checks of each sampler above stay in the fast suite
 def test_inferred_alpha_matches_two_dimensional_quadrature():
     """(theta, alpha) jointly: gaussian prior on theta, log-normal on alpha, both against 2-D quadrature."""
     mdp, demos = two_state(), two_state_demos()

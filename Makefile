@@ -26,7 +26,7 @@ demo-full: $(STAMP)
 # thread per worker: several OpenBLAS thread pools on two cores spin against each other and made a 401-state
 # solve 30x slower. test-slow: the slow tests but the exploring fuzz runs (make fuzz); test-all: every test. CI (.ci/run) runs test, then test-slow.
 ONE_THREAD := OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
-XDIST ?= -n auto --dist worksteal
+XDIST ?= -n auto
 test: $(STAMP)
 	$(ONE_THREAD) $(BIN)/python -m pytest -q $(XDIST)
 

@@ -278,6 +278,7 @@ def test_drive_equals_the_librarys_closed_loop_evaluation(tmp_path):
     assert 0.0 < got["mean_time_headway"] <= 4.0 and 15.0 <= got["mean_speed"] <= 35.0
 
 
+@pytest.mark.slow  # about 14 s idle; test_duarouter_with_exported_weights_gives_the_librarys_routes checks the export
 def test_fitted_route_model_exported_for_duarouter_reproduces_routes_predict(net, tmp_path):
     """End to end: `routes fit` -> `export --format sumo-weights` -> duarouter = `routes predict`."""
     import pandas as pd

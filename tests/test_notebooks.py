@@ -2,9 +2,8 @@
 started from ``notebooks/`` as Jupyter starts them; the committed copies open with their question and carry the
 (small) outputs of a quick run.
 
-Notebooks 02 and 03 take about 10 s each on small settings on an idle two-core machine and run in ``make
-test``; 01 (highway styles, about 25 s), 04 (Bayesian posteriors, about a minute: six chains of HMC on a driving
-MDP) and 05 (real-driver transfer, a few minutes) are marked ``slow`` and run in CI (``make test-slow``) and ``make test-all``. Their fast stand-ins: the
+Running a notebook takes 10 s (02, 03) to a few minutes (05) on small settings on an idle two-core machine, so
+every run is marked ``slow`` and run in CI (``make test-slow``) and ``make test-all``. Their fast stand-ins: the
 saved-output checks below, and ``tests/test_bayes_arviz.py`` for what notebook 04 calls (InferenceData, summary,
 ``az.compare``).
 """
@@ -48,6 +47,7 @@ def test_01_highway_styles(tmp_path, monkeypatch):
     assert "| speedy | learned |" in text
 
 
+@pytest.mark.slow  # about 10 s idle; the saved-output check below stays in the fast suite
 def test_02_sumo_styles(tmp_path, monkeypatch):
     _, outputs, images = _run("02_sumo_styles.ipynb", tmp_path, monkeypatch)
     assert len(images) >= 3  # behaviour per vType, weights, confusion matrix
@@ -55,6 +55,7 @@ def test_02_sumo_styles(tmp_path, monkeypatch):
     assert "accuracy" in text and "chance 0.33" in text
 
 
+@pytest.mark.slow  # about 9 s idle; the saved-output check below stays in the fast suite
 def test_03_route_prediction(tmp_path, monkeypatch):
     _, outputs, images = _run("03_route_prediction.ipynb", tmp_path, monkeypatch)
     assert len(images) >= 2  # training curves, held-out metrics

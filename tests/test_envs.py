@@ -118,6 +118,7 @@ def test_bad_rewards_and_environments_are_refused():
         env.step(1)
 
 
+@pytest.mark.slow  # about 14 s idle (SB3 import and training); the wrapper's own tests above stay fast
 def test_a_few_hundred_sb3_steps_run_through_the_wrapper():
     sb3 = pytest.importorskip("stable_baselines3", reason="the 'rl' extra (stable-baselines3) is not installed")
     from stable_baselines3.common.env_util import make_vec_env

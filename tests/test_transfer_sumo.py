@@ -21,6 +21,7 @@ def _cache(tmp_path, monkeypatch):
     monkeypatch.setenv("DRIVE_IRL_CACHE", str(tmp_path / "cache"))
 
 
+@pytest.mark.slow  # about 10 s idle (SUMO runs); CI runs it in make test-slow
 def test_cli_end_to_end_on_tiny_writes_report_plots_and_transfer_json(tmp_path, capsys):
     demos, rewards, out = tmp_path / "demos.parquet", tmp_path / "rewards", tmp_path / "rep"
     assert main(["collect", "sumo-ego", "--scenario", "sumo:tiny", "--style", "speedy", "--episodes", "2",

@@ -12,6 +12,7 @@ Baselines: shortest length and fastest free-flow time, on the same trips.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -329,20 +330,8 @@ def predict_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame, *,
     from drive_irl.route_table import coerce_routes, endpoints
 
     probs = encode_trips(net, trips)
-    ok = np.array([p.error is None for p in probs], dtype=bool)
-    o = np.array([p.origin for p in probs], dtype=np.int64)
-    d = np.array([p.dest for p in probs], dtype=np.int64)
-    pred: list[np.ndarray | None] = [None] * len(probs)
-    if ok.any():
-        for i, r in zip(np.flatnonzero(ok), most_likely_routes(net, costs, o[ok], d[ok], search=search)):
-            pred[i] = r
-    errs = []
     orig, dest = endpoints(trips)
-    for i, p in enumerate(probs):
-        if p.error is None and pred[i] is None:
-            p.error = f"destination {dest[i]!r} is not reachable from origin {orig[i]!r}"
-        if p.error is not None:
-            errs.append({"id": p.id, "from": orig[i], "to": dest[i], "error": p.error})
+    pred, errs = _solve_trips(net, costs, probs, orig, dest, search=search)
     keep = np.flatnonzero([p.error is None for p in probs])
     out = trips.iloc[keep].copy()
     out["edges"] = [" ".join(net.edge_ids[k] for k in pred[i]) for i in keep]
@@ -350,6 +339,27 @@ def predict_table(net: RoadNetwork, costs: np.ndarray, trips: pd.DataFrame, *,
         out[c] = pd.NA
     errors = pd.DataFrame(errs, columns=["id", "from", "to", "error"])
     return coerce_routes(out.reset_index(drop=True)), errors
+
+
+def _solve_trips(net: RoadNetwork, costs: np.ndarray, probs: list, orig: Sequence[Any], dest: Sequence[Any], *,
+                 search: str) -> tuple[list[np.ndarray | None], list[dict[str, Any]]]:
+    """Most likely route of every encodable trip of ``probs``; a trip whose destination cannot be reached gets
+    its ``error`` set. Returns ``(pred, errors)``: the route (edge indices) or None per trip, and one
+    ``{id, from, to, error}`` per trip that has no route, in input order."""
+    ok = np.array([p.error is None for p in probs], dtype=bool)
+    o = np.array([p.origin for p in probs], dtype=np.int64)
+    d = np.array([p.dest for p in probs], dtype=np.int64)
+    pred: list[np.ndarray | None] = [None] * len(probs)
+    if ok.any():
+        for i, r in zip(np.flatnonzero(ok), most_likely_routes(net, costs, o[ok], d[ok], search=search)):
+            pred[i] = r
+    errors = []
+    for i, p in enumerate(probs):
+        if p.error is None and pred[i] is None:
+            p.error = f"destination {dest[i]!r} is not reachable from origin {orig[i]!r}"
+        if p.error is not None:
+            errors.append({"id": p.id, "from": orig[i], "to": dest[i], "error": p.error})
+    return pred, errors
 
 
 def predict_records(net: RoadNetwork, costs: np.ndarray, rows: list[dict[str, Any]], *,
@@ -362,22 +372,10 @@ def predict_records(net: RoadNetwork, costs: np.ndarray, rows: list[dict[str, An
     orig = [r["from"] if r["from"] is not None else (r["edges"].split()[0] if r["edges"] else None) for r in rows]
     dest = [r["to"] if r["to"] is not None else (r["edges"].split()[-1] if r["edges"] else None) for r in rows]
     probs = encode_endpoints(net, [r["id"] for r in rows], orig, dest)
-    ok = np.array([p.error is None for p in probs], dtype=bool)
-    o = np.array([p.origin for p in probs], dtype=np.int64)
-    d = np.array([p.dest for p in probs], dtype=np.int64)
-    pred: list[np.ndarray | None] = [None] * len(probs)
-    if ok.any():
-        for i, r in zip(np.flatnonzero(ok), most_likely_routes(net, costs, o[ok], d[ok], search=search)):
-            pred[i] = r
-    routes, errors = [], []
+    pred, errors = _solve_trips(net, costs, probs, orig, dest, search=search)
     ids = net.edge_ids
-    for i, p in enumerate(probs):
-        if p.error is None and pred[i] is None:
-            p.error = f"destination {dest[i]!r} is not reachable from origin {orig[i]!r}"
-        if p.error is not None:
-            errors.append({"id": p.id, "from": orig[i], "to": dest[i], "error": p.error})
-        else:
-            routes.append(dict(rows[i], edges=" ".join(ids[k] for k in pred[i]), **{"from": None, "to": None, "via": None}))
+    routes = [dict(rows[i], edges=" ".join(ids[k] for k in pred[i]), **{"from": None, "to": None, "via": None})
+              for i, p in enumerate(probs) if p.error is None]
     return routes, errors
 
 

@@ -68,7 +68,7 @@ def compact_table(results: dict, *, prefix: str = "", default_label: str = "defa
 
 def quick() -> int:
     """``--quick``: train on ``tiny``, transfer to ``dense``, tiny settings; only the quick JSON is written."""
-    from quick import cpu_seconds, fresh_cache, write_quick
+    from quick import cpu_seconds, fresh_cache, transfer_metrics, write_quick
 
     w0, c0 = time.perf_counter(), cpu_seconds()
     with fresh_cache(), tempfile.TemporaryDirectory(prefix="transfer_quick_") as tmp:
@@ -82,12 +82,7 @@ def quick() -> int:
                                 train_demos=read_table(train / "demos.parquet"), explore_episodes=4,
                                 refine_episodes=2, bootstrap=100, progress=False)
     m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0, "train_wall_s": train_s}
-    for s, by in res["summary"].items():
-        for d in ("expert", "learned", "bc", "default"):
-            e = by.get(d) or {}
-            for k in ("evd", "collision_rate"):
-                if (e.get(k) or {}).get("mean") is not None:
-                    m[f"{s}_{d}_{k}"] = e[k]["mean"]
+    m.update(transfer_metrics(res["summary"]))
     write_quick("transfer", m)  # seconds, EVD and collision rates: lower is better
     print(f"wrote quick metrics ({m['wall_s']:.0f} s wall, {m['cpu_s']:.0f} s CPU)")
     return 0

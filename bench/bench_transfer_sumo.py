@@ -50,7 +50,7 @@ def compact_table(results: dict) -> list[str]:
 
 def quick() -> int:
     """``--quick``: collect, fit and evaluate transfer on ``sumo:tiny``; only the quick JSON is written."""
-    from quick import cpu_seconds, fresh_cache, write_quick
+    from quick import cpu_seconds, fresh_cache, transfer_metrics, write_quick
 
     w0, c0 = time.perf_counter(), cpu_seconds()
     with fresh_cache(), tempfile.TemporaryDirectory(prefix="transfer_sumo_quick_") as tmp:
@@ -67,12 +67,7 @@ def quick() -> int:
             return rc
         res = json.loads((out / "transfer.json").read_text())
     m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0, "train_wall_s": train_s}
-    for s, by in res["summary"].items():
-        for d in ("expert", "learned", "bc", "default"):
-            e = by.get(d) or {}
-            for k in ("evd", "collision_rate"):
-                if (e.get(k) or {}).get("mean") is not None:
-                    m[f"{s}_{d}_{k}"] = e[k]["mean"]
+    m.update(transfer_metrics(res["summary"]))
     write_quick("transfer_sumo", m)  # seconds, EVD and collision rates: lower is better
     print(f"wrote quick metrics ({m['wall_s']:.0f} s wall, {m['cpu_s']:.0f} s CPU)")
     return 0

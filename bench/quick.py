@@ -64,3 +64,16 @@ def fresh_cache() -> Iterator[Path]:
         else:
             os.environ["DRIVE_IRL_CACHE"] = old
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def transfer_metrics(summary: dict) -> dict[str, float]:
+    """``{style}_{driver}_{evd|collision_rate}`` -> mean, from a transfer report's ``summary`` (per style, per
+    driver: expert, learned, bc, default); the quick metrics of both transfer benchmarks."""
+    m = {}
+    for s, by in summary.items():
+        for d in ("expert", "learned", "bc", "default"):
+            e = by.get(d) or {}
+            for k in ("evd", "collision_rate"):
+                if (e.get(k) or {}).get("mean") is not None:
+                    m[f"{s}_{d}_{k}"] = e[k]["mean"]
+    return m

@@ -205,3 +205,39 @@ def test_deep_fit_scales_a_divergent_start_up(monkeypatch):
         rl.log_partition(net, 0.01 * net.turn_costs(np.ones(len(net.feature_names))), np.array([3]))
     reward, curve, _model = R.fit_routes_deep(net, demos, epochs=2, hidden=4)
     assert np.isfinite(curve["loss"]).all() and reward.network["cost_scale"] > 0
+
+
+def test_deep_fit_backs_off_a_learning_rate_that_leaves_the_finite_region():
+    import drive_irl.irl.routes as R
+
+    net = grid_network(4, seed=1)
+    _, demos = _population(net, 10, 2)
+    # without back-off (the former training) lr = 1 steps out of the region of finite path sums
+    with pytest.raises(R.RouteFitError, match="no acceptable step"):
+        R.fit_routes_deep(net, demos, epochs=30, hidden=4, lr=1.0, max_backoffs=0)
+    reward, curve, _model = R.fit_routes_deep(net, demos, epochs=30, hidden=4, lr=1.0)
+    d = reward.extra["diagnostics"]
+    assert d["backoffs"] >= 1 and d["final_lr"] == 1.0 / 2 ** d["backoffs"]
+    assert np.isfinite(curve["loss"]).all()
+    # accepted steps never raise the loss by more than the 10% the guard allows
+    assert (np.diff(curve["loss"]) <= R.DEEP_MAX_INCREASE * curve["loss"].to_numpy()[:-1] + 1e-12).all()
+    # it converges: as low as a well-chosen learning rate gets in the same epochs
+    _, good, _ = R.fit_routes_deep(net, demos, epochs=30, hidden=4, lr=0.1)
+    assert curve["loss"].iloc[-1] < 0.5 * curve["loss"].iloc[0]
+    assert curve["loss"].iloc[-1] <= 1.1 * good["loss"].min()
+
+
+def test_deep_fit_can_start_from_the_linear_model():
+    import drive_irl.irl.routes as R
+
+    net = grid_network(4, seed=1)
+    _, demos = _population(net, 10, 2)
+    reward, curve, _model = R.fit_routes_deep(net, demos, epochs=3, hidden=8, init="linear")
+    d = reward.extra["diagnostics"]
+    assert d["init"] == "linear" and d["linear_evaluations"] > 0
+    # the regression puts the network's start close to the linear optimum: its loss is near the linear loss,
+    # far below the safe start's
+    _, safe, _ = R.fit_routes_deep(net, demos, epochs=1, hidden=8)
+    assert curve["loss"].iloc[0] < d["linear_final_loss"] + 0.1 < safe["loss"].iloc[0]
+    with pytest.raises(R.RouteFitError, match="init"):
+        R.fit_routes_deep(net, demos, init="ols")

@@ -245,7 +245,7 @@ def _initial_weights(net: RoadNetwork) -> np.ndarray:
 
 def _check_fit_options(**opts: Any) -> None:
     """Numeric options of the route fits: finite, in range (a negative l2 rewards huge costs: ~1e20)."""
-    from drive_irl.validate import finite_float, positive_int
+    from drive_irl.validate import finite_float, nonneg_int, positive_int
 
     try:
         for name, v in opts.items():
@@ -253,6 +253,8 @@ def _check_fit_options(**opts: Any) -> None:
                 finite_float(name, v, min=0.0)
             elif name in ("tol", "lr"):
                 finite_float(name, v, min=0.0, min_open=True)
+            elif name == "max_backoffs":
+                nonneg_int(name, v)
             else:
                 positive_int(name, v)
     except DriveIRLError as exc:
@@ -599,6 +601,10 @@ def _fit_link_size(net: RoadNetwork, demos: RouteDemos, *, l2: float, max_iter: 
 
 # --------------------------------------------------------------------------------------------- deep variant
 
+#: :func:`fit_routes_deep` retakes (at half the learning rate) an Adam step that raises the loss by more than
+#: this fraction of the last accepted loss.
+DEEP_MAX_INCREASE = 0.1
+
 
 def fit_routes_deep(
     net: RoadNetwork,
@@ -611,6 +617,8 @@ def fit_routes_deep(
     weight_decay: float = 1e-4,
     seed: int = 0,
     batch_size: int = 64,
+    init: str = "safe",
+    max_backoffs: int = 30,
     progress: Callable[[int, float], None] | None = None,
 ) -> tuple[Reward, pd.DataFrame, Any]:
     """Deep MaxEnt / RHIP (Wulfmeier et al. 2015): a torch MLP maps a turn's features to its cost (softplus >= 0).
@@ -618,18 +626,54 @@ def fit_routes_deep(
     The loss's gradient with respect to each turn cost is ``(observed - expected visits) / N`` (from the same
     batched passes as :func:`fit_routes`); it is back-propagated through the network with Adam.
 
+    MaxEnt's objective is finite only where the costs are large enough for the network's cycles (the path sums
+    converge); an Adam step can leave that region (seen on Beijing's cycles of short links). Training is therefore
+    guarded: when an evaluation diverges (:class:`~drive_irl.mdp.recursive_logit.PathSumDivergence`) or gives a
+    non-finite loss or gradient, the network and the optimiser's moments are restored to the last finite point
+    and the step is retaken with half the learning rate (which stays halved); the finite region is open, so a
+    short enough step from a finite point is finite. A step that raises the loss by more than
+    :data:`DEEP_MAX_INCREASE` (relative) is retaken the same way: the loss is full-batch and deterministic, so
+    such a jump is a step too long (the oscillation of a too-large Adam learning rate, which on MaxEnt usually
+    comes before the step out of the finite region). Gradient clipping would not do this: Adam's step is about
+    ``lr`` per parameter whatever the gradient's scale. Each back-off is recorded (``curve["lr"]``,
+    ``reward.extra["diagnostics"]["backoffs"]``).
+
+    Parameters
+    ----------
+    init : {"safe", "linear"}
+        Starting costs. ``"safe"``: the network's output is scaled to the fastest-path-like costs of
+        :func:`fit_routes`' start (doubled until MaxEnt's path sums are finite). ``"linear"``: first fit linear
+        MaxEnt / RHIP (:func:`fit_routes`, same horizon) and regress the network onto its turn costs, so that
+        the deep model starts at (about) the linear optimum and its epochs refine it.
+    max_backoffs : int
+        Learning-rate halvings allowed before the fit gives up with :class:`RouteFitError` (0: none, the first
+        rejected step is an error).
+
     Returns
     -------
     (reward, curve, model)
         ``reward.network`` holds the architecture and feature scaling; save the state dict with
         :func:`save_deep` (the CLI does). ``reward.weights`` are the least-squares linear summary of the learned
-        costs (for reading, not for prediction).
+        costs (for reading, not for prediction). ``curve`` has one row per epoch: ``iteration, loss, converged,
+        lr, backoffs, seconds``.
+
+    Raises
+    ------
+    RouteFitError
+        For bad options, or when ``max_backoffs`` halvings did not give a finite step.
+    PathSumDivergence
+        If no start with finite path sums was found.
     """
+    import copy
+
     import torch
 
     if horizon is not None and horizon < 1:
         raise RouteFitError("horizon must be >= 1 or None")
-    _check_fit_options(hidden=hidden, epochs=epochs, lr=lr, weight_decay=weight_decay, batch_size=batch_size)
+    if init not in ("safe", "linear"):
+        raise RouteFitError(f"init: expected 'safe' or 'linear', got {init!r}")
+    _check_fit_options(hidden=hidden, epochs=epochs, lr=lr, weight_decay=weight_decay, batch_size=batch_size,
+                       max_backoffs=max_backoffs)
 
     if not isinstance(demos, RouteDemos):
         demos = prepare_demos(net, demos)
@@ -637,8 +681,18 @@ def fit_routes_deep(
     scale = np.maximum(net.features.max(axis=0), 1e-9)
     X = torch.as_tensor(net.features / scale, dtype=torch.float32)
     model = route_mlp(X.shape[1], hidden)
-    # start near the fastest-path costs used by the linear fit, so MaxEnt's values are finite from the start
-    cost_scale = float(np.mean(net.features @ _initial_weights(net))) / float(np.log(2.0))
+    t0 = time.perf_counter()
+    init_info: dict[str, Any] = {"init": init}
+    if init == "linear":
+        lin_fit = fit_routes(net, demos, horizon=horizon, batch_size=batch_size)
+        target = np.maximum(net.features @ lin_fit.reward.weights, COST_FLOOR)
+        cost_scale = float(target.mean()) / float(np.log(2.0))  # softplus(0) = log 2: mean cost at zero output
+        init_info.update(linear_final_loss=lin_fit.diagnostics["final_loss"],
+                         linear_evaluations=lin_fit.diagnostics["evaluations"],
+                         regression_rmse=_regress_costs(model, X, target / cost_scale, seed=seed) * cost_scale)
+    else:
+        # start near the fastest-path costs used by the linear fit, so MaxEnt's values are finite from the start
+        cost_scale = float(np.mean(net.features @ _initial_weights(net))) / float(np.log(2.0))
     if horizon is None:
         # as in fit_routes: where the start's path sums diverge (cycles of short links), scale the start up
         for doubling in range(31):
@@ -651,28 +705,83 @@ def fit_routes_deep(
                 if doubling == 30:
                     raise
                 cost_scale *= 2.0
+        init_info["start_doublings"] = doubling
+    init_info["seconds"] = time.perf_counter() - t0
     opt = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=weight_decay)
     rows = []
+    saved = None  # (network state, optimiser state, cost gradient) at the last finite point
+    backoffs, ep, cur_lr = 0, 0, lr
     t0 = time.perf_counter()
-    for ep in range(epochs + 1):
+    while True:
         c_t = model(X).squeeze(1) * cost_scale
         costs = np.maximum(c_t.detach().double().numpy(), COST_FLOOR)
-        loss, gc, conv = route_objective(net, demos, costs, horizon=horizon, batch_size=batch_size)
-        rows.append({"iteration": ep, "loss": loss, "converged": conv, "seconds": time.perf_counter() - t0})
-        if progress is not None:
-            progress(ep, loss)
-        if ep == epochs:
-            break
+        try:
+            loss, gc, conv = route_objective(net, demos, costs, horizon=horizon, batch_size=batch_size)
+            finite = bool(np.isfinite(loss) and np.isfinite(gc).all())
+            # full batch, so the loss is deterministic: a jump up is a step too long, not noise
+            ok = finite and (saved is None or loss <= saved[3] + DEEP_MAX_INCREASE * abs(saved[3]))
+        except rl.PathSumDivergence:
+            if saved is None:
+                raise
+            finite = ok = False
+        if ok:
+            rows.append({"iteration": ep, "loss": loss, "converged": conv, "lr": cur_lr, "backoffs": backoffs,
+                         "seconds": time.perf_counter() - t0})
+            if progress is not None:
+                progress(ep, loss)
+            if ep == epochs:
+                break
+            saved = (copy.deepcopy(model.state_dict()), copy.deepcopy(opt.state_dict()), gc, loss)
+            ep += 1
+        else:
+            if saved is None:
+                raise RouteFitError("deep route fit: the starting costs give a non-finite loss or gradient")
+            backoffs += 1
+            if backoffs > max_backoffs:
+                raise RouteFitError(f"deep route fit: epoch {ep} found no acceptable step (finite MaxEnt path "
+                                    f"sums, loss not up by > {DEEP_MAX_INCREASE:.0%}) after {max_backoffs} "
+                                    f"learning-rate halvings (lr now {cur_lr:.3g}); use a finite horizon or larger "
+                                    "starting costs")
+            # back to the last finite point, and retake its step at half the learning rate
+            model.load_state_dict(saved[0])
+            opt.load_state_dict(saved[1])
+            cur_lr *= 0.5
+            for g in opt.param_groups:
+                g["lr"] = cur_lr
+            gc = saved[2]
+            c_t = model(X).squeeze(1) * cost_scale
         opt.zero_grad()
         (c_t * torch.as_tensor(gc, dtype=torch.float32)).sum().backward()
         opt.step()
     curve = pd.DataFrame(rows)
     lin, *_ = np.linalg.lstsq(net.features, costs, rcond=None)
+    diag = {"optimizer": "Adam", "epochs": epochs, "lr": lr, "final_lr": cur_lr, "backoffs": backoffs,
+            "final_loss": float(curve["loss"].iloc[-1]), "n_trips": len(demos), **init_info}
     reward = make_reward(net, np.maximum(lin, 0.0), method="deep_maxent" if horizon is None else "deep_rhip",
-                         horizon=horizon, l2=weight_decay, curve=curve,
+                         horizon=horizon, l2=weight_decay, curve=curve, diagnostics=diag,
                          network={"format": "torch_state_dict", "hidden": hidden, "feature_scale": scale.tolist(),
                                   "cost_scale": cost_scale, "architecture": "Linear-Tanh-Linear-Softplus"})
     return reward, curve, model
+
+
+def _regress_costs(model: Any, X: Any, target: np.ndarray, *, seed: int, steps: int = 400) -> float:
+    """Fit ``model(X)`` to ``target`` (T,) by least squares on ``log`` costs (Adam, full batch); the RMSE.
+
+    Log space so that cheap turns (which decide whether the path sums converge) count as much as dear ones.
+    Returns the root-mean-square error of the costs (in units of ``target``).
+    """
+    import torch
+
+    torch.manual_seed(seed)
+    y = torch.as_tensor(np.log(np.maximum(target, COST_FLOOR)), dtype=torch.float32)
+    opt = torch.optim.Adam(model.parameters(), lr=2e-2)
+    for _ in range(steps):
+        opt.zero_grad()
+        loss = ((torch.log(model(X).squeeze(1).clamp_min(COST_FLOOR)) - y) ** 2).mean()
+        loss.backward()
+        opt.step()
+    with torch.no_grad():
+        return float(torch.sqrt(((model(X).squeeze(1) - torch.as_tensor(target, dtype=torch.float32)) ** 2).mean()))
 
 
 def save_deep(reward: Reward, model: Any, json_path: str, *, force: bool = True) -> None:

@@ -293,6 +293,52 @@ def part_c(quick):
     return {"network": info, "rows": [r], "evaluations": [lin, vi]}
 
 
+def part_cvi(quick):
+    """Beijing, one objective + gradient by both MaxEnt solvers on the trips to a few destinations.
+
+    The value iteration keeps each sweep's (S, M) values until it converges (its forward pass needs them), so
+    its memory is about ``8 * S * M * sweeps`` bytes: a subsample of destinations (``--vi-destinations``, every
+    k-th) keeps it to hundreds of MB. Tolerance 1e-10 on the soft values' sup change, so that the two solvers
+    can agree to about 1e-8.
+    """
+    from drive_irl.irl.routes import _initial_weights, destination_subsample, prepare_demos
+    from drive_irl.mdp import recursive_logit as rl
+    from drive_irl.mdp.roads import road_network_from_tables
+
+    links, turns, nodes, routes = beijing_data()
+    net = road_network_from_tables(links, turns, nodes, features=BEIJING_FEATURES)
+    demos = prepare_demos(net, routes)
+    sub = destination_subsample(net, demos, VI_DESTINATIONS["n"])
+    c = net.turn_costs(_initial_weights(net))
+    doublings = 0
+    while True:  # the fit's own start: doubled until Beijing's short-link cycles have finite path sums
+        try:
+            rl.log_partition(net, c, np.unique(demos.dest)[:1])
+            break
+        except rl.PathSumDivergence:
+            c, doublings = 2.0 * c, doublings + 1
+    info = {"edges": net.n_states, "turns": net.n_turns, "trips": len(sub), "destinations": len(np.unique(sub.dest)),
+            "start_doublings": doublings, "vi_tol": 1e-10}
+    lin = eval_row("c: one evaluation", net, sub, "linear", c)
+    vi = eval_row("c: one evaluation", net, sub, "value-iteration", c, tol=1e-10, max_iter=20_000)
+    lin["grad_max_abs_diff"] = float(np.abs(lin["grad"] - vi["grad"]).max())
+    lin["grad_max_abs"] = float(np.abs(lin["grad"]).max())
+    lin["loss_abs_diff"] = abs(lin["loss"] - vi["loss"])
+    for e in (lin, vi):
+        e.pop("grad")
+        e["rss_mb"] = rss_mb()
+        print("cvi", e, flush=True)
+    SUMMARY["cvi"] = (f"(c) Beijing, {info['trips']} trips to {info['destinations']} destinations, one objective + "
+                      f"gradient: linear {lin['seconds_per_evaluation']:.2f} s ({lin['cpu_seconds']:.2f} CPU s), "
+                      f"value iteration {vi['seconds_per_evaluation']:.2f} s ({vi['cpu_seconds']:.2f} CPU s); "
+                      f"|loss diff| {lin['loss_abs_diff']:.1e}, max |grad diff| {lin['grad_max_abs_diff']:.1e}")
+    print(SUMMARY["cvi"], flush=True)
+    return {"network": info, "rows": [], "evaluations": [lin, vi]}
+
+
+VI_DESTINATIONS = {"n": 8}
+
+
 def part_growth(quick):
     from drive_irl.irl.routes import _initial_weights
     from drive_irl.mdp import recursive_logit as rl
@@ -433,13 +479,15 @@ def part_models(quick):
                                                                 link_size=True).reward))
         for H in ([3, 10] if quick or big else [3, 10, 30]):
             models.append((f"RHIP H={H}", lambda H=H: fit_routes(n, train, horizon=H, max_iter=30).reward))
-        models.append(("deep MaxEnt (MLP)", lambda: fit_routes_deep(n, train, epochs=20 if quick or big else 60)))
-        keys = {"MaxEnt (linear)": "maxent", "MaxEnt + link size": "link_size", "deep MaxEnt (MLP)": "deep"}
-        models = [m for m in models if keys.get(m[0], "rhip") in SELECT["models"]]
+        ep = 20 if quick or big else 60
+        models.append(("deep MaxEnt (MLP)", lambda: fit_routes_deep(n, train, epochs=ep)))
+        models.append(("deep MaxEnt (MLP, linear start)", lambda: fit_routes_deep(n, train, epochs=ep, init="linear")))
+        keys = {"MaxEnt (linear)": "maxent", "MaxEnt + link size": "link_size"}
+        models = [m for m in models if keys.get(m[0], "deep" if m[0].startswith("deep") else "rhip") in SELECT["models"]]
         rows = []
         base = None
         for label, make in models:
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             try:
                 rew = make()
             except Exception as exc:  # report, don't hide: a model that cannot fit gets its error in the table
@@ -447,11 +495,15 @@ def part_models(quick):
                 continue
             fit_s = time.perf_counter() - t
             if label.startswith("deep"):
-                rows.append({"model": label, "fit_seconds": fit_s, **_deep_metrics(n, *rew, test)})
+                d = rew[0].extra["diagnostics"]
+                rows.append({"model": label, "fit_seconds": fit_s, "fit_cpu_seconds": time.process_time() - c,
+                             "train_loss": d["final_loss"], "backoffs": d["backoffs"], "final_lr": d["final_lr"],
+                             "start_loss": float(rew[1]["loss"].iloc[0]), **_deep_metrics(n, *rew, test)})
                 print(name, rows[-1], flush=True)
                 continue
             res = evaluate_routes(n, test.routes, model=rew)
-            rows.append({"model": label, "fit_seconds": fit_s, **res["model"]})
+            rows.append({"model": label, "fit_seconds": fit_s, "fit_cpu_seconds": time.process_time() - c,
+                         "train_loss": (rew.extra.get("diagnostics") or {}).get("final_loss"), **res["model"]})
             base = res["baseline_fastest"]
             print(name, rows[-1], flush=True)
         if base is not None:
@@ -529,6 +581,18 @@ def write(res, quick):
             lines.append(f"\nsame point: |loss difference| = {e['loss_abs_diff']:.1e}, "
                          f"max |gradient difference| = {e['grad_max_abs_diff']:.1e}")
         lines.append("")
+    if "cvi" in res:
+        p = res["cvi"]
+        n = p["network"]
+        lines += [f"## (c) Beijing, both MaxEnt solvers: one objective + gradient, {n['trips']} trips to "
+                  f"{n['destinations']} destinations", "",
+                  f"network: {n}", "", "| solver | s (CPU s) | loss | numpy peak MB | max RSS MB |", "|---|---|---|---|---|"]
+        for e in p["evaluations"]:
+            lines.append(f"| {e['solver']} | {e['seconds_per_evaluation']:.2f} ({e['cpu_seconds']:.2f}) | "
+                         f"{e['loss']:.10f} | {e['numpy_peak_mb']:.0f} | {e['rss_mb']:.0f} |")
+        e = p["evaluations"][0]
+        lines += [f"\nsame point: |loss difference| = {e['loss_abs_diff']:.1e}, max |gradient difference| = "
+                  f"{e['grad_max_abs_diff']:.1e} (max |gradient| {e['grad_max_abs']:.2e})", ""]
     if "growth" in res:
         g = res["growth"]
         lines += ["## Growth with links (synthetic grids): one evaluation = one factorisation + solves and visits for k destinations", "",
@@ -567,19 +631,22 @@ def write(res, quick):
     if "models" in res:
         for case in res["models"]:
             lines += [f"## Models: {case['case']} ({case['train']} train, {case['test']} test routes)", "",
-                      "| model | LL / route | LL / decision | exact | IoU | distance matched | fit s |",
-                      "|---|---|---|---|---|---|---|"]
+                      "| model | LL / route | LL / decision | exact | IoU | distance matched | train loss | fit s (CPU s) | deep: back-offs, final lr |",
+                      "|---|---|---|---|---|---|---|---|---|"]
             for r in case["rows"]:
                 if "error" in r:
-                    lines.append(f"| {r['model']} | error: {r['error'][:80]} | | | | | |")
+                    lines.append(f"| {r['model']} | error: {r['error'][:80]} | | | | | | | |")
                     continue
                 if "exact_match" not in r:
                     continue
                 ll = r.get("mean_log_likelihood")
                 lt = r.get("log_likelihood_per_decision")
                 lls = f"{ll:.3f} | {lt:.4f}" if ll is not None else "- | -"
+                tl = r.get("train_loss")
+                bo = f"{r['backoffs']}, {r['final_lr']:.3g}" if "backoffs" in r else ""
                 lines.append(f"| {r['model']} | {lls} | {r['exact_match']:.3f} | {r['mean_iou']:.3f} | "
-                             f"{r['distance_matched']:.3f} | {r.get('fit_seconds', float('nan')):.1f} |")
+                             f"{r['distance_matched']:.3f} | {'-' if tl is None else f'{tl:.3f}'} | "
+                             f"{r.get('fit_seconds', float('nan')):.1f} ({r.get('fit_cpu_seconds', float('nan')):.1f}) | {bo} |")
             lines.append("")
     (RESULTS / f"{stem}.md").write_text("\n".join(lines))
     print("\n".join(lines))
@@ -588,8 +655,8 @@ def write(res, quick):
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller growth sizes; the former fit on a tenth of (b)")
-    ap.add_argument("--parts", default="a,b,c,growth,models,solvers",
-                    help="comma-separated: a, b, c, growth, models, solvers")
+    ap.add_argument("--parts", default="a,b,c,cvi,growth,models,solvers",
+                    help="comma-separated: a, b, c, cvi, growth, models, solvers")
     ap.add_argument("--suffix", default="", help="results file suffix (parts run in separate processes)")
     ap.add_argument("--fit-only", action="store_true",
                     help="(b), (c): the fit only, without the one-evaluation comparisons with the former solver "
@@ -597,7 +664,11 @@ def main() -> None:
     ap.add_argument("--cases", default="grid,beijing", help="models part: comma-separated cases (grid, beijing)")
     ap.add_argument("--models", default="maxent,link_size,rhip,deep",
                     help="models part: comma-separated models (maxent, link_size, rhip, deep)")
+    ap.add_argument("--vi-destinations", type=int, default=8,
+                    help="cvi part: about this many Beijing destinations (every k-th) for the value-iteration "
+                         "comparison (default 8)")
     args = ap.parse_args()
+    VI_DESTINATIONS["n"] = args.vi_destinations
     FIT_ONLY["b"] = args.fit_only
     SELECT["cases"] = tuple(x.strip() for x in args.cases.split(","))
     SELECT["models"] = tuple(x.strip() for x in args.models.split(","))
@@ -608,7 +679,7 @@ def main() -> None:
     if prev.exists():  # parts run separately accumulate in one results file
         res = {**json.loads(prev.read_text()), **res}
     for part in args.parts.split(","):
-        fn = {"a": part_a, "b": part_b, "c": part_c, "growth": part_growth, "models": part_models,
+        fn = {"a": part_a, "b": part_b, "c": part_c, "cvi": part_cvi, "growth": part_growth, "models": part_models,
               "solvers": part_solvers}[part.strip()]
         res[part.strip()] = fn(args.quick)
         write(res, args.quick)

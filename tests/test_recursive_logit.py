@@ -217,7 +217,7 @@ def test_deep_fit_backs_off_a_learning_rate_that_leaves_the_finite_region():
         R.fit_routes_deep(net, demos, epochs=30, hidden=4, lr=1.0, max_backoffs=0)
     reward, curve, _model = R.fit_routes_deep(net, demos, epochs=30, hidden=4, lr=1.0)
     d = reward.extra["diagnostics"]
-    assert d["backoffs"] >= 1 and d["final_lr"] == 1.0 / 2 ** d["backoffs"]
+    assert d["backoffs"] >= 1 and curve["lr"].min() < 1.0 and d["final_lr"] <= 1.0
     assert np.isfinite(curve["loss"]).all()
     # accepted steps never raise the loss by more than the 10% the guard allows
     assert (np.diff(curve["loss"]) <= R.DEEP_MAX_INCREASE * curve["loss"].to_numpy()[:-1] + 1e-12).all()

@@ -604,6 +604,8 @@ def _fit_link_size(net: RoadNetwork, demos: RouteDemos, *, l2: float, max_iter: 
 #: :func:`fit_routes_deep` retakes (at half the learning rate) an Adam step that raises the loss by more than
 #: this fraction of the last accepted loss.
 DEEP_MAX_INCREASE = 0.1
+#: After each accepted step a backed-off learning rate grows by this factor, up to the one asked for.
+DEEP_LR_GROWTH = 1.25
 
 
 def fit_routes_deep(
@@ -630,8 +632,10 @@ def fit_routes_deep(
     converge); an Adam step can leave that region (seen on Beijing's cycles of short links). Training is therefore
     guarded: when an evaluation diverges (:class:`~drive_irl.mdp.recursive_logit.PathSumDivergence`) or gives a
     non-finite loss or gradient, the network and the optimiser's moments are restored to the last finite point
-    and the step is retaken with half the learning rate (which stays halved); the finite region is open, so a
-    short enough step from a finite point is finite. A step that raises the loss by more than
+    and the step is retaken with half the learning rate; the finite region is open, so a short enough step from a
+    finite point is finite. Each accepted step lets a backed-off rate grow again by :data:`DEEP_LR_GROWTH`, up to
+    ``lr`` (the "bold driver" of Battiti 1989): with halvings only, the rate collapsed to 1e-10 on Beijing
+    within 20 epochs and training stalled. A step that raises the loss by more than
     :data:`DEEP_MAX_INCREASE` (relative) is retaken the same way: the loss is full-batch and deterministic, so
     such a jump is a step too long (the oscillation of a too-large Adam learning rate, which on MaxEnt usually
     comes before the step out of the finite region). Gradient clipping would not do this: Adam's step is about
@@ -733,6 +737,10 @@ def fit_routes_deep(
                 break
             saved = (copy.deepcopy(model.state_dict()), copy.deepcopy(opt.state_dict()), gc, loss)
             ep += 1
+            if cur_lr < lr:  # bold driver: recover after back-offs, so that the step size does not collapse
+                cur_lr = min(lr, cur_lr * DEEP_LR_GROWTH)
+                for g in opt.param_groups:
+                    g["lr"] = cur_lr
         else:
             if saved is None:
                 raise RouteFitError("deep route fit: the starting costs give a non-finite loss or gradient")

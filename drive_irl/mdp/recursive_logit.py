@@ -46,7 +46,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import splu
+from scipy.sparse.linalg import spilu, splu
 
 from drive_irl.mdp.roads import COST_FLOOR, RoadNetwork, RouteError
 from drive_irl.mdp.triangular import HAVE_NUMBA, solve_lu_block, solve_triangular_block, turn_products
@@ -196,6 +196,70 @@ class _Factor:
         return self.Lt.solve(self.Ut.solve(v))[self.perm_r]
 
 
+class _IterativeFactor:
+    """Solves of ``A X = B`` and ``A^T X = B`` without a full factor: an incomplete LU ``P ~ A`` (``spilu``) and
+    preconditioned iterative refinement ``X <- X + P^{-1} (B - A X)`` over all columns of the block at once.
+
+    For the large networks where the complete factor's fill does not fit (a 10^6-link grid: ~2.4e8 non-zeros
+    extrapolated, against ~1e7 for the ILU). Why refinement and not GMRES: ``A = I - M`` is a non-singular
+    M-matrix exactly when the path sums converge, and the incomplete LU of an M-matrix is a regular splitting
+    (Meijerink & van der Vorst 1977), so ``rho(I - P^{-1} A) < 1`` and the plain iteration converges -- one sparse
+    product and one block solve with the compiled kernels per sweep, for every column together (scipy's GMRES
+    runs one column at a time). An error that grows, or does not shrink in :data:`STALL_SWEEPS` sweeps, means the
+    splitting is not convergent, i.e. (up to the ILU's dropping) the path sums diverge: :class:`PathSumDivergence`.
+
+    Stopping: the componentwise backward error ``|B - A X| <= rtol * (|A| |X| + |B|)`` in every entry (Oettli &
+    Prager 1964): a normwise one would leave the tiny path sums of far-away edges (1e-20 of the largest) with large
+    relative errors, and ``V = -log z`` needs each to relative accuracy (down to :data:`UNDERFLOW_FLOOR` of the
+    column's largest entry). At most ``max_iter`` sweeps; ``sweeps``
+    records the sweeps of each solve.
+    """
+
+    def __init__(self, A: sp.csc_matrix, *, drop_tol: float, fill_factor: float, rtol: float, max_iter: int):
+        self.A = A.tocsr()
+        self.At = A.T.tocsr()
+        self.absA, self.absAt = abs(self.A), abs(self.At)
+        ilu = spilu(A, drop_tol=drop_tol, fill_factor=fill_factor, diag_pivot_thresh=0.0)
+        self.P = _CompiledFactor(ilu) if HAVE_NUMBA else _Factor(ilu)
+        self.nnz = self.P.nnz
+        self.rtol, self.max_iter = rtol, max_iter
+        self.sweeps: list[int] = []
+
+    def solve(self, B: np.ndarray, trans: str = "N") -> np.ndarray:
+        B = np.asarray(B, dtype=float)
+        if B.ndim == 1:
+            return self.solve(B[:, None], trans)[:, 0]
+        Aop, absA = (self.A, self.absA) if trans == "N" else (self.At, self.absAt)
+        X = self.P.solve(B, trans)
+        absB = np.abs(B)
+        best, best_sweep = np.inf, 0
+        for sweep in range(1, self.max_iter + 1):
+            R = B - Aop @ X
+            # componentwise (Oettli-Prager) backward error: path sums span hundreds of orders of magnitude and
+            # V = -log z needs each entry to relative accuracy, which a normwise residual does not give
+            # entries below UNDERFLOW_FLOOR of their column's largest (V over 460 nats above it) get that
+            # absolute accuracy: near the double range's end relative accuracy is not representable
+            scale = absA @ np.abs(X) + absB
+            err = np.abs(R) / (self.rtol * np.maximum(scale, UNDERFLOW_FLOOR * scale.max(axis=0)) + 1e-300)
+            worst = float(err.max())
+            if worst <= 1.0 or not np.isfinite(worst):
+                break
+            # the error of an entry the ILU dropped stays near 1 until the corrections reach it (a few sweeps per
+            # hop), so stalls are judged over a window: growth, or no progress in STALL_SWEEPS sweeps
+            if worst < best:
+                best, best_sweep = worst, sweep
+            elif worst > 1e3 * best or sweep - best_sweep >= STALL_SWEEPS:
+                break
+            X += self.P.solve(R, trans)
+        self.sweeps.append(sweep)
+        if not worst <= 1.0:
+            raise PathSumDivergence(
+                f"ILU-preconditioned refinement did not converge ({sweep} sweeps, backward error {worst * self.rtol:.2e}): "
+                "I - exp(-cost) is not a convergent splitting, i.e. route costs are too small for the network's "
+                "cycles; raise the weights or use a finite RHIP horizon")
+        return X
+
+
 @dataclass
 class RecursiveLogit:
     """A factorised ``A = I - M`` for one cost vector.
@@ -258,8 +322,21 @@ def _check(Z: np.ndarray, dests: np.ndarray, net: RoadNetwork) -> None:
         )
 
 
-#: Block-solve backends of :func:`factorize`: compiled kernels (numba), scipy level scheduling, or "auto".
-BACKENDS = ("auto", "numba", "levels")
+#: Block-solve backends of :func:`factorize`: compiled kernels (numba), scipy level scheduling, "auto", or
+#: "iterative" (incomplete LU + refinement, for networks whose complete factor does not fit in memory).
+BACKENDS = ("auto", "numba", "levels", "iterative")
+#: ``spilu`` options of the "iterative" backend (measured on grids of 250k-1M links: bench/bench_routes_scale.py
+#: --parts iterative).
+ILU_DROP_TOL = 1e-4
+ILU_FILL_FACTOR = 10.0
+#: Normwise backward error at which the "iterative" backend stops, and its sweep limit.
+ITERATIVE_RTOL = 1e-13
+ITERATIVE_MAX_ITER = 500
+#: Path sums below this fraction of their column's largest are solved by the "iterative" backend to absolute
+#: (not relative) accuracy: ``exp(-460)``, far beyond any route's likelihood that matters.
+UNDERFLOW_FLOOR = 1e-200
+#: The "iterative" backend gives up (path sums divergent) after this many sweeps without a smaller error.
+STALL_SWEEPS = 20
 
 
 def factorize(net: RoadNetwork, costs: np.ndarray, *, many_columns: bool = True,
@@ -272,10 +349,13 @@ def factorize(net: RoadNetwork, costs: np.ndarray, *, many_columns: bool = True,
         Turn costs; floored at :data:`~drive_irl.mdp.roads.COST_FLOOR`.
     many_columns : bool
         Prepare block solves (many destinations); False for one or two columns (SuperLU's own solve).
-    backend : {"auto", "numba", "levels"}
+    backend : {"auto", "numba", "levels", "iterative"}
         How block solves run: ``"numba"`` the compiled kernels of :mod:`drive_irl.mdp.triangular` (parallel over
         columns; needs the ``fast`` extra), ``"levels"`` level-scheduled scipy CSR products, ``"auto"`` numba when
-        it is installed. Both give the same numbers (to round-off).
+        it is installed. Both give the same numbers (to round-off). ``"iterative"``: no complete factor; an
+        incomplete LU (``spilu``, :data:`ILU_DROP_TOL`, :data:`ILU_FILL_FACTOR`) preconditions iterative
+        refinement to a backward error of :data:`ITERATIVE_RTOL` (see :class:`_IterativeFactor`) -- for networks
+        whose complete LU fill does not fit in memory (10^6 links); it agrees with the LU to about 1e-10.
 
     Raises
     ------
@@ -294,6 +374,9 @@ def factorize(net: RoadNetwork, costs: np.ndarray, *, many_columns: bool = True,
     Mm = sp.csr_matrix((expc, net.turn_to, net.out_ptr), shape=(S, S))
     A = (sp.identity(S, format="csr") - Mm).tocsc()
     try:
+        if backend == "iterative":
+            return RecursiveLogit(net, costs, expc, _IterativeFactor(
+                A, drop_tol=ILU_DROP_TOL, fill_factor=ILU_FILL_FACTOR, rtol=ITERATIVE_RTOL, max_iter=ITERATIVE_MAX_ITER))
         # diagonal pivots: I - M is a non-singular M-matrix wherever the path sums converge, whose LU needs no
         # pivoting (and keeps the factor as sparse as the ordering makes it)
         lu = splu(A, diag_pivot_thresh=0.0)
@@ -377,7 +460,7 @@ def batch_gradient_terms(rl: RecursiveLogit, dests: np.ndarray, origins: np.ndar
     if per_destination:
         out = rl.expc[:, None] * W[net.turn_from] * Z[net.turn_to]
         return vsum, out if unsort is None else out[:, unsort]
-    if isinstance(rl.lu, _CompiledFactor):
+    if HAVE_NUMBA and isinstance(rl.lu, (_CompiledFactor, _IterativeFactor)):
         return vsum, turn_products(rl.expc, net.turn_from, net.turn_to, W, Z)
     D = np.empty(net.n_turns)
     step = max(1, 4_000_000 // max(M, 1))

@@ -398,6 +398,91 @@ def part_growth(quick):
     return out
 
 
+def growth_child(n: int, backend: str, k: int, out: Path) -> None:
+    """One grid size, one backend (run in its own process, see :func:`part_iterative`): factorise, then one
+    objective + gradient for k destinations; every stage is written to ``out`` as it finishes, so a stage that
+    runs out of memory leaves the ones before it (and the error, when Python gets to see it)."""
+    import scipy.sparse as sp
+    from scipy.sparse.linalg import splu
+
+    from drive_irl.irl.routes import _initial_weights
+    from drive_irl.mdp import recursive_logit as rl
+    from drive_irl.mdp.roads import grid_network
+
+    rec: dict = {"grid": n, "backend": backend, "destinations": k}
+
+    def dump(**kw):
+        rec.update(kw, rss_mb=rss_mb())
+        out.write_text(json.dumps(rec, default=float))
+
+    t, c0 = time.perf_counter(), time.process_time()
+    net = grid_network(n, seed=0)
+    c = net.turn_costs(_initial_weights(net))
+    rng = np.random.default_rng(0)
+    dests, origins = rng.choice(net.n_states, k, replace=False), rng.choice(net.n_states, k)
+    dump(links=net.n_states, turns=net.n_turns, build_seconds=time.perf_counter() - t)
+    try:
+        if backend == "lu":
+            # SuperLU's own factor first (its non-zeros and memory), then the kernels' CSR copies of it
+            S = net.n_states
+            A = (sp.identity(S, format="csr") - sp.csr_matrix((np.exp(-c), net.turn_to, net.out_ptr),
+                                                               shape=(S, S))).tocsc()
+            t, c0 = time.perf_counter(), time.process_time()
+            lu = splu(A, diag_pivot_thresh=0.0)
+            dump(stage="superlu factor", factor_seconds=time.perf_counter() - t,
+                 factor_cpu_seconds=time.process_time() - c0, factor_nnz=int(lu.L.nnz + lu.U.nnz))
+            del lu
+        t, c0 = time.perf_counter(), time.process_time()
+        fac = rl.factorize(net, c, backend="iterative" if backend == "iterative" else "auto")
+        dump(stage="factor (all)", factorize_seconds=time.perf_counter() - t,
+             factorize_cpu_seconds=time.process_time() - c0, factor_nnz=fac.factor_nnz)
+        t, c0 = time.perf_counter(), time.process_time()
+        vsum, D = rl.batch_gradient_terms(fac, dests, origins, np.arange(k))
+        np.save(out.with_suffix(".visits.npy"), D)
+        dump(stage="done", solve_seconds=time.perf_counter() - t, solve_cpu_seconds=time.process_time() - c0,
+             vsum=vsum, sweeps=getattr(fac.lu, "sweeps", None))
+    except MemoryError as exc:
+        dump(error=f"MemoryError ({exc})")
+
+
+def part_iterative(quick):
+    """Growth to 10^6 links, exact LU against the ILU-preconditioned iterative backend: one evaluation (factor +
+    forward and adjoint solves + expected visits) for 8 destinations on grids of 10^5 .. 10^6 links, each in its
+    own process (max RSS per size) with an address-space limit (``--mem-limit-gb``); agreement where both run."""
+    sizes = [50, 158] if quick else [250, 354, 500]
+    out = []
+    for n in sizes:
+        row = {"grid": n}
+        for backend in ("iterative", "lu"):
+            f = CACHE / f"growth_{n}_{backend}.json"
+            f.unlink(missing_ok=True)
+            lim = int(MEM_LIMIT["gb"] * 2**30)
+
+            def limit(lim=lim):
+                resource.setrlimit(resource.RLIMIT_AS, (lim, lim))
+
+            t = time.perf_counter()
+            p = subprocess.run([sys.executable, __file__, "--growth-child", f"{n},{backend},8,{f}"],
+                               preexec_fn=limit, capture_output=True, text=True)
+            r = json.loads(f.read_text()) if f.exists() else {}
+            r["wall_seconds"] = time.perf_counter() - t
+            if p.returncode != 0:
+                r["error"] = r.get("error") or f"exit {p.returncode}: {p.stderr.strip().splitlines()[-1:] or ''}"
+            row[backend] = r
+            print("iterative", r, flush=True)
+        a, b = row["iterative"], row["lu"]
+        if a.get("stage") == "done" and b.get("stage") == "done":
+            Da = np.load((CACHE / f"growth_{n}_iterative.json").with_suffix(".visits.npy"))
+            Db = np.load((CACHE / f"growth_{n}_lu.json").with_suffix(".visits.npy"))
+            row["vsum_abs_diff"] = abs(a["vsum"] - b["vsum"])
+            row["visits_max_abs_diff"] = float(np.abs(Da - Db).max())
+        out.append(row)
+    return {"mem_limit_gb": MEM_LIMIT["gb"], "rows": out}
+
+
+MEM_LIMIT = {"gb": 12.0}
+
+
 def part_solvers(quick):
     """(b)'s network at the start weights: LU fill by SuperLU ordering, and one 256-column block solve (forward,
     unit columns e_d) by SuperLU's own solve, the scipy level-scheduled solves and the compiled kernels."""
@@ -617,6 +702,25 @@ def write(res, quick):
         for r in g["destinations"]:
             lines.append(f"| {r['destinations']} | {r['seconds']:.2f} ({r.get('cpu_seconds', float('nan')):.2f}) | {r['numpy_peak_mb']:.0f} |")
         lines.append("")
+    if "iterative" in res:
+        it = res["iterative"]
+        lines += [f"## Growth to 10^6 links: exact LU against the ILU-preconditioned iterative backend (8 destinations; "
+                  f"each size in its own process, address space limited to {it['mem_limit_gb']:g} GiB)", "",
+                  "| links | backend | factor nnz | factor s (CPU s) | solve + visits s (CPU s) | sweeps (fwd, adj) | max RSS MB | agreement |",
+                  "|---|---|---|---|---|---|---|---|"]
+        for row in it["rows"]:
+            for b in ("lu", "iterative"):
+                r = row.get(b, {})
+                agree = (f"sum V {row['vsum_abs_diff']:.1e}, visits {row['visits_max_abs_diff']:.1e}"
+                         if b == "iterative" and "vsum_abs_diff" in row else "")
+                fs = (f"{r['factorize_seconds']:.1f} ({r['factorize_cpu_seconds']:.1f})" if "factorize_seconds" in r else
+                      f"SuperLU only: {r['factor_seconds']:.1f} ({r['factor_cpu_seconds']:.1f})" if "factor_seconds" in r else "-")
+                ss = f"{r['solve_seconds']:.1f} ({r['solve_cpu_seconds']:.1f})" if "solve_seconds" in r else "-"
+                if "error" in r:
+                    ss = f"stopped at '{r.get('stage', 'start')}': {r['error'][:90]}"
+                lines.append(f"| {r.get('links', '?')} | {'LU (SuperLU + kernels)' if b == 'lu' else 'iterative (ILU)'} | "
+                             f"{r.get('factor_nnz', '-')} | {fs} | {ss} | {r.get('sweeps') or '-'} | {r.get('rss_mb', float('nan')):.0f} | {agree} |")
+        lines.append("")
     if "solvers" in res:
         v = res["solvers"]
         lines += [f"## Solvers on (b)'s network (A = I - M: {v['a_nnz']} non-zeros)", "",
@@ -655,8 +759,8 @@ def write(res, quick):
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller growth sizes; the former fit on a tenth of (b)")
-    ap.add_argument("--parts", default="a,b,c,cvi,growth,models,solvers",
-                    help="comma-separated: a, b, c, cvi, growth, models, solvers")
+    ap.add_argument("--parts", default="a,b,c,cvi,growth,iterative,models,solvers",
+                    help="comma-separated: a, b, c, cvi, growth, iterative, models, solvers")
     ap.add_argument("--suffix", default="", help="results file suffix (parts run in separate processes)")
     ap.add_argument("--fit-only", action="store_true",
                     help="(b), (c): the fit only, without the one-evaluation comparisons with the former solver "
@@ -667,7 +771,15 @@ def main() -> None:
     ap.add_argument("--vi-destinations", type=int, default=8,
                     help="cvi part: about this many Beijing destinations (every k-th) for the value-iteration "
                          "comparison (default 8)")
+    ap.add_argument("--mem-limit-gb", type=float, default=12.0,
+                    help="iterative part: address-space limit of each size's process [GiB] (default 12)")
+    ap.add_argument("--growth-child", help=argparse.SUPPRESS)  # internal: one size of the iterative part
     args = ap.parse_args()
+    if args.growth_child:
+        n, backend, k, out = args.growth_child.split(",")
+        growth_child(int(n), backend, int(k), Path(out))
+        return
+    MEM_LIMIT["gb"] = args.mem_limit_gb
     VI_DESTINATIONS["n"] = args.vi_destinations
     FIT_ONLY["b"] = args.fit_only
     SELECT["cases"] = tuple(x.strip() for x in args.cases.split(","))
@@ -679,7 +791,8 @@ def main() -> None:
     if prev.exists():  # parts run separately accumulate in one results file
         res = {**json.loads(prev.read_text()), **res}
     for part in args.parts.split(","):
-        fn = {"a": part_a, "b": part_b, "c": part_c, "cvi": part_cvi, "growth": part_growth, "models": part_models,
+        fn = {"a": part_a, "b": part_b, "c": part_c, "cvi": part_cvi, "growth": part_growth,
+              "iterative": part_iterative, "models": part_models,
               "solvers": part_solvers}[part.strip()]
         res[part.strip()] = fn(args.quick)
         write(res, args.quick)

@@ -241,3 +241,30 @@ def test_deep_fit_can_start_from_the_linear_model():
     assert curve["loss"].iloc[0] < d["linear_final_loss"] + 0.1 < safe["loss"].iloc[0]
     with pytest.raises(R.RouteFitError, match="init"):
         R.fit_routes_deep(net, demos, init="ols")
+
+
+@pytest.mark.parametrize("which", ["grid", "tiny"])
+def test_iterative_backend_matches_the_lu(which):
+    net = grid_network(9, seed=3) if which == "grid" else road_network(TINY)
+    w, demos = _population(net, 15, 5)
+    c = net.turn_costs(w) * 0.8 + np.random.default_rng(6).uniform(0.0, 0.3, net.n_turns)
+    l_lu, g_lu, _ = route_objective(net, demos, c, horizon=None, batch_size=4)
+    l_it, g_it, _ = route_objective(net, demos, c, horizon=None, batch_size=4, solver="linear-iterative")
+    assert abs(l_lu - l_it) < 1e-10 * max(1.0, abs(l_lu))
+    np.testing.assert_allclose(g_it, g_lu, atol=1e-10, rtol=0)
+    # every path sum to relative accuracy, the tiny ones far from the destination included (V = -log z)
+    dests = np.unique(demos.dest)
+    V_lu = rl.log_partition(net, c, dests)
+    V_it = rl.log_partition(net, c, dests, rl=rl.factorize(net, c, backend="iterative"))
+    fin = np.isfinite(V_lu)
+    np.testing.assert_array_equal(np.isfinite(V_it), fin)
+    np.testing.assert_allclose(V_it[fin], V_lu[fin], atol=1e-9, rtol=0)
+
+
+def test_iterative_backend_reports_divergent_path_sums():
+    net = grid_network(6, seed=0)
+    c = 0.01 * net.turn_costs(np.ones(len(net.feature_names)))
+    with pytest.raises(rl.PathSumDivergence):
+        rl.log_partition(net, c, np.array([3]))  # the LU's verdict
+    with pytest.raises(rl.PathSumDivergence):
+        rl.log_partition(net, c, np.array([3]), rl=rl.factorize(net, c, backend="iterative"))

@@ -369,9 +369,10 @@ def register(reg: Any) -> None:
     p.add_argument("--vclass", default="passenger", help="SUMO vehicle class whose edges are usable ('all': any)")
     p.add_argument("--edge-features", metavar="CSV", help="extra per-edge cost columns (id, col1, ...), >= 0")
     p.add_argument("--deep", action="store_true", help="deep variant: a torch MLP over turn features")
-    p.add_argument("--solver", choices=["linear", "value-iteration"], default="linear",
-                   help="MaxEnt solver: 'linear' = recursive logit, sparse LU (default); 'value-iteration' = "
-                        "soft backups (the former method)")
+    p.add_argument("--solver", choices=["linear", "linear-iterative", "value-iteration"], default="linear",
+                   help="MaxEnt solver: 'linear' = recursive logit, sparse LU (default); 'linear-iterative' = the "
+                        "same system by ILU-preconditioned iteration (less memory: 10^6 links); "
+                        "'value-iteration' = soft backups (the former method)")
     p.add_argument("--link-size", action="store_true",
                    help="add the link-size attribute (Fosgerau et al. 2013): a per-destination correction for "
                         "overlapping paths (linear MaxEnt only; one factorisation per destination)")

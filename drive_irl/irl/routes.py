@@ -40,8 +40,11 @@ from drive_irl.networks import route_mlp
 from drive_irl.reward import Reward
 from drive_irl.route_costs import check_model_network, network_costs
 
-#: MaxEnt solvers of :func:`route_objective` / :func:`fit_routes` (``horizon=None``).
-SOLVERS = ("linear", "value-iteration")
+#: MaxEnt solvers of :func:`route_objective` / :func:`fit_routes` (``horizon=None``): the recursive logit's
+#: linear system by sparse LU ("linear") or by ILU-preconditioned iteration ("linear-iterative", for networks whose
+#: LU fill does not fit in memory), or soft value iteration (the former method).
+SOLVERS = ("linear", "linear-iterative", "value-iteration")
+_LINEAR_BACKEND = {"linear": "auto", "linear-iterative": "iterative"}
 
 __all__ = [
     "SOLVERS",
@@ -129,8 +132,8 @@ def batch_terms(net: RoadNetwork, costs: np.ndarray, batch: tuple, horizon: int 
     :func:`route_objective` shares one factor between the batches instead when it runs locally.
     """
     dests, orig, col = batch
-    if horizon is None and solver == "linear":
-        vsum, D = rl.batch_gradient_terms(rl.factorize(net, costs), dests, orig, col)
+    if horizon is None and solver in _LINEAR_BACKEND:
+        vsum, D = rl.batch_gradient_terms(rl.factorize(net, costs, backend=_LINEAR_BACKEND[solver]), dests, orig, col)
         return vsum, D, True
     back = rhip_backward(net, costs, dests, horizon=horizon, max_iter=max_iter, origins=orig, origin_cols=col, tol=tol)
     p0 = np.zeros((net.n_states, len(dests)))
@@ -159,9 +162,11 @@ def route_objective(
 
     Parameters
     ----------
-    solver : {"linear", "value-iteration"}
+    solver : {"linear", "linear-iterative", "value-iteration"}
         MaxEnt (``horizon=None``) only: ``"linear"`` solves the recursive logit's sparse linear system with one
-        LU factor shared by every destination (:mod:`drive_irl.mdp.recursive_logit`); ``"value-iteration"``
+        LU factor shared by every destination (:mod:`drive_irl.mdp.recursive_logit`); ``"linear-iterative"`` the
+        same system with an incomplete LU and iterative refinement (less memory; the same values to ~1e-13,
+        relative); ``"value-iteration"``
         iterates soft backups to a sup-change below ``tol`` (at most ``max_iter`` sweeps), the former method.
 
     Returns
@@ -176,8 +181,9 @@ def route_objective(
     if solver not in SOLVERS:
         raise RouteFitError(f"solver: expected one of {list(SOLVERS)}, got {solver!r}")
     batches = _batches(demos, batch_size)
-    if client is None and horizon is None and solver == "linear":
-        fac = rl.factorize(net, costs)  # one factor for every destination batch of this cost vector
+    if client is None and horizon is None and solver in _LINEAR_BACKEND:
+        # one factor for every destination batch of this cost vector
+        fac = rl.factorize(net, costs, backend=_LINEAR_BACKEND[solver])
         parts = [(*rl.batch_gradient_terms(fac, *b), True) for b in batches]
     elif client is None:
         parts = [batch_terms(net, costs, b, horizon, max_iter, tol, solver) for b in batches]
@@ -297,10 +303,11 @@ def fit_routes(
         Solve destination batches on a cluster.
     progress : callable, optional
         ``progress(iteration, loss)`` after each iteration (the CLI's progress bar).
-    solver : {"linear", "value-iteration"}
+    solver : {"linear", "linear-iterative", "value-iteration"}
         How MaxEnt (``horizon=None``) computes the partition function and expected visits: ``"linear"`` (default)
         solves the recursive logit's sparse linear system, one LU factor per iteration for every destination
-        (Fosgerau et al. 2013); ``"value-iteration"`` iterates soft backups (at most ``soft_max_iter``), the
+        (Fosgerau et al. 2013); ``"linear-iterative"`` solves it with an incomplete LU and iterative refinement
+        (for networks whose LU fill does not fit in memory); ``"value-iteration"`` iterates soft backups (at most ``soft_max_iter``), the
         baseline. Ignored for a finite horizon.
     link_size : bool
         Add the link-size attribute of Fosgerau et al. (2013) as a cost feature ``link_size``: for each
@@ -348,7 +355,7 @@ def fit_routes(
     w = _initial_weights(net) if w0 is None else np.asarray(w0, dtype=float).copy()
     n_dest = len(np.unique(demos.dest))
     if warm_start is None:
-        warm_start = (horizon is None and solver == "linear" and w0 is None and client is None
+        warm_start = (horizon is None and solver in _LINEAR_BACKEND and w0 is None and client is None
                       and n_dest > WARM_START_MIN_DESTINATIONS)
     warm: dict[str, Any] | None = None
     if warm_start:

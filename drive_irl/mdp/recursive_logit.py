@@ -325,10 +325,11 @@ def _check(Z: np.ndarray, dests: np.ndarray, net: RoadNetwork) -> None:
 #: Block-solve backends of :func:`factorize`: compiled kernels (numba), scipy level scheduling, "auto", or
 #: "iterative" (incomplete LU + refinement, for networks whose complete factor does not fit in memory).
 BACKENDS = ("auto", "numba", "levels", "iterative")
-#: ``spilu`` options of the "iterative" backend (measured on grids of 250k-1M links: bench/bench_routes_scale.py
-#: --parts iterative).
-ILU_DROP_TOL = 1e-4
-ILU_FILL_FACTOR = 10.0
+#: ``spilu`` options of the "iterative" backend. On the 99k-link grid (8 destinations): drop tolerance 1e-4 /
+#: fill cap 10 gave 2.7M non-zeros and 70 sweeps (14 CPU s), 1e-6 / 30 4.3M and 18 sweeps (3.9 CPU s), 1e-8 / 50
+#: 5.7M and 13 sweeps (3.8 CPU s); the complete LU has 12.2M.
+ILU_DROP_TOL = 1e-6
+ILU_FILL_FACTOR = 30.0
 #: Normwise backward error at which the "iterative" backend stops, and its sweep limit.
 ITERATIVE_RTOL = 1e-13
 ITERATIVE_MAX_ITER = 500

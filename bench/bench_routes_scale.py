@@ -13,8 +13,12 @@ Parts:
   one objective + gradient evaluation of the former fit (its full fit did not finish in 400 s);
 * (c) Beijing (``../shared/data/real/beijing-taxi``, 70,310 links, read as tables), the matched paths of
   ``beijing_set60`` and ``beijing_sparse``: the full linear fit, one evaluation of the former fit;
+* cvi: Beijing, one objective + gradient by the linear solver and by value iteration on the trips to a few
+  destinations (``--vi-destinations``), agreement and time;
 * growth: per-iteration cost (one factorisation + the solves of 64 destinations) on synthetic grids of 1k to
   1M links (:func:`drive_irl.mdp.roads.grid_network`), and on (b)'s network with 100 .. all destinations;
+* iterative: grids of 250k .. 1M links (``--grids``), 8 destinations, the exact LU against the ILU-preconditioned
+  iterative backend (``solver="linear-iterative"``), each size and backend in its own memory-limited process;
 * solvers: (b)'s LU fill by SuperLU ordering, and one block solve by SuperLU / scipy levels / compiled kernels;
 * models: held-out log-likelihood and accuracy of linear MaxEnt, MaxEnt + link size, RHIP horizons and the deep
   model on the shipped SUMO population (``train`` / ``test.rou.xml``) and on Beijing (alternate paths held out).
@@ -449,38 +453,45 @@ def part_iterative(quick):
     """Growth to 10^6 links, exact LU against the ILU-preconditioned iterative backend: one evaluation (factor +
     forward and adjoint solves + expected visits) for 8 destinations on grids of 10^5 .. 10^6 links, each in its
     own process (max RSS per size) with an address-space limit (``--mem-limit-gb``); agreement where both run."""
-    sizes = [50, 158] if quick else [250, 354, 500]
-    out = []
-    for n in sizes:
-        row = {"grid": n}
-        for backend in ("iterative", "lu"):
-            f = CACHE / f"growth_{n}_{backend}.json"
-            f.unlink(missing_ok=True)
-            lim = int(MEM_LIMIT["gb"] * 2**30)
+    sizes = GRIDS["sizes"] or ([50, 158] if quick else [250, 354, 500])
+    rows = {n: {"grid": n} for n in sizes}
+    # every iterative run first, then the LUs smallest first: the 10^6-link LU (the slowest, and the one that may
+    # run out of memory) last
+    runs = [(n, "iterative") for n in sizes] + [(n, "lu") for n in sorted(sizes)]
+    for n, backend in runs:
+        row = rows[n]
+        f = CACHE / f"growth_{n}_{backend}.json"
+        if GRIDS["reuse"] and f.exists() and json.loads(f.read_text()).get("stage") == "done":
+            row[backend] = json.loads(f.read_text())  # a finished size of an earlier run of this part
+            print("iterative (reused)", row[backend], flush=True)
+            continue
+        f.unlink(missing_ok=True)
+        lim = int(MEM_LIMIT["gb"] * 2**30)
 
-            def limit(lim=lim):
-                resource.setrlimit(resource.RLIMIT_AS, (lim, lim))
+        def limit(lim=lim):
+            resource.setrlimit(resource.RLIMIT_AS, (lim, lim))
 
-            t = time.perf_counter()
-            p = subprocess.run([sys.executable, __file__, "--growth-child", f"{n},{backend},8,{f}"],
-                               preexec_fn=limit, capture_output=True, text=True)
-            r = json.loads(f.read_text()) if f.exists() else {}
-            r["wall_seconds"] = time.perf_counter() - t
-            if p.returncode != 0:
-                r["error"] = r.get("error") or f"exit {p.returncode}: {p.stderr.strip().splitlines()[-1:] or ''}"
-            row[backend] = r
-            print("iterative", r, flush=True)
-        a, b = row["iterative"], row["lu"]
+        t = time.perf_counter()
+        p = subprocess.run([sys.executable, __file__, "--growth-child", f"{n},{backend},8,{f}"],
+                           preexec_fn=limit, capture_output=True, text=True)
+        r = json.loads(f.read_text()) if f.exists() else {}
+        r["wall_seconds"] = time.perf_counter() - t
+        if p.returncode != 0:
+            r["error"] = r.get("error") or f"exit {p.returncode}: {p.stderr.strip().splitlines()[-1:] or ''}"
+        row[backend] = r
+        print("iterative", r, flush=True)
+    for n, row in rows.items():
+        a, b = row.get("iterative", {}), row.get("lu", {})
         if a.get("stage") == "done" and b.get("stage") == "done":
             Da = np.load((CACHE / f"growth_{n}_iterative.json").with_suffix(".visits.npy"))
             Db = np.load((CACHE / f"growth_{n}_lu.json").with_suffix(".visits.npy"))
             row["vsum_abs_diff"] = abs(a["vsum"] - b["vsum"])
             row["visits_max_abs_diff"] = float(np.abs(Da - Db).max())
-        out.append(row)
-    return {"mem_limit_gb": MEM_LIMIT["gb"], "rows": out}
+    return {"mem_limit_gb": MEM_LIMIT["gb"], "rows": [rows[n] for n in sorted(rows)]}
 
 
 MEM_LIMIT = {"gb": 12.0}
+GRIDS: dict = {"sizes": None, "reuse": False}
 
 
 def part_solvers(quick):
@@ -773,6 +784,10 @@ def main() -> None:
                          "comparison (default 8)")
     ap.add_argument("--mem-limit-gb", type=float, default=12.0,
                     help="iterative part: address-space limit of each size's process [GiB] (default 12)")
+    ap.add_argument("--grids", help="iterative part: comma-separated grid sides n (n x n junctions, ~4 n^2 links; "
+                                    "default 250,354,500; --quick 50,158)")
+    ap.add_argument("--reuse", action="store_true",
+                    help="iterative part: reuse a size/backend that an earlier run finished (bench/.cache)")
     ap.add_argument("--growth-child", help=argparse.SUPPRESS)  # internal: one size of the iterative part
     args = ap.parse_args()
     if args.growth_child:
@@ -780,6 +795,7 @@ def main() -> None:
         growth_child(int(n), backend, int(k), Path(out))
         return
     MEM_LIMIT["gb"] = args.mem_limit_gb
+    GRIDS.update(sizes=[int(x) for x in args.grids.split(",")] if args.grids else None, reuse=args.reuse)
     VI_DESTINATIONS["n"] = args.vi_destinations
     FIT_ONLY["b"] = args.fit_only
     SELECT["cases"] = tuple(x.strip() for x in args.cases.split(","))

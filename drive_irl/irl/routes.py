@@ -657,8 +657,8 @@ def fit_routes_deep(
         MaxEnt / RHIP (:func:`fit_routes`, same horizon) and regress the network onto its turn costs, so that
         the deep model starts at (about) the linear optimum and its epochs refine it.
     max_backoffs : int
-        Learning-rate halvings allowed before the fit gives up with :class:`RouteFitError` (0: none, the first
-        rejected step is an error).
+        Learning-rate halvings allowed in a row (for one step) before the fit gives up with
+        :class:`RouteFitError` (0: none, the first rejected step is an error).
 
     Returns
     -------
@@ -721,7 +721,7 @@ def fit_routes_deep(
     opt = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=weight_decay)
     rows = []
     saved = None  # (network state, optimiser state, cost gradient) at the last finite point
-    backoffs, ep, cur_lr = 0, 0, lr
+    backoffs, run, ep, cur_lr = 0, 0, 0, lr  # back-offs in all, and in a row (at this step)
     t0 = time.perf_counter()
     while True:
         c_t = model(X).squeeze(1) * cost_scale
@@ -743,7 +743,7 @@ def fit_routes_deep(
             if ep == epochs:
                 break
             saved = (copy.deepcopy(model.state_dict()), copy.deepcopy(opt.state_dict()), gc, loss)
-            ep += 1
+            ep, run = ep + 1, 0
             if cur_lr < lr:  # bold driver: recover after back-offs, so that the step size does not collapse
                 cur_lr = min(lr, cur_lr * DEEP_LR_GROWTH)
                 for g in opt.param_groups:
@@ -751,8 +751,8 @@ def fit_routes_deep(
         else:
             if saved is None:
                 raise RouteFitError("deep route fit: the starting costs give a non-finite loss or gradient")
-            backoffs += 1
-            if backoffs > max_backoffs:
+            backoffs, run = backoffs + 1, run + 1
+            if run > max_backoffs:
                 raise RouteFitError(f"deep route fit: epoch {ep} found no acceptable step (finite MaxEnt path "
                                     f"sums, loss not up by > {DEEP_MAX_INCREASE:.0%}) after {max_backoffs} "
                                     f"learning-rate halvings (lr now {cur_lr:.3g}); use a finite horizon or larger "

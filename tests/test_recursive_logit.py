@@ -259,6 +259,8 @@ def test_iterative_backend_matches_the_lu(which):
     fin = np.isfinite(V_lu)
     np.testing.assert_array_equal(np.isfinite(V_it), fin)
     np.testing.assert_allclose(V_it[fin], V_lu[fin], atol=1e-9, rtol=0)
+    ll = route_log_likelihood(net, c, demos.routes)
+    np.testing.assert_allclose(route_log_likelihood(net, c, demos.routes, solver="linear-iterative"), ll, atol=1e-9)
 
 
 def test_iterative_backend_reports_divergent_path_sums():

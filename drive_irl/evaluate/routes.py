@@ -138,18 +138,19 @@ def route_log_likelihood(net: RoadNetwork, costs: np.ndarray, routes: list[np.nd
     """``-loss_i`` of each route (its MaxEnt log-probability when ``horizon`` is None), shape (N,).
 
     MaxEnt's partition function comes from the recursive logit's linear system (``solver="linear"``, one sparse
-    LU for all destinations, :mod:`drive_irl.mdp.recursive_logit`) or from soft value iteration
-    (``"value-iteration"``).
+    LU for all destinations, :mod:`drive_irl.mdp.recursive_logit`; ``"linear-iterative"``: the same system by
+    ILU-preconditioned iteration) or from soft value iteration (``"value-iteration"``).
     """
     o = np.array([r[0] for r in routes])
     d = np.array([r[-1] for r in routes])
     cost = np.array([costs[net.turn_index(r[:-1], r[1:])].sum() for r in routes])
     ud, col = np.unique(d, return_inverse=True)
     V = np.empty(len(routes))
-    if horizon is None and solver == "linear":
+    if horizon is None and solver in ("linear", "linear-iterative"):
         from drive_irl.mdp import recursive_logit as rl
 
-        fac = rl.factorize(net, costs, many_columns=len(ud) > 4)
+        fac = rl.factorize(net, costs, many_columns=len(ud) > 4,
+                           backend="iterative" if solver == "linear-iterative" else "auto")
         for b0 in range(0, len(ud), batch_size):
             sel = np.flatnonzero((col >= b0) & (col < b0 + batch_size))
             Z = fac.solve_z(ud[b0:b0 + batch_size])

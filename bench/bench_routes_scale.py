@@ -473,7 +473,7 @@ def part_iterative(quick):
 
         t = time.perf_counter()
         p = subprocess.run([sys.executable, __file__, "--growth-child", f"{n},{backend},8,{f}"],
-                           preexec_fn=limit, capture_output=True, text=True)
+                           preexec_fn=limit, capture_output=True, text=True, check=False)
         r = json.loads(f.read_text()) if f.exists() else {}
         r["wall_seconds"] = time.perf_counter() - t
         if p.returncode != 0:
@@ -680,15 +680,15 @@ def write(res, quick):
     if "cvi" in res:
         p = res["cvi"]
         n = p["network"]
-        lines += [f"## (c) Beijing, both MaxEnt solvers: one objective + gradient, {n['trips']} trips to "
-                  f"{n['destinations']} destinations", "",
+        lines += [(f"## (c) Beijing, both MaxEnt solvers: one objective + gradient, {n['trips']} trips to "
+                   f"{n['destinations']} destinations"), "",
                   f"network: {n}", "", "| solver | s (CPU s) | loss | numpy peak MB | max RSS MB |", "|---|---|---|---|---|"]
         for e in p["evaluations"]:
             lines.append(f"| {e['solver']} | {e['seconds_per_evaluation']:.2f} ({e['cpu_seconds']:.2f}) | "
                          f"{e['loss']:.10f} | {e['numpy_peak_mb']:.0f} | {e['rss_mb']:.0f} |")
         e = p["evaluations"][0]
-        lines += [f"\nsame point: |loss difference| = {e['loss_abs_diff']:.1e}, max |gradient difference| = "
-                  f"{e['grad_max_abs_diff']:.1e} (max |gradient| {e['grad_max_abs']:.2e})", ""]
+        lines += [(f"\nsame point: |loss difference| = {e['loss_abs_diff']:.1e}, max |gradient difference| = "
+                   f"{e['grad_max_abs_diff']:.1e} (max |gradient| {e['grad_max_abs']:.2e})"), ""]
     if "growth" in res:
         g = res["growth"]
         lines += ["## Growth with links (synthetic grids): one evaluation = one factorisation + solves and visits for k destinations", "",
@@ -715,8 +715,8 @@ def write(res, quick):
         lines.append("")
     if "iterative" in res:
         it = res["iterative"]
-        lines += [f"## Growth to 10^6 links: exact LU against the ILU-preconditioned iterative backend (8 destinations; "
-                  f"each size in its own process, address space limited to {it['mem_limit_gb']:g} GiB)", "",
+        lines += [(f"## Growth to 10^6 links: exact LU against the ILU-preconditioned iterative backend (8 destinations; "
+                   f"each size in its own process, address space limited to {it['mem_limit_gb']:g} GiB)"), "",
                   "| links | backend | factor nnz | factor s (CPU s) | solve + visits s (CPU s) | sweeps (fwd, adj) | max RSS MB | agreement |",
                   "|---|---|---|---|---|---|---|---|"]
         for row in it["rows"]:

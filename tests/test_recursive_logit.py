@@ -212,7 +212,8 @@ def test_deep_fit_backs_off_a_learning_rate_that_leaves_the_finite_region():
 
     net = grid_network(4, seed=1)
     _, demos = _population(net, 10, 2)
-    # without back-off (the former training) lr = 1 steps out of the region of finite path sums
+    # without back-off lr = 1 fails: its steps overshoot (the former training, which accepted every step, stepped
+    # out of the region of finite path sums here: PathSumDivergence at an epoch after the start)
     with pytest.raises(R.RouteFitError, match="no acceptable step"):
         R.fit_routes_deep(net, demos, epochs=30, hidden=4, lr=1.0, max_backoffs=0)
     reward, curve, _model = R.fit_routes_deep(net, demos, epochs=30, hidden=4, lr=1.0)

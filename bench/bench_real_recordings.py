@@ -9,7 +9,12 @@
    second; same fits, same question (speed: hurried higher; headway: calm higher).
 3. ``real``: the CommonRoad NGSIM / A9 scenes (``../shared/data/real/commonroad-ngsim/``), one table, held-out
    vehicles (``--holdout 0.3``, seeds 0-9): log-likelihood per decision of learned / BC / marginal and, for
-   sampled, FDE [m] of learned / constant velocity / IDM, mean over seeds.
+   sampled, FDE [m] of learned / constant velocity / IDM, mean over seeds; the paired differences learned - BC
+   and learned - marginal with a 95% t-interval over the seeds (the seeds' test sets overlap: the interval is
+   if anything too narrow).
+4. ``bayes``: the MDP route's ``--method bayesian`` beside ``maxent`` on the 95-vehicle motorway slice
+   (``tests/data/motorway_slice_sumo.parquet``): posterior-mean weights, orders, and the passive-data flags
+   (``passive``, ``unsupported_weights``) of each.
 
     nice .venv/bin/python bench/bench_real_recordings.py             # bench/results/real_recordings.{json,md}
     nice .venv/bin/python bench/bench_real_recordings.py --quick     # tiny motorway, fewer episodes and seeds
@@ -119,10 +124,14 @@ def part_sumo(quick: bool) -> dict:
     res = {"scenario": name, "rows": len(df), "vehicles": int(df["vehicle"].nunique())}
     for method in ("maxent", "sampled"):
         t = time.perf_counter()
+        c = time.process_time()
         fits, model = fit_table(df, method=method, group_by="style")
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
+                       "cpu_seconds": round(time.process_time() - c, 1),
                        "dynamics_from": next(iter(fits.values())).extra.get("dynamics_from")}
+        if "headway_clip" in next(iter(fits.values())).extra:
+            res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
     return res
 
 
@@ -135,10 +144,43 @@ def part_highway(quick: bool) -> dict:
     orders = [("speed", ["hurried", "calm"]), ("headway", ["calm", "hurried"])]
     for method in ("maxent", "sampled"):
         t = time.perf_counter()
+        c = time.process_time()
         fits, _ = fit_table(df, method=method, group_by="style")
         fits.pop("ego", None)
         w = weights(fits)
-        res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1)}
+        res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
+                       "cpu_seconds": round(time.process_time() - c, 1)}
+        if "headway_clip" in next(iter(fits.values())).extra:
+            res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
+    return res
+
+
+def paired_interval(d: np.ndarray) -> dict:
+    """Mean of paired differences ``d`` (one per seed) with its 95% t-interval and two-sided p-value."""
+    from scipy import stats
+
+    n = len(d)
+    se = float(d.std(ddof=1) / np.sqrt(n)) if n > 1 else float("nan")
+    half = float(stats.t.ppf(0.975, n - 1) * se) if n > 1 else float("nan")
+    p = float(2 * stats.t.sf(abs(d.mean()) / se, n - 1)) if n > 1 and se > 0 else float("nan")
+    return {"mean": round(float(d.mean()), 3), "ci95": [round(float(d.mean()) - half, 3),
+                                                        round(float(d.mean()) + half, 3)], "p": round(p, 3)}
+
+
+def part_bayes(quick: bool) -> dict:
+    df = read_table(ROOT / "tests" / "data" / "motorway_slice_sumo.parquet")
+    orders = [("speed", ["speedy", "keep-right", "cautious"]), ("headway", ["cautious", "keep-right", "speedy"]),
+              ("right_lane", ["keep-right", "cautious"]), ("right_lane", ["keep-right", "speedy"])]
+    res = {"scenario": "motorway slice", "vehicles": int(df["vehicle"].nunique())}
+    for method, kw in (("maxent", {}), ("bayesian", {"samples": 200 if quick else 1000, "chains": 2})):
+        t, c = time.perf_counter(), time.process_time()
+        fits, _ = fit_table(df, method=method, group_by="style", **kw)
+        w = weights(fits)
+        res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
+                       "cpu_seconds": round(time.process_time() - c, 1), "settings": kw,
+                       "unsupported_weights": {k: f.extra.get("unsupported_weights", []) for k, f in fits.items()},
+                       "forced_share_of_slower": {k: round(f.extra["passive"]["forced_share_of_slower"], 3)
+                                                  for k, f in fits.items()}}
     return res
 
 
@@ -164,6 +206,8 @@ def part_real(quick: bool) -> dict:
         tab = pd.DataFrame(rows)
         res["per_seed"][method] = rows
         res[method] = {c: round(float(tab[c].mean()), 3) for c in tab.columns if c != "seed"}
+        for b in ("bc", "marginal"):
+            res[method][f"diff_{b}"] = paired_interval((tab["ll_learned"] - tab[f"ll_{b}"]).to_numpy())
         res[method]["learned_ge_bc_seeds"] = int((tab["ll_learned"] >= tab["ll_bc"]).sum())
         res[method]["learned_gt_marginal_seeds"] = int((tab["ll_learned"] > tab["ll_marginal"]).sum())
         if "fde_learned" in tab:
@@ -174,15 +218,17 @@ def part_real(quick: bool) -> dict:
 
 def markdown(r: dict) -> str:
     lines = []
-    for key, title in (("sumo", "SUMO"), ("highway", "highway-env IDM/MOBIL")):
+    for key, title in (("sumo", "SUMO"), ("highway", "highway-env IDM/MOBIL"), ("bayes", "MDP route, maxent and bayesian")):
         if key not in r:
             continue
         p = r[key]
         lines.append(f"### {title} ({p.get('scenario', '')} {p.get('vehicles', '')} vehicles)\n")
-        for method in ("maxent", "sampled"):
+        for method in ("maxent", "sampled", "bayesian"):
+            if method not in p:
+                continue
             w = p[method]["weights"]
             feats = list(next(iter(w.values())))
-            lines.append(f"`{method}` ({p[method]['seconds']} s):\n")
+            lines.append(f"`{method}` ({p[method]['seconds']} s wall, {p[method].get('cpu_seconds', '?')} CPU s):\n")
             lines.append("| style | " + " | ".join(feats) + " |")
             lines.append("|---|" + "---|" * len(feats))
             for s, ws in sorted(w.items()):
@@ -190,6 +236,15 @@ def markdown(r: dict) -> str:
             lines.append("")
             lines.append("order as the parameters say: " + "; ".join(f"{k} {'yes' if v else 'NO'}"
                                                                       for k, v in p[method]["order"].items()))
+            if "headway_clip" in p[method]:
+                lines.append(f"\nheadway clip chosen: {p[method]['headway_clip']['chosen_s']:g} s (mean log-likelihood "
+                             "per decision by clip: " + ", ".join(f"{k} s {v:.4f}" for k, v in
+                                                                  p[method]["headway_clip"]["loglik_per_decision_by_clip"].items()) + ")")
+            if "unsupported_weights" in p[method]:
+                lines.append("\nunsupported_weights: " + "; ".join(f"{k} {v}" for k, v in
+                                                                    p[method]["unsupported_weights"].items())
+                             + " (forced share of SLOWER: " + ", ".join(f"{k} {v:.0%}" for k, v in
+                                                                         p[method]["forced_share_of_slower"].items()) + ")")
             lines.append("")
     if "real" in r:
         p = r["real"]
@@ -210,19 +265,25 @@ def markdown(r: dict) -> str:
                      f"{q['fde_learned_lt_idm_seeds']}" if "fde_learned_lt_cv_seeds" in q else "")
             lines.append(f"- {m}: learned > marginal in {q['learned_gt_marginal_seeds']} of {len(p['seeds'])} seeds, "
                          f">= BC in {q['learned_ge_bc_seeds']}{extra}")
+            for b in ("bc", "marginal"):
+                d = q.get(f"diff_{b}")
+                if d:
+                    lines.append(f"  - learned - {b}: {d['mean']:+.3f} per decision, 95% CI [{d['ci95'][0]:+.3f}, "
+                                 f"{d['ci95'][1]:+.3f}] over seeds, p = {d['p']:.3f}")
     return "\n".join(lines) + "\n"
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="tiny motorway, 3 highway-env episodes, 2 seeds")
-    ap.add_argument("--part", choices=["sumo", "highway", "real"], action="append", help="run only these parts")
+    ap.add_argument("--part", choices=["sumo", "highway", "real", "bayes"], action="append",
+                    help="run only these parts")
     a = ap.parse_args()
-    parts = a.part or ["sumo", "highway", "real"]
+    parts = a.part or ["sumo", "highway", "real", "bayes"]
     res = {}
     for p in parts:
         t = time.perf_counter()
-        res[p] = {"sumo": part_sumo, "highway": part_highway, "real": part_real}[p](a.quick)
+        res[p] = {"sumo": part_sumo, "highway": part_highway, "real": part_real, "bayes": part_bayes}[p](a.quick)
         print(f"{p}: {time.perf_counter() - t:.0f} s", flush=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
     stem = "real_recordings" + ("_quick" if a.quick else "") + ("" if a.part is None else "_" + "_".join(parts))

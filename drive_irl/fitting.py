@@ -283,7 +283,7 @@ def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.Dat
     """
     from drive_irl.evaluate.heldout import sampled_test_metrics
     from drive_irl.features.candidates import CandidateConfig, candidate_sets
-    from drive_irl.irl.sampled import fit_sampled
+    from drive_irl.irl.sampled import choose_headway_clip, fit_sampled
 
     cfg = config or CandidateConfig()
     base = (full if full is not None else df).reset_index(drop=True)
@@ -303,6 +303,15 @@ def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.Dat
     group_of = (lambda rows: np.full(len(rows), "all")) if group_by is None else (
         lambda rows: base.loc[rows["row"].to_numpy(), group_by].astype(str).to_numpy())
     names = sorted(set(group_of(cands.rows)))
+    clip_choice = None
+    if cfg.headway_clip == "auto":
+        # one clip for every group, chosen on the training decisions only (the test vehicles never enter)
+        clip, scores = choose_headway_clip(cands, group_of(cands.rows), l2=l2)
+        clip_choice = {"chosen_s": clip, "loglik_per_decision_by_clip": {f"{k:g}": v for k, v in scores.items()}}
+        cands = cands.with_headway_clip(clip)
+        if test is not None:
+            test_cands = test_cands.with_headway_clip(clip)
+        cfg = cands.config
     fits: dict[str, GroupFit] = {}
     for name in names:
         sub = cands.subset(group_of(cands.rows) == name)
@@ -315,6 +324,8 @@ def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.Dat
         n_traj = int(sub.rows.groupby(["episode", "vehicle"]).ngroups)
         fit = GroupFit(name, reward, res.curve, n_traj, len(sub), true.get(name), res)
         fit.extra["dynamics_from"] = reward.mdp["dynamics_from"]
+        if clip_choice is not None:
+            fit.extra["headway_clip"] = clip_choice
         fit.extra["candidates"] = {"per_decision": int(cands.info["n_candidates"]),
                                    "loglik_recorded": res.diagnostics["loglik"],
                                    "loglik_uniform": res.diagnostics["uniform_loglik"]}

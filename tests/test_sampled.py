@@ -10,8 +10,10 @@ import pandas as pd
 import pytest
 
 from drive_irl.cli import main
-from drive_irl.features.candidates import CandidateConfig, CandidateSet, _quartic, _quintic, candidate_sets
-from drive_irl.irl.sampled import candidate_loglik, fit_sampled
+from drive_irl.errors import DriveIRLError
+from drive_irl.features.candidates import (HEADWAY_CLIP_GRID, CandidateConfig, CandidateSet, _quartic, _quintic,
+                                           candidate_sets)
+from drive_irl.irl.sampled import candidate_loglik, choose_headway_clip, fit_sampled
 from drive_irl.schema import coerce, complete, read_table
 
 DATA = Path(__file__).resolve().parent / "data"
@@ -198,3 +200,65 @@ def test_road_frame_is_not_tilted_by_an_on_ramp():
     keep = whole.lateral[pick_w] == 0
     assert keep.sum() > 1000
     np.testing.assert_allclose(whole.features[pick_w][keep], fewer.features[pick_f][keep], atol=1e-9)
+
+
+def test_headway_clip_auto_computes_each_clip_like_a_fixed_clip():
+    """``headway_clip="auto"`` computes the headway feature under every clip of the grid in one pass; each column is
+    the feature a fixed clip gives, and the headway column stays the 4 s one until a clip is chosen."""
+    auto = candidate_sets(scene(), config=CandidateConfig(headway_clip="auto"))
+    assert auto.headway_alt.shape == auto.features.shape[:2] + (len(HEADWAY_CLIP_GRID),)
+    for clip in (2.0, 4.0):
+        fixed = candidate_sets(scene(), config=CandidateConfig(headway_clip=clip))
+        assert fixed.headway_alt is None
+        assert auto.with_headway_clip(clip).features == pytest.approx(fixed.features)
+        assert auto.with_headway_clip(clip).config.headway_clip == clip
+    assert auto.features == pytest.approx(candidate_sets(scene(), config=CandidateConfig(headway_clip=4.0)).features)
+    h = list(auto.config.features).index("headway")
+    # the ego closes on a leader at 10 m/s from 30 m: a shorter clip saturates less, so the feature is lower
+    ego = auto.subset(((auto.rows["vehicle"] == "ego") & (auto.rows["t"] == 0)).to_numpy())
+    assert ego.with_headway_clip(1.0).features[0, 0, h] > ego.with_headway_clip(6.0).features[0, 0, h]
+    with pytest.raises(DriveIRLError, match="headway clip 2.5 s was not computed"):
+        auto.with_headway_clip(2.5)
+    with pytest.raises(DriveIRLError, match="headway_clip > 0 s or 'auto'"):
+        candidate_sets(scene(), config=CandidateConfig(headway_clip=0.0))
+
+
+def test_choose_headway_clip_finds_the_clip_the_choices_were_made_with():
+    # choices drawn from a logit on (speed, headway under the 2 s clip); the other clips' columns are noise
+    rng = np.random.default_rng(1)
+    D, C = 2000, 10
+    alt = rng.uniform(size=(D, C, len(HEADWAY_CLIP_GRID)))
+    speed = rng.uniform(size=(D, C))
+    z = 1.0 * speed + 3.0 * alt[..., HEADWAY_CLIP_GRID.index(2.0)]
+    p = np.exp(z - z.max(axis=1, keepdims=True))
+    p /= p.sum(axis=1, keepdims=True)
+    pick = np.array([rng.choice(C, p=pi) for pi in p])
+    order = np.argsort(np.arange(C)[None, :] != pick[:, None], axis=1, kind="stable")  # the chosen one first
+    speed, alt = np.take_along_axis(speed, order, 1), np.take_along_axis(alt, order[..., None], 1)
+    F = np.stack([speed, alt[..., HEADWAY_CLIP_GRID.index(4.0)]], axis=-1)
+    cs = CandidateSet(F, np.ones((D, C), bool), np.zeros((D, C, 2)), np.zeros((D, 2)), np.zeros((D, C), int),
+                      np.zeros((D, C)), pd.DataFrame({"row": np.arange(D)}),
+                      config=CandidateConfig(features=("speed", "headway"), headway_clip="auto"), headway_alt=alt)
+    groups = np.where(np.arange(D) % 2, "a", "b")
+    clip, scores = choose_headway_clip(cs, groups)
+    assert clip == 2.0 and set(scores) == set(HEADWAY_CLIP_GRID)
+    assert scores[2.0] > max(v for k, v in scores.items() if k != 2.0) + 0.05
+    fixed = CandidateSet(F, cs.valid, cs.end, cs.recorded_end, cs.lateral, cs.target_dv, cs.rows,
+                         config=CandidateConfig(features=("speed", "headway"), headway_clip=4.0))
+    with pytest.raises(DriveIRLError, match="headway_clip='auto'"):
+        choose_headway_clip(fixed, groups)
+
+
+def test_fit_reports_the_chosen_headway_clip(tmp_path, capsys, short_recording):
+    out = tmp_path / "fit"
+    assert main(["fit", "--demos", str(short_recording), "--method", "sampled", "--group-by", "none",
+                 "--decision-every", "2", "--out", str(out)]) == 0
+    g = json.loads((out / "summary.json").read_text())["groups"]["all"]
+    hc = g["headway_clip"]
+    assert f"{hc['chosen_s']:g}" == max(hc["loglik_per_decision_by_clip"], key=hc["loglik_per_decision_by_clip"].get)
+    reward = json.loads((out / "all.json").read_text())
+    assert f"min(gap / speed, {hc['chosen_s']:g})" in json.dumps(reward) or hc["chosen_s"] == 4.0
+    assert main(["fit", "--demos", str(short_recording), "--method", "sampled", "--headway-clip", "soon",
+                 "--out", str(tmp_path / "x")]) == 2
+    assert "--headway-clip must be a number of seconds or 'auto', got 'soon'" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()

@@ -73,6 +73,9 @@ def register(reg) -> None:
                    help="sampled: candidate horizon [s] (default 3)")
     p.add_argument("--decision-every", type=float, default=1.0, metavar="S",
                    help="sampled: seconds between a vehicle's decision points (default 1)")
+    p.add_argument("--headway-clip", default="auto", metavar="S|auto",
+                   help="sampled: time headways above S seconds count as S in the headway feature; 'auto' (default): "
+                        "the most likely of 1, 1.5, 2, 3, 4, 6 s on the training vehicles, one for all groups")
     p.add_argument("--dynamics", default=None, help="extra trajectory table for the transition estimate")
     p.add_argument("--discount", type=float, default=0.9,
                    help="discount factor of the driving MDP, in (0, 1) (default 0.9, the experts' planner's)")
@@ -216,6 +219,12 @@ def _fit(a) -> int:
         finite_float("--holdout", a.holdout, min=0.0, max=1.0, min_open=True, max_open=True)
     finite_float("--horizon", a.horizon, min=0.0, min_open=True)
     finite_float("--decision-every", a.decision_every, min=0.0)
+    if a.headway_clip != "auto":
+        try:
+            a.headway_clip = float(a.headway_clip)
+        except ValueError:
+            raise DriveIRLError(f"--headway-clip must be a number of seconds or 'auto', got {a.headway_clip!r}") from None
+        finite_float("--headway-clip", a.headway_clip, min=0.0, min_open=True)
     if a.method == "bayesian" and a.sampler == "nuts":
         from drive_irl.irl.bayes_nuts import require_nutpie
 
@@ -263,7 +272,8 @@ def _fit(a) -> int:
     if a.method == "sampled":
         from drive_irl.features.candidates import CandidateConfig
 
-        kwargs = {"candidates": CandidateConfig(horizon=a.horizon, decision_every=a.decision_every)}
+        kwargs = {"candidates": CandidateConfig(horizon=a.horizon, decision_every=a.decision_every,
+                                                headway_clip=a.headway_clip)}
     fits, model = fit_table(df, method=a.method, group_by=group_by, dynamics=dyn, discount=a.discount, l2=l2,
                             source=str(a.demos), progress=progress, test=test, holdout=a.holdout, split_seed=a.seed,
                             **kwargs)
@@ -286,7 +296,8 @@ def _fit(a) -> int:
                                    "trajectories": f.n_trajectories, "decisions": f.n_decisions,
                                    "true_weights": f.true_weights, "cosine": f.cosine,
                                    **{k: f.extra[k] for k in ("dynamics_from", "warnings", "passive",
-                                                              "unsupported_weights", "candidates", "test")
+                                                              "unsupported_weights", "candidates", "headway_clip",
+                                                              "test")
                                       if k in f.extra}}
         if a.method == "bayesian" and getattr(f.result, "samples", None) is not None:
             samples = f.result.samples

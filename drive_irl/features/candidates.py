@@ -41,7 +41,7 @@ candidates x grid times x other vehicles.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 import numpy as np
@@ -60,21 +60,29 @@ from drive_irl.schema import ACTIONS, NOMINAL_LENGTH, road_frame
 from drive_irl.specs import FeatureSpec
 
 __all__ = ["CANDIDATE_FEATURES", "CandidateConfig", "CandidateSet", "candidate_sets", "JERK_CLIP", "TTC_REF",
-           "candidate_specs"]
+           "candidate_specs", "HEADWAY_CLIP_GRID"]
 
 COLLISION_MARGIN = 0.5  # [m]
+#: [s] headway clips tried by ``CandidateConfig(headway_clip="auto")`` (the fit keeps the most likely one)
+HEADWAY_CLIP_GRID: tuple[float, ...] = (1.0, 1.5, 2.0, 3.0, 4.0, 6.0)
 
 #: Default features of the sampled method, in order.
 CANDIDATE_FEATURES: tuple[str, ...] = ("speed", "accel", "jerk", "right_lane", "headway", "ttc", "collision",
                                        "lane_change")
 
 
-def candidate_specs(names: Sequence[str] = CANDIDATE_FEATURES) -> list[FeatureSpec]:
-    """FeatureSpecs of candidate features (the driving features' definitions, averaged over a candidate)."""
+def candidate_specs(names: Sequence[str] = CANDIDATE_FEATURES, *,
+                    headway_clip: float = HEADWAY_CLIP) -> list[FeatureSpec]:
+    """FeatureSpecs of candidate features (the driving features' definitions, averaged over a candidate);
+    ``headway_clip`` [s] the clip of the headway feature (:class:`CandidateConfig`)."""
     unknown = [n for n in names if n not in CANDIDATE_FEATURES]
     if unknown:
         raise DriveIRLError(f"unknown candidate feature(s) {unknown}; known: {list(CANDIDATE_FEATURES)}")
-    return [DRIVING_FEATURES[n] for n in names]
+    specs = [DRIVING_FEATURES[n] for n in names]
+    if float(headway_clip) != HEADWAY_CLIP:
+        specs = [replace(f, description=f"min(gap / speed, {float(headway_clip):g}) / {float(headway_clip):g}; "
+                                        "1 without leader") if f.name == "headway" else f for f in specs]
+    return specs
 
 
 @dataclass(frozen=True)
@@ -95,6 +103,14 @@ class CandidateConfig:
     accel_threshold : float
         [m/s^2] mean acceleration over the horizon that maps a keep-lane candidate to FASTER / SLOWER
         (:meth:`CandidateSet.meta_actions`).
+    headway_clip : float or "auto"
+        [s] time headways above this count as this (the headway feature is ``min(gap / v, clip) / clip``).
+        ``"auto"``: the headway feature is computed for every clip of :data:`HEADWAY_CLIP_GRID` and the fit
+        (:func:`drive_irl.irl.sampled.choose_headway_clip`) keeps the one under which the recording is most likely.
+        Why it matters: a linear weight on a clipped headway is the driver's mean trade-off over 0 ... clip; a
+        driver who keeps long headways but drives much of the time beyond any leader's influence dilutes it (on
+        the highway-env IDM/MOBIL recording a 4 s clip gave the calm style the lower headway weight; see
+        ``docs/real_recordings.md``).
     """
 
     horizon: float = 3.0
@@ -103,11 +119,20 @@ class CandidateConfig:
     decision_every: float = 1.0
     features: tuple[str, ...] = CANDIDATE_FEATURES
     accel_threshold: float = 0.5
+    headway_clip: float | str = "auto"
+
+    def clips(self) -> tuple[float, ...]:
+        """The headway clips [s] to compute: the grid for ``"auto"``, else the one clip."""
+        return HEADWAY_CLIP_GRID if self.headway_clip == "auto" else (float(self.headway_clip),)
+
+    def feature_clip(self) -> float:
+        """[s] the clip of the ``headway`` feature column (``"auto"``: :data:`HEADWAY_CLIP` until chosen)."""
+        return HEADWAY_CLIP if self.headway_clip == "auto" else float(self.headway_clip)
 
     def to_dict(self) -> dict:
         return {"horizon": self.horizon, "dt": self.dt, "speed_offsets": list(self.speed_offsets),
                 "decision_every": self.decision_every, "features": list(self.features),
-                "accel_threshold": self.accel_threshold}
+                "accel_threshold": self.accel_threshold, "headway_clip": self.headway_clip}
 
 
 @dataclass
@@ -136,6 +161,8 @@ class CandidateSet:
     leader : numpy.ndarray, shape (D, 2, G)
         Recorded ``s`` [m] and speed [m/s] over the horizon of the nearest vehicle ahead in the ego's lane at the
         decision time (NaN: none); what a car-following model follows.
+    headway_alt : numpy.ndarray, shape (D, C, H), optional
+        The headway feature under each clip of ``config.clips()`` (``headway_clip="auto"``; None otherwise).
     """
 
     features: np.ndarray
@@ -149,6 +176,7 @@ class CandidateSet:
     leader: np.ndarray | None = None
     config: CandidateConfig = field(default_factory=CandidateConfig)
     info: dict = field(default_factory=dict)
+    headway_alt: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.features)
@@ -159,7 +187,20 @@ class CandidateSet:
         return CandidateSet(self.features[m], self.valid[m], self.end[m], self.recorded_end[m], self.lateral[m],
                             self.target_dv[m], self.rows[m].reset_index(drop=True),
                             None if self.start is None else self.start[m], None if self.leader is None else self.leader[m],
-                            self.config, dict(self.info))
+                            self.config, dict(self.info), None if self.headway_alt is None else self.headway_alt[m])
+
+    def with_headway_clip(self, clip: float) -> "CandidateSet":
+        """The same candidates with the headway feature under ``clip`` [s], one of ``config.clips()`` (needs
+        ``headway_alt``); its config says ``headway_clip=clip``."""
+        clips = self.config.clips()
+        if self.headway_alt is None or float(clip) not in clips:
+            raise DriveIRLError(f"headway clip {clip} s was not computed for these candidates (computed: "
+                                f"{list(clips)} s); generate them with CandidateConfig(headway_clip='auto')")
+        F = self.features.copy()
+        if "headway" in self.config.features:
+            F[..., self.config.features.index("headway")] = self.headway_alt[..., clips.index(float(clip))]
+        return CandidateSet(F, self.valid, self.end, self.recorded_end, self.lateral, self.target_dv, self.rows,
+                            self.start, self.leader, replace(self.config, headway_clip=float(clip)), dict(self.info))
 
     def meta_actions(self) -> np.ndarray:
         """Index into :data:`drive_irl.schema.ACTIONS` of each candidate, shape (D, C): a lane change to the left
@@ -288,6 +329,10 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
                             f"horizon={cfg.horizon} s, decision_every={cfg.decision_every} s")
     if not len(cfg.speed_offsets):
         raise DriveIRLError("candidates need at least one speed offset")
+    if cfg.headway_clip != "auto" and not (isinstance(cfg.headway_clip, (int, float))
+                                           and np.isfinite(cfg.headway_clip) and cfg.headway_clip > 0):
+        raise DriveIRLError(f"candidates need headway_clip > 0 s or 'auto', got {cfg.headway_clip!r}")
+    clips = cfg.clips()
     T = float(cfg.horizon)
     G = int(round(T / cfg.dt)) + 1
     dt = T / (G - 1)
@@ -384,6 +429,7 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
         lane_c = np.abs(D_c[..., None] - centres).argmin(axis=-1)
         lane_g = np.where(np.isnan(Dg), -1, np.abs(np.nan_to_num(Dg)[..., None] - centres).argmin(axis=-1))
         F = np.zeros((Dn, C, len(cfg.features)))
+        HW = np.zeros((Dn, C, len(clips)))
         lead_track = np.full((Dn, 2, G), np.nan)
         K = min(MAX_NEIGHBOURS, max(V - 1, 1))
         for a in range(0, Dn, _CHUNK):
@@ -407,28 +453,32 @@ def candidate_sets(df: pd.DataFrame, *, config: CandidateConfig | None = None) -
             got = np.isfinite(dsa[np.arange(len(j)), j])
             lead_track[b, 0] = np.where(got[:, None], So[np.arange(len(j)), j], np.nan)
             lead_track[b, 1] = np.where(got[:, None], Vo[np.arange(len(j)), j], np.nan)
-            F[b] = _features(cfg.features, S_c[b], V_c[b], A_c[b], J_c[b], JD_c[b], lane_c[b], n_lanes, So, Vo, Lo,
-                             lengths[nb], lengths[dv_i[b]], lat[b])
+            F[b], HW[b] = _features(cfg.features, S_c[b], V_c[b], A_c[b], J_c[b], JD_c[b], lane_c[b], n_lanes, So,
+                                    Vo, Lo, lengths[nb], lengths[dv_i[b]], lat[b], clips)
         F[~valid] = 0.0
+        HW[~valid] = 0.0
         E = np.stack([S_c[:, :, -1], D_c[:, :, -1]], axis=-1)
         parts.append((F, valid, E, np.column_stack([s_rec[:, -1], d_rec[:, -1]]), np.where(valid, lat, 0),
                       np.where(valid, vT - v0[:, None], 0.0), np.column_stack([s_rec[:, 0], d_rec[:, 0], v0, d_dot]),
-                      lead_track))
+                      lead_track, HW))
         row_parts.append(pd.DataFrame({"episode": ep, "vehicle": vehs[dv_i], "t": t_all[rows],
                                        "style": df["style"].to_numpy()[rows], "row": rows, "lane": lane0,
                                        "speed": v0}))
     if not parts:
         raise DriveIRLError(f"no decision point: no vehicle is recorded for {T:g} s (the candidate horizon) after "
                             f"any of its rows; shorten the horizon")
-    cat = [np.concatenate([p[i] for p in parts]) for i in range(8)]
-    return CandidateSet(*cat[:6], pd.concat(row_parts, ignore_index=True), cat[6], cat[7], cfg, {"n_candidates": C})
+    cat = [np.concatenate([p[i] for p in parts]) for i in range(9)]
+    return CandidateSet(*cat[:6], pd.concat(row_parts, ignore_index=True), cat[6], cat[7], cfg, {"n_candidates": C},
+                        cat[8] if cfg.headway_clip == "auto" else None)
 
 
 def _features(names: Sequence[str], S: np.ndarray, V: np.ndarray, A: np.ndarray, J: np.ndarray, JD: np.ndarray,
               lane: np.ndarray, n_lanes: int, So: np.ndarray, Vo: np.ndarray, lane_o: np.ndarray,
-              length_o: np.ndarray, length_e: np.ndarray, lateral: np.ndarray) -> np.ndarray:
+              length_o: np.ndarray, length_e: np.ndarray, lateral: np.ndarray,
+              clips: Sequence[float] = (HEADWAY_CLIP,)) -> tuple[np.ndarray, np.ndarray]:
     """Features (B, N, K) of N candidates at B decisions on G grid times (S ... lane: (B, N, G)) against O
-    others (So, Vo, lane_o: (B, O, G); length_o (B, O); length_e (B,); lateral (B, N))."""
+    others (So, Vo, lane_o: (B, O, G); length_o (B, O); length_e (B,); lateral (B, N)), and the headway feature
+    under each of the H ``clips`` [s], shape (B, N, H); the ``headway`` column uses ``clips[0]``."""
     half = 0.5 * (length_o[:, None, None, :] + length_e[:, None, None, None])  # (B, 1, 1, O)
     ds = np.swapaxes(So, 1, 2)[:, None] - S[..., None]  # (B, N, G, O)
     same = (np.swapaxes(lane_o, 1, 2)[:, None] == lane[..., None]) & ~np.isnan(ds)
@@ -442,9 +492,10 @@ def _features(names: Sequence[str], S: np.ndarray, V: np.ndarray, A: np.ndarray,
     has = np.isfinite(g)
     out = {}
     with np.errstate(invalid="ignore", divide="ignore"):
-        thw = np.where(has, g / np.maximum(V, 0.1), HEADWAY_CLIP)
+        thw = np.where(has, g / np.maximum(V, 0.1), np.inf)
         closing = np.where(has, V - vl, 0.0)
         inv_ttc = np.where(has & (closing > 0), closing / np.maximum(g, 1e-3), 0.0)
+    hw = np.stack([(np.minimum(thw, c) / c).mean(axis=-1) for c in clips], axis=-1)  # no leader: 1
     for n in names:
         if n == "speed":
             out[n] = np.clip(V / SPEED_SCALE, 0.0, 1.0).mean(axis=-1)
@@ -455,7 +506,8 @@ def _features(names: Sequence[str], S: np.ndarray, V: np.ndarray, A: np.ndarray,
         elif n == "right_lane":
             out[n] = (1.0 - lane / (n_lanes - 1)).mean(axis=-1) if n_lanes > 1 else np.ones(S.shape[:2])
         elif n == "headway":
-            out[n] = (np.clip(thw, 0.0, HEADWAY_CLIP) / HEADWAY_CLIP).mean(axis=-1)
+            # "auto" (several clips): the default clip until the fit chooses one (CandidateSet.with_headway_clip)
+            out[n] = hw[..., list(clips).index(HEADWAY_CLIP) if HEADWAY_CLIP in clips else 0]
         elif n == "ttc":
             out[n] = np.minimum(1.0, TTC_REF * np.nan_to_num(inv_ttc)).mean(axis=-1)
         elif n == "collision":
@@ -464,4 +516,4 @@ def _features(names: Sequence[str], S: np.ndarray, V: np.ndarray, A: np.ndarray,
             out[n] = overlap.any(axis=(2, 3)).astype(float)
         elif n == "lane_change":
             out[n] = (lateral != 0).astype(float)
-    return np.stack([out[n] for n in names], axis=-1)
+    return np.stack([out[n] for n in names], axis=-1), hw

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable
 
 import numpy as np
+import pandas as pd
 import scipy.optimize
 from scipy.special import logsumexp
 
@@ -27,7 +28,7 @@ from drive_irl.errors import DriveIRLError
 from drive_irl.features.candidates import CandidateSet, candidate_specs
 from drive_irl.reward import Reward
 
-__all__ = ["SampledResult", "fit_sampled", "candidate_loglik", "candidate_probabilities"]
+__all__ = ["SampledResult", "fit_sampled", "candidate_loglik", "candidate_probabilities", "choose_headway_clip"]
 
 
 @dataclass
@@ -136,8 +137,49 @@ def fit_sampled(
                                               "candidates": cands.config.to_dict()},
             "n_decisions": int(D)}
     prov.update(provenance or {})
-    reward = Reward(kind="driving", features=candidate_specs(cands.config.features), weights=theta, provenance=prov)
+    reward = Reward(kind="driving", weights=theta, provenance=prov,
+                    features=candidate_specs(cands.config.features, headway_clip=cands.config.feature_clip()))
     ll = candidate_loglik(cands, theta)
     return SampledResult(reward, curve, f0.mean(axis=0), expected, bool(opt.success),
                          {"loglik": float(ll.mean()), "iterations": int(opt.nit), "message": str(opt.message),
                           "uniform_loglik": float(-np.log(cands.valid.sum(axis=1)).mean())})
+
+
+def choose_headway_clip(cands: CandidateSet, groups: np.ndarray, *, l2: float = 1e-3) -> tuple[float, dict]:
+    """The headway clip [s] under which the recorded trajectories are most likely, one for all groups.
+
+    For every clip of ``cands.config.clips()`` (candidates generated with ``CandidateConfig(headway_clip="auto")``)
+    each group is fitted (:func:`fit_sampled`) and the per-decision log-likelihoods of the recorded candidates are
+    summed over the groups; the clip with the largest sum wins. One clip for all groups, so that their headway
+    weights stay comparable; chosen on the fitted (training) decisions only: with one scalar chosen from a handful,
+    in-sample likelihood is an honest guide.
+
+    Parameters
+    ----------
+    cands : CandidateSet
+        With ``headway_alt``.
+    groups : numpy.ndarray, shape (D,)
+        The group of each decision.
+
+    Returns
+    -------
+    (clip, loglik) : the chosen clip [s] and ``{clip: mean log-likelihood per decision}``
+
+    Raises
+    ------
+    DriveIRLError
+        If the candidates were generated without ``headway_clip="auto"``.
+    """
+    if cands.headway_alt is None:
+        raise DriveIRLError("choose_headway_clip needs candidates generated with CandidateConfig(headway_clip='auto')")
+    groups = np.asarray(groups)
+    scores: dict[float, float] = {}
+    for clip in cands.config.clips():
+        c = cands.with_headway_clip(clip)
+        total = 0.0
+        for g in pd.unique(groups):
+            sub = c.subset(groups == g)
+            total += fit_sampled(sub, l2=l2).diagnostics["loglik"] * len(sub)
+        scores[float(clip)] = total / len(cands)
+    best = max(scores, key=lambda k: scores[k])
+    return best, scores

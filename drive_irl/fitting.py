@@ -164,7 +164,7 @@ def fit_table(
     dynamics: pd.DataFrame | None = None,
     features: Sequence[str] = DEFAULT_FEATURES,
     discount: float = 0.9,
-    l2: float = 1e-3,
+    l2: float | str = 1e-3,
     source: str = "table",
     progress: Callable[[str, dict], None] | None = None,
     model: DrivingMDP | None = None,
@@ -186,6 +186,10 @@ def fit_table(
         :class:`~drive_irl.features.candidates.CandidateConfig`).
     group_by : str or None
         Column to group trajectories by (``None``: one reward for all).
+    l2 : float or "auto"
+        L2 penalty on the weights. ``"auto"`` (``"sampled"`` only): per group, the penalty of
+        :data:`drive_irl.irl.sampled.L2_GRID` under which held-out training vehicles are most likely (5-fold
+        cross-validation by vehicle, :func:`drive_irl.irl.sampled.choose_l2`; ``GroupFit.extra["l2"]``).
     dynamics : DataFrame, optional
         Extra trajectories for the transition estimate.
     model : DrivingMDP, optional
@@ -209,7 +213,11 @@ def fit_table(
     if method not in METHODS and method != "sampled":
         raise DriveIRLError(f"unknown method '{method}'; known: {sorted(list(METHODS) + ['sampled'])}")
     finite_float("discount", discount, min=0.0, max=1.0, max_open=True)
-    finite_float("l2", l2, min=0.0)
+    if l2 == "auto":
+        if method != "sampled":
+            raise DriveIRLError(f"l2='auto' (cross-validated) is supported for --method sampled, not {method}")
+    else:
+        finite_float("l2", l2, min=0.0)
     if group_by is not None and group_by not in df.columns:
         raise DriveIRLError(f"{source}: --group-by column '{group_by}' is not in the table (columns: {list(df.columns)})")
     if test is not None and holdout is not None:
@@ -274,7 +282,7 @@ def fit_table(
 
 
 def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.DataFrame | None, *,
-                       group_by: str | None, l2: float, source: str, progress: Callable | None,
+                       group_by: str | None, l2: float | str, source: str, progress: Callable | None,
                        config: Any = None) -> dict[str, GroupFit]:
     """``fit_table(method="sampled")``: candidates at every decision of every vehicle, one fit per group.
 
@@ -283,7 +291,7 @@ def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.Dat
     """
     from drive_irl.evaluate.heldout import sampled_test_metrics
     from drive_irl.features.candidates import CandidateConfig, candidate_sets
-    from drive_irl.irl.sampled import choose_headway_clip, fit_sampled
+    from drive_irl.irl.sampled import choose_headway_clip, choose_l2, fit_sampled
 
     cfg = config or CandidateConfig()
     base = (full if full is not None else df).reset_index(drop=True)
@@ -306,7 +314,7 @@ def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.Dat
     clip_choice = None
     if cfg.headway_clip == "auto":
         # one clip for every group, chosen on the training decisions only (the test vehicles never enter)
-        clip, scores = choose_headway_clip(cands, group_of(cands.rows), l2=l2)
+        clip, scores = choose_headway_clip(cands, group_of(cands.rows), l2=1e-3 if l2 == "auto" else l2)
         clip_choice = {"chosen_s": clip, "loglik_per_decision_by_clip": {f"{k:g}": v for k, v in scores.items()}}
         cands = cands.with_headway_clip(clip)
         if test is not None:
@@ -316,8 +324,14 @@ def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.Dat
     for name in names:
         sub = cands.subset(group_of(cands.rows) == name)
         cb = (lambda entry, name=name: progress(name, entry)) if progress else None
-        res = fit_sampled(sub, l2=l2, progress=cb, provenance={"data": source, "method": "sampled",
-                                                              "group": {group_by: name} if group_by else None})
+        l2_choice = None
+        l2_g = l2
+        if l2 == "auto":
+            l2_g, l2_scores = choose_l2(sub)
+            l2_choice = {"chosen": l2_g, "heldout_loglik_per_decision_by_l2": {f"{k:g}": v for k, v in l2_scores.items()},
+                         "folds": 5, "split": "by vehicle, training vehicles only"}
+        res = fit_sampled(sub, l2=l2_g, progress=cb, provenance={"data": source, "method": "sampled",
+                                                                "group": {group_by: name} if group_by else None})
         reward = res.reward
         reward.mdp = {"type": "candidates", **cfg.to_dict(),
                       "dynamics_from": "none: candidates scored against the recorded motion of the other vehicles"}
@@ -326,6 +340,8 @@ def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.Dat
         fit.extra["dynamics_from"] = reward.mdp["dynamics_from"]
         if clip_choice is not None:
             fit.extra["headway_clip"] = clip_choice
+        if l2_choice is not None:
+            fit.extra["l2"] = l2_choice
         fit.extra["candidates"] = {"per_decision": int(cands.info["n_candidates"]),
                                    "loglik_recorded": res.diagnostics["loglik"],
                                    "loglik_uniform": res.diagnostics["uniform_loglik"]}

@@ -13,7 +13,7 @@ from drive_irl.cli import main
 from drive_irl.errors import DriveIRLError
 from drive_irl.features.candidates import (HEADWAY_CLIP_GRID, CandidateConfig, CandidateSet, _quartic, _quintic,
                                            candidate_sets)
-from drive_irl.irl.sampled import candidate_loglik, choose_headway_clip, fit_sampled
+from drive_irl.irl.sampled import candidate_loglik, choose_headway_clip, choose_l2, fit_sampled
 from drive_irl.schema import coerce, complete, read_table
 
 DATA = Path(__file__).resolve().parent / "data"
@@ -261,4 +261,34 @@ def test_fit_reports_the_chosen_headway_clip(tmp_path, capsys, short_recording):
     assert main(["fit", "--demos", str(short_recording), "--method", "sampled", "--headway-clip", "soon",
                  "--out", str(tmp_path / "x")]) == 2
     assert "--headway-clip must be a number of seconds or 'auto', got 'soon'" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()
+
+
+def test_choose_l2_prefers_a_strong_penalty_when_the_features_are_noise():
+    # 80 decisions of 16 vehicles, 20 pure-noise features, the recorded candidate uniform among 6: the truth is
+    # theta = 0, an unpenalised fit overfits, and held-out vehicles say so
+    rng = np.random.default_rng(2)
+    D, C, K = 80, 6, 20
+    rows = pd.DataFrame({"row": np.arange(D), "episode": 0, "vehicle": [f"v{i % 16}" for i in range(D)]})
+    names = ("speed", "accel", "jerk", "right_lane", "headway", "ttc", "collision", "lane_change")
+    cs = CandidateSet(rng.normal(size=(D, C, len(names))), np.ones((D, C), bool), np.zeros((D, C, 2)),
+                      np.zeros((D, 2)), np.zeros((D, C), int), np.zeros((D, C)), rows,
+                      config=CandidateConfig(features=names))
+    l2, scores = choose_l2(cs)
+    assert l2 == max(scores, key=scores.get) and l2 >= 3e-2
+    assert scores[l2] > scores[1e-3]
+    with pytest.raises(DriveIRLError, match="at least 2 vehicles"):
+        choose_l2(cs.subset((rows["vehicle"] == "v0").to_numpy()))
+
+
+def test_fit_l2_auto_on_the_command_line(tmp_path, capsys, short_recording):
+    out = tmp_path / "fit"
+    assert main(["fit", "--demos", str(short_recording), "--method", "sampled", "--group-by", "none",
+                 "--decision-every", "2", "--headway-clip", "4", "--l2", "auto", "--out", str(out)]) == 0
+    g = json.loads((out / "summary.json").read_text())["groups"]["all"]
+    scores = g["l2"]["heldout_loglik_per_decision_by_l2"]
+    assert f"{g['l2']['chosen']:g}" == max(scores, key=scores.get) and "headway_clip" not in g
+    assert json.loads((out / "all.json").read_text())["provenance"]["settings"]["l2"] == g["l2"]["chosen"]
+    assert main(["fit", "--demos", str(short_recording), "--l2", "auto", "--out", str(tmp_path / "x")]) == 2
+    assert "--l2 auto (cross-validated) is supported for --method sampled, not maxent" in capsys.readouterr().err
     assert not (tmp_path / "x").exists()

@@ -79,8 +79,9 @@ def register(reg) -> None:
     p.add_argument("--dynamics", default=None, help="extra trajectory table for the transition estimate")
     p.add_argument("--discount", type=float, default=0.9,
                    help="discount factor of the driving MDP, in (0, 1) (default 0.9, the experts' planner's)")
-    p.add_argument("--l2", type=float, default=None,
-                   help="L2 penalty (default 1e-3 on the linear weights; deep: 1e-2 on the network's weights)")
+    p.add_argument("--l2", default=None,
+                   help="L2 penalty (default 1e-3 on the linear weights; deep: 1e-2 on the network's weights); "
+                        "sampled also 'auto': per group by 5-fold cross-validation over the training vehicles")
     p.add_argument("--hidden", default="32,32", help="deep: hidden layer widths (default 32,32)")
     p.add_argument("--iterations", type=int, default=200, help="deep: at most this many L-BFGS iterations")
     p.add_argument("--prior", default=None, help="bayesian: prior spec (see irl/bayesian.py)")
@@ -205,7 +206,15 @@ def _fit(a) -> int:
 
     # every option is checked before anything is read or written (a NaN --l2 used to hang the fit)
     finite_float("--discount", a.discount, min=0.0, max=1.0, max_open=True)
-    optional(finite_float, "--l2", a.l2, min=0.0)
+    if a.l2 == "auto":
+        if a.method != "sampled":
+            raise DriveIRLError(f"--l2 auto (cross-validated) is supported for --method sampled, not {a.method}")
+    elif a.l2 is not None:
+        try:
+            a.l2 = float(a.l2)
+        except ValueError:
+            raise DriveIRLError(f"--l2 must be a number or 'auto' (sampled), got {a.l2!r}") from None
+        finite_float("--l2", a.l2, min=0.0)
     positive_int("--iterations", a.iterations)
     positive_int("--chains", a.chains)
     positive_int("--samples", a.samples)
@@ -297,7 +306,7 @@ def _fit(a) -> int:
                                    "true_weights": f.true_weights, "cosine": f.cosine,
                                    **{k: f.extra[k] for k in ("dynamics_from", "warnings", "passive",
                                                               "unsupported_weights", "candidates", "headway_clip",
-                                                              "test")
+                                                              "l2", "test")
                                       if k in f.extra}}
         if a.method == "bayesian" and getattr(f.result, "samples", None) is not None:
             samples = f.result.samples

@@ -28,7 +28,8 @@ from drive_irl.errors import DriveIRLError
 from drive_irl.features.candidates import CandidateSet, candidate_specs
 from drive_irl.reward import Reward
 
-__all__ = ["SampledResult", "fit_sampled", "candidate_loglik", "candidate_probabilities", "choose_headway_clip"]
+__all__ = ["SampledResult", "fit_sampled", "candidate_loglik", "candidate_probabilities", "choose_headway_clip",
+           "choose_l2", "L2_GRID"]
 
 
 @dataclass
@@ -182,4 +183,45 @@ def choose_headway_clip(cands: CandidateSet, groups: np.ndarray, *, l2: float = 
             total += fit_sampled(sub, l2=l2).diagnostics["loglik"] * len(sub)
         scores[float(clip)] = total / len(cands)
     best = max(scores, key=lambda k: scores[k])
+    return best, scores
+
+
+#: L2 penalties tried by :func:`choose_l2` (per decision)
+L2_GRID: tuple[float, ...] = (1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
+
+
+def choose_l2(cands: CandidateSet, *, grid: tuple[float, ...] = L2_GRID, folds: int = 5,
+              seed: int = 0) -> tuple[float, dict]:
+    """The L2 penalty under which held-out vehicles' recorded trajectories are most likely.
+
+    Cross-validation by vehicle among the decisions of ``cands`` only (the vehicles of the training table: a test
+    table never enters): the ``(episode, vehicle)`` pairs are split into ``folds`` groups at random (``seed``);
+    for each penalty the weights are fitted on all folds but one and the mean log-probability of the recorded
+    candidate (:func:`candidate_loglik`) is taken on the one left out, over every fold.
+
+    Returns
+    -------
+    (l2, loglik) : the chosen penalty and ``{l2: held-out mean log-likelihood per decision}``
+
+    Raises
+    ------
+    DriveIRLError
+        With fewer than two vehicles (nothing to hold out).
+    """
+    key = cands.rows["episode"].astype(str) + "\x00" + cands.rows["vehicle"].astype(str)
+    vehicles = pd.unique(key)
+    if len(vehicles) < 2:
+        raise DriveIRLError(f"choose_l2 needs decisions of at least 2 vehicles to cross-validate, got {len(vehicles)}")
+    k = min(folds, len(vehicles))
+    rng = np.random.default_rng(seed)
+    fold_of = dict(zip(vehicles, rng.permutation(len(vehicles)) % k))
+    fold = key.map(fold_of).to_numpy()
+    scores: dict[float, float] = {}
+    for l2 in grid:
+        ll = np.empty(len(cands))
+        for f in range(k):
+            theta = fit_sampled(cands.subset(fold != f), l2=l2).weights
+            ll[fold == f] = candidate_loglik(cands.subset(fold == f), theta)
+        scores[float(l2)] = float(ll.mean())
+    best = max(scores, key=lambda v: scores[v])
     return best, scores

@@ -12,7 +12,13 @@
    sampled, FDE [m] of learned / constant velocity / IDM, mean over seeds; the paired differences learned - BC
    and learned - marginal with a 95% t-interval over the seeds (the seeds' test sets overlap: the interval is
    if anything too narrow).
-4. ``bayes``: the MDP route's ``--method bayesian`` beside ``maxent`` on the 95-vehicle motorway slice
+4. ``realmdp``: why the MDP route stays below BC on the real scenes: per discretisation of the driving MDP
+   (default; closing flag; 3, 9, 15 speed bins), built from the training vehicles only, the held-out
+   log-likelihood of maxent, BC, the marginal and ``state_freq`` -- the training vehicles' action frequencies in
+   each discretised state (one pseudo-count per action spread as the marginal), i.e. the best stationary policy
+   this state space can estimate from these vehicles, whatever the reward; and the share of test decisions in
+   states no training vehicle visited.
+5. ``bayes``: the MDP route's ``--method bayesian`` beside ``maxent`` on the 95-vehicle motorway slice
    (``tests/data/motorway_slice_sumo.parquet``): posterior-mean weights, orders, and the passive-data flags
    (``passive``, ``unsupported_weights``) of each.
 
@@ -184,6 +190,56 @@ def part_bayes(quick: bool) -> dict:
     return res
 
 
+def real_table() -> pd.DataFrame:
+    from drive_irl.sources.commonroad import read_commonroad
+
+    files = sorted(REAL.glob("*.xml"))
+    return validate(coerce(pd.concat([read_commonroad(f, period=0.5, episode=i) for i, f in enumerate(files)],
+                                     ignore_index=True)))
+
+
+def part_realmdp(quick: bool) -> dict:
+    from dataclasses import replace
+
+    from drive_irl.evaluate.heldout import split_by_vehicle
+    from drive_irl.fitting import discretisation_for
+    from drive_irl.mdp.driving import build_driving_mdp
+    from drive_irl.schema import ACTIONS
+
+    df = real_table()
+    idx = {a: i for i, a in enumerate(ACTIONS)}
+    A = len(ACTIONS)
+    base = discretisation_for(df)
+    lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
+    grid = lambda n: tuple(float(v) for v in np.round(np.linspace(lo, hi, n), 1))  # noqa: E731
+    variants = {"default (5 speed bins)": {}, "closing flag": {"closing": True}, "3 speed bins": {"speeds": grid(3)},
+                "9 speed bins": {"speeds": grid(9)}, "15 speed bins": {"speeds": grid(15)}}
+    seeds = range(2 if quick else 10)
+    out = {"seeds": list(seeds), "variants": {}}
+    for name, kw in variants.items():
+        rows = []
+        for s in seeds:
+            tr, te = split_by_vehicle(df, frac=0.3, seed=s)
+            model = build_driving_mdp([tr], disc=replace(base, **kw))
+            fits, _ = fit_table(tr, method="maxent", group_by=None, test=te, model=model)
+            d_tr, d_te = (d[d["action"].notna() & ~d["crashed"].astype(bool)] for d in (tr, te))
+            s_tr, s_te = model.disc.encode_table(d_tr), model.disc.encode_table(d_te)
+            y_tr, y_te = (d["action"].map(idx).to_numpy(int) for d in (d_tr, d_te))
+            m = (np.bincount(y_tr, minlength=A) + 1.0) / (len(y_tr) + A)
+            cnt = np.zeros((int(max(s_tr.max(), s_te.max())) + 1, A))
+            np.add.at(cnt, (s_tr, y_tr), 1.0)
+            p = (cnt + A * m) / (cnt.sum(axis=1, keepdims=True) + A)
+            q = np.maximum(p[s_te, y_te], 1e-6)
+            rows.append({**fits["all"].extra["test"]["loglik_per_decision"], "state_freq": float(np.log(q).mean()),
+                         "unseen_test_states": float((~np.isin(s_te, s_tr)).mean()),
+                         "states_visited": int(len(np.unique(s_tr))), "states": int(model.mdp.n_states)})
+        tab = pd.DataFrame(rows)
+        out["variants"][name] = {**{c: round(float(tab[c].mean()), 3) for c in tab.columns},
+                                 "learned_ge_bc_seeds": int((tab["learned"] >= tab["bc"]).sum()),
+                                 "learned_gt_marginal_seeds": int((tab["learned"] > tab["marginal"]).sum())}
+    return out
+
+
 def part_real(quick: bool) -> dict:
     from drive_irl.sources.commonroad import read_commonroad
 
@@ -246,6 +302,17 @@ def markdown(r: dict) -> str:
                              + " (forced share of SLOWER: " + ", ".join(f"{k} {v:.0%}" for k, v in
                                                                          p[method]["forced_share_of_slower"].items()) + ")")
             lines.append("")
+    if "realmdp" in r:
+        p = r["realmdp"]
+        lines.append(f"### MDP route on the real scenes, by discretisation ({len(p['seeds'])} seeds, mean)\n")
+        lines.append("| discretisation | states (visited in training) | unseen test states | loglik learned | "
+                     "loglik state_freq | loglik marginal | loglik bc | learned >= bc | learned > marginal |")
+        lines.append("|---|---|---|---|---|---|---|---|---|")
+        for name, q in p["variants"].items():
+            lines.append(f"| {name} | {q['states']:.0f} ({q['states_visited']:.0f}) | {q['unseen_test_states']:.0%} | "
+                         f"{q['learned']:.3f} | {q['state_freq']:.3f} | {q['marginal']:.3f} | {q['bc']:.3f} | "
+                         f"{q['learned_ge_bc_seeds']} | {q['learned_gt_marginal_seeds']} |")
+        lines.append("")
     if "real" in r:
         p = r["real"]
         lines.append(f"### Real: CommonRoad NGSIM US-101 + A9 ({p['vehicles']} vehicles, holdout {p['holdout']}, "
@@ -276,14 +343,15 @@ def markdown(r: dict) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="tiny motorway, 3 highway-env episodes, 2 seeds")
-    ap.add_argument("--part", choices=["sumo", "highway", "real", "bayes"], action="append",
+    ap.add_argument("--part", choices=["sumo", "highway", "real", "realmdp", "bayes"], action="append",
                     help="run only these parts")
     a = ap.parse_args()
-    parts = a.part or ["sumo", "highway", "real", "bayes"]
+    parts = a.part or ["sumo", "highway", "real", "realmdp", "bayes"]
     res = {}
     for p in parts:
         t = time.perf_counter()
-        res[p] = {"sumo": part_sumo, "highway": part_highway, "real": part_real, "bayes": part_bayes}[p](a.quick)
+        res[p] = {"sumo": part_sumo, "highway": part_highway, "real": part_real, "realmdp": part_realmdp,
+                  "bayes": part_bayes}[p](a.quick)
         print(f"{p}: {time.perf_counter() - t:.0f} s", flush=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
     stem = "real_recordings" + ("_quick" if a.quick else "") + ("" if a.part is None else "_" + "_".join(parts))

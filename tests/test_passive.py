@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from drive_irl.cli import main
 from drive_irl.mdp.passive import forced_braking, forced_mask
@@ -48,3 +49,25 @@ def test_mdp_fit_names_the_weights_a_passive_recording_cannot_support(tmp_path):
     assert "unsupported_weights" not in g["cautious"]
     assert any(w.startswith("group speedy:") and "speed and accel weights are not its preferences" in w
                for w in s["warnings"])
+
+
+@pytest.mark.slow
+def test_bayesian_fit_carries_the_same_passive_flags(tmp_path):
+    """Slow (HMC chains; ~20 s idle): the fast sibling is the maxent test above, whose flag code (the MDP route's
+    loop in ``fitting.fit_table``) is the same for both methods.
+
+    ``--method bayesian`` has the MDP route's transitions and likelihood, so the same confound: its summary names
+    the same unsupported weights as maxent's (``bench/bench_real_recordings.py --part bayes`` measures the weights).
+    The first 60 s of the slice (1489 rows, a short chain): speedy 61% and keep-right 42% of SLOWER forced."""
+    df = read_table(DATA / "motorway_slice_sumo.parquet")
+    path = tmp_path / "slice.parquet"
+    df[df["t"] < 360].to_parquet(path)
+    out = tmp_path / "fit"
+    assert main(["fit", "--demos", str(path), "--group-by", "style", "--method", "bayesian", "--samples", "20",
+                 "--chains", "2", "--out", str(out)]) == 0
+    g = json.loads((out / "summary.json").read_text())["groups"]
+    assert g["speedy"]["unsupported_weights"] == ["speed", "accel"]
+    assert g["keep-right"]["unsupported_weights"] == ["speed", "accel"]
+    assert "unsupported_weights" not in g["cautious"]
+    assert g["speedy"]["passive"]["forced_share_of_slower"] > 0.5
+    assert g["speedy"]["dynamics_from"].startswith("every vehicle of the recording")

@@ -12,13 +12,20 @@
    sampled, FDE [m] of learned / constant velocity / IDM, mean over seeds; the paired differences learned - BC
    and learned - marginal with a 95% t-interval over the seeds (the seeds' test sets overlap: the interval is
    if anything too narrow).
-4. ``realmdp``: why the MDP route stays below BC on the real scenes: per discretisation of the driving MDP
+4. ``reall2``: ``sampled`` on the real scenes with ``--l2 auto`` (per split, cross-validated on the training
+   vehicles) and a fixed 1e-2 for reference.
+5. ``realmdp``: why the MDP route stays below BC on the real scenes: per discretisation of the driving MDP
    (default; closing flag; 3, 9, 15 speed bins), built from the training vehicles only, the held-out
    log-likelihood of maxent, BC, the marginal and ``state_freq`` -- the training vehicles' action frequencies in
    each discretised state (one pseudo-count per action spread as the marginal), i.e. the best stationary policy
    this state space can estimate from these vehicles, whatever the reward; and the share of test decisions in
    states no training vehicle visited.
-5. ``bayes``: the MDP route's ``--method bayesian`` beside ``maxent`` on the 95-vehicle motorway slice
+6. ``headway``: why ``sampled`` once ordered the highway-env styles' headway wrongly: per headway clip (the
+   headway feature is ``min(gap / v, clip) / clip``), on the highway-env recording and the 95-vehicle motorway
+   slice, each style's headway weight with its standard error and its correlation with the ttc and speed
+   weights (from the inverse Fisher information at the optimum: the Laplace posterior), and the summed
+   log-likelihood per decision that ``--headway-clip auto`` maximises.
+7. ``bayes``: the MDP route's ``--method bayesian`` beside ``maxent`` on the 95-vehicle motorway slice
    (``tests/data/motorway_slice_sumo.parquet``): posterior-mean weights, orders, and the passive-data flags
    (``passive``, ``unsupported_weights``) of each.
 
@@ -173,6 +180,78 @@ def paired_interval(d: np.ndarray) -> dict:
                                                         round(float(d.mean()) + half, 3)], "p": round(p, 3)}
 
 
+def laplace(cands, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Standard errors (K,) and correlations (K, K) of the weights from the inverse Fisher information
+    ``sum_d Cov_P(f[d, .])`` at ``theta`` (the Laplace approximation of the posterior; L2 penalty included)."""
+    from drive_irl.irl.sampled import candidate_probabilities
+
+    p = candidate_probabilities(cands, theta)
+    F = np.where(cands.valid[..., None], cands.features, 0.0)
+    Fc = F - np.einsum("dc,dck->dk", p, F)[:, None]
+    H = np.einsum("dc,dck,dcl->kl", p, Fc, Fc) + 1e-3 * len(F) * np.eye(len(theta))
+    cov = np.linalg.inv(H)
+    sd = np.sqrt(np.diag(cov))
+    return sd, cov / np.outer(sd, sd)
+
+
+def part_reall2(quick: bool) -> dict:
+    """``sampled`` on the real scenes with ``l2="auto"`` (cross-validated on the training vehicles) and, for
+    reference only (chosen with the test vehicles in view, so not a method), a fixed 1e-2."""
+    df = real_table()
+    seeds = range(2 if quick else 10)
+    out: dict = {"seeds": list(seeds)}
+    for l2 in ("auto", 1e-2):
+        rows = []
+        for s in seeds:
+            fits, _ = fit_table(df, method="sampled", group_by=None, holdout=0.3, split_seed=s, l2=l2)
+            f = fits["all"]
+            rows.append({**f.extra["test"]["loglik_per_decision"],
+                         "chosen": f.extra["l2"]["chosen"] if "l2" in f.extra else l2})
+        tab = pd.DataFrame(rows)
+        out[str(l2)] = {"chosen": [r["chosen"] for r in rows],
+                        **{c: round(float(tab[c].mean()), 3) for c in ("learned", "bc", "marginal")},
+                        "diff_bc": paired_interval((tab["learned"] - tab["bc"]).to_numpy()),
+                        "diff_marginal": paired_interval((tab["learned"] - tab["marginal"]).to_numpy()),
+                        "learned_ge_bc_seeds": int((tab["learned"] >= tab["bc"]).sum()),
+                        "learned_gt_marginal_seeds": int((tab["learned"] > tab["marginal"]).sum())}
+    return out
+
+
+def part_headway(quick: bool) -> dict:
+    from drive_irl.features.candidates import CandidateConfig, candidate_sets
+    from drive_irl.irl.sampled import fit_sampled
+
+    hw = record_highway_traffic(episodes=3 if quick else 12, seed=0)
+    sumo = read_table(ROOT / "tests" / "data" / "motorway_slice_sumo.parquet")
+    out = {}
+    for name, df, styles, every in (("highway-env", hw, ["calm", "hurried"], 1.0),
+                                    ("motorway slice", sumo, ["cautious", "keep-right", "speedy"], 2.0)):
+        cands = candidate_sets(df, config=CandidateConfig(decision_every=every, headway_clip="auto"))
+        feats = list(cands.config.features)
+        h, t, v = feats.index("headway"), feats.index("ttc"), feats.index("speed")
+        style = cands.rows["style"].astype(str).to_numpy()
+        rows = []
+        for clip in cands.config.clips():
+            c = cands.with_headway_clip(clip)
+            row: dict = {"clip_s": clip, "loglik": 0.0}
+            for st in styles:
+                sub = c.subset(style == st)
+                r = fit_sampled(sub)
+                sd, corr = laplace(sub, r.weights)
+                row["loglik"] += r.diagnostics["loglik"] * len(sub)
+                row[st] = {"headway": round(float(r.weights[h]), 2), "se": round(float(sd[h]), 2),
+                           "corr_ttc": round(float(corr[h, t]), 2), "corr_speed": round(float(corr[h, v]), 2)}
+            row["loglik"] = round(row["loglik"] / int(np.isin(style, styles).sum()), 4)
+            row["order"] = bool(all(row[a]["headway"] > row[b]["headway"] for a, b in zip(styles, styles[1:])))
+            rows.append(row)
+        thw = (pd.to_numeric(df["gap"], errors="coerce") / df["speed"].clip(lower=0.1))
+        out[name] = {"styles": styles, "by_clip": rows,
+                     "median_headway_s": {st: round(float(thw[df["style"] == st].median()), 2) for st in styles},
+                     "share_above_4s": {st: round(float((thw[df["style"] == st].fillna(np.inf) > 4).mean()), 2)
+                                        for st in styles}}
+    return out
+
+
 def part_bayes(quick: bool) -> dict:
     df = read_table(ROOT / "tests" / "data" / "motorway_slice_sumo.parquet")
     orders = [("speed", ["speedy", "keep-right", "cautious"]), ("headway", ["cautious", "keep-right", "speedy"]),
@@ -211,7 +290,10 @@ def part_realmdp(quick: bool) -> dict:
     A = len(ACTIONS)
     base = discretisation_for(df)
     lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
-    grid = lambda n: tuple(float(v) for v in np.round(np.linspace(lo, hi, n), 1))  # noqa: E731
+
+    def grid(n: int) -> tuple[float, ...]:
+        return tuple(float(v) for v in np.round(np.linspace(lo, hi, n), 1))
+
     variants = {"default (5 speed bins)": {}, "closing flag": {"closing": True}, "3 speed bins": {"speeds": grid(3)},
                 "9 speed bins": {"speeds": grid(9)}, "15 speed bins": {"speeds": grid(15)}}
     seeds = range(2 if quick else 10)
@@ -302,6 +384,34 @@ def markdown(r: dict) -> str:
                              + " (forced share of SLOWER: " + ", ".join(f"{k} {v:.0%}" for k, v in
                                                                          p[method]["forced_share_of_slower"].items()) + ")")
             lines.append("")
+    if "headway" in r:
+        for name, p in r["headway"].items():
+            st = p["styles"]
+            lines.append(f"### headway weight by clip, `sampled`, {name} (styles by desired headway, longest first)\n")
+            lines.append("median time headway [s]: " + ", ".join(f"{s} {p['median_headway_s'][s]:.2f}" for s in st)
+                         + "; share of rows above 4 s or without a leader: "
+                         + ", ".join(f"{s} {p['share_above_4s'][s]:.0%}" for s in st) + "\n")
+            lines.append("| clip [s] | loglik per decision | " + " | ".join(
+                f"{s}: headway ± se (corr ttc, speed)" for s in st) + " | ordered |")
+            lines.append("|---|---|" + "---|" * len(st) + "---|")
+            for row in p["by_clip"]:
+                lines.append(f"| {row['clip_s']:g} | {row['loglik']:.4f} | " + " | ".join(
+                    f"{row[s]['headway']:+.2f} ± {row[s]['se']:.2f} ({row[s]['corr_ttc']:+.2f}, {row[s]['corr_speed']:+.2f})"
+                    for s in st) + f" | {'yes' if row['order'] else 'NO'} |")
+            lines.append("")
+    if "reall2" in r:
+        p = r["reall2"]
+        lines.append(f"### sampled on the real scenes by L2 penalty ({len(p['seeds'])} seeds)\n")
+        lines.append("| l2 | chosen per seed | loglik learned | bc | marginal | learned - bc [95% CI] | "
+                     "learned - marginal [95% CI] | >= bc | > marginal |")
+        lines.append("|---|---|---|---|---|---|---|---|---|")
+        for k in ("auto", "0.01"):
+            q = p[k]
+            ci = lambda d: f"{d['mean']:+.3f} [{d['ci95'][0]:+.3f}, {d['ci95'][1]:+.3f}]"  # noqa: E731
+            lines.append(f"| {k} | {', '.join(f'{c:g}' for c in q['chosen'])} | {q['learned']:.3f} | {q['bc']:.3f} | "
+                         f"{q['marginal']:.3f} | {ci(q['diff_bc'])} | {ci(q['diff_marginal'])} | "
+                         f"{q['learned_ge_bc_seeds']} | {q['learned_gt_marginal_seeds']} |")
+        lines.append("")
     if "realmdp" in r:
         p = r["realmdp"]
         lines.append(f"### MDP route on the real scenes, by discretisation ({len(p['seeds'])} seeds, mean)\n")
@@ -343,15 +453,16 @@ def markdown(r: dict) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="tiny motorway, 3 highway-env episodes, 2 seeds")
-    ap.add_argument("--part", choices=["sumo", "highway", "real", "realmdp", "bayes"], action="append",
+    ap.add_argument("--part", choices=["sumo", "highway", "real", "reall2", "realmdp", "headway", "bayes"], action="append",
                     help="run only these parts")
     a = ap.parse_args()
-    parts = a.part or ["sumo", "highway", "real", "realmdp", "bayes"]
+    parts = a.part or ["sumo", "highway", "real", "reall2", "realmdp", "headway", "bayes"]
     res = {}
     for p in parts:
         t = time.perf_counter()
         res[p] = {"sumo": part_sumo, "highway": part_highway, "real": part_real, "realmdp": part_realmdp,
-                  "bayes": part_bayes}[p](a.quick)
+                  "headway": part_headway, "bayes": part_bayes,
+                  "reall2": part_reall2}[p](a.quick)
         print(f"{p}: {time.perf_counter() - t:.0f} s", flush=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
     stem = "real_recordings" + ("_quick" if a.quick else "") + ("" if a.part is None else "_" + "_".join(parts))

@@ -11,8 +11,14 @@ import pytest
 
 from drive_irl.cli import main
 from drive_irl.errors import DriveIRLError
-from drive_irl.features.candidates import (HEADWAY_CLIP_GRID, CandidateConfig, CandidateSet, _quartic, _quintic,
-                                           candidate_sets)
+from drive_irl.features.candidates import (
+    HEADWAY_CLIP_GRID,
+    CandidateConfig,
+    CandidateSet,
+    _quartic,
+    _quintic,
+    candidate_sets,
+)
 from drive_irl.irl.sampled import candidate_loglik, choose_headway_clip, choose_l2, fit_sampled
 from drive_irl.schema import coerce, complete, read_table
 
@@ -268,7 +274,7 @@ def test_choose_l2_prefers_a_strong_penalty_when_the_features_are_noise():
     # 80 decisions of 16 vehicles, 20 pure-noise features, the recorded candidate uniform among 6: the truth is
     # theta = 0, an unpenalised fit overfits, and held-out vehicles say so
     rng = np.random.default_rng(2)
-    D, C, K = 80, 6, 20
+    D, C = 80, 6
     rows = pd.DataFrame({"row": np.arange(D), "episode": 0, "vehicle": [f"v{i % 16}" for i in range(D)]})
     names = ("speed", "accel", "jerk", "right_lane", "headway", "ttc", "collision", "lane_change")
     cs = CandidateSet(rng.normal(size=(D, C, len(names))), np.ones((D, C), bool), np.zeros((D, C, 2)),

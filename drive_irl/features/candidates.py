@@ -189,7 +189,7 @@ class CandidateSet:
                             None if self.start is None else self.start[m], None if self.leader is None else self.leader[m],
                             self.config, dict(self.info), None if self.headway_alt is None else self.headway_alt[m])
 
-    def with_headway_clip(self, clip: float) -> "CandidateSet":
+    def with_headway_clip(self, clip: float) -> CandidateSet:
         """The same candidates with the headway feature under ``clip`` [s], one of ``config.clips()`` (needs
         ``headway_alt``); its config says ``headway_clip=clip``."""
         clips = self.config.clips()

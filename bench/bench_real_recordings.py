@@ -9,7 +9,25 @@
    second; same fits, same question (speed: hurried higher; headway: calm higher).
 3. ``real``: the CommonRoad NGSIM / A9 scenes (``../shared/data/real/commonroad-ngsim/``), one table, held-out
    vehicles (``--holdout 0.3``, seeds 0-9): log-likelihood per decision of learned / BC / marginal and, for
-   sampled, FDE [m] of learned / constant velocity / IDM, mean over seeds.
+   sampled, FDE [m] of learned / constant velocity / IDM, mean over seeds; the paired differences learned - BC
+   and learned - marginal with a 95% t-interval over the seeds (the seeds' test sets overlap: the interval is
+   if anything too narrow).
+4. ``reall2``: ``sampled`` on the real scenes with ``--l2 auto`` (per split, cross-validated on the training
+   vehicles) and a fixed 1e-2 for reference.
+5. ``realmdp``: why the MDP route stays below BC on the real scenes: per discretisation of the driving MDP
+   (default; closing flag; 3, 9, 15 speed bins), built from the training vehicles only, the held-out
+   log-likelihood of maxent, BC, the marginal and ``state_freq`` -- the training vehicles' action frequencies in
+   each discretised state (one pseudo-count per action spread as the marginal), i.e. the best stationary policy
+   this state space can estimate from these vehicles, whatever the reward; and the share of test decisions in
+   states no training vehicle visited.
+6. ``headway``: why ``sampled`` once ordered the highway-env styles' headway wrongly: per headway clip (the
+   headway feature is ``min(gap / v, clip) / clip``), on the highway-env recording and the 95-vehicle motorway
+   slice, each style's headway weight with its standard error and its correlation with the ttc and speed
+   weights (from the inverse Fisher information at the optimum: the Laplace posterior), and the summed
+   log-likelihood per decision that ``--headway-clip auto`` maximises.
+7. ``bayes``: the MDP route's ``--method bayesian`` beside ``maxent`` on the 95-vehicle motorway slice
+   (``tests/data/motorway_slice_sumo.parquet``): posterior-mean weights, orders, and the passive-data flags
+   (``passive``, ``unsupported_weights``) of each.
 
     nice .venv/bin/python bench/bench_real_recordings.py             # bench/results/real_recordings.{json,md}
     nice .venv/bin/python bench/bench_real_recordings.py --quick     # tiny motorway, fewer episodes and seeds
@@ -119,10 +137,14 @@ def part_sumo(quick: bool) -> dict:
     res = {"scenario": name, "rows": len(df), "vehicles": int(df["vehicle"].nunique())}
     for method in ("maxent", "sampled"):
         t = time.perf_counter()
+        c = time.process_time()
         fits, model = fit_table(df, method=method, group_by="style")
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
+                       "cpu_seconds": round(time.process_time() - c, 1),
                        "dynamics_from": next(iter(fits.values())).extra.get("dynamics_from")}
+        if "headway_clip" in next(iter(fits.values())).extra:
+            res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
     return res
 
 
@@ -135,11 +157,169 @@ def part_highway(quick: bool) -> dict:
     orders = [("speed", ["hurried", "calm"]), ("headway", ["calm", "hurried"])]
     for method in ("maxent", "sampled"):
         t = time.perf_counter()
+        c = time.process_time()
         fits, _ = fit_table(df, method=method, group_by="style")
         fits.pop("ego", None)
         w = weights(fits)
-        res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1)}
+        res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
+                       "cpu_seconds": round(time.process_time() - c, 1)}
+        if "headway_clip" in next(iter(fits.values())).extra:
+            res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
     return res
+
+
+def paired_interval(d: np.ndarray) -> dict:
+    """Mean of paired differences ``d`` (one per seed) with its 95% t-interval and two-sided p-value."""
+    from scipy import stats
+
+    n = len(d)
+    se = float(d.std(ddof=1) / np.sqrt(n)) if n > 1 else float("nan")
+    half = float(stats.t.ppf(0.975, n - 1) * se) if n > 1 else float("nan")
+    p = float(2 * stats.t.sf(abs(d.mean()) / se, n - 1)) if n > 1 and se > 0 else float("nan")
+    return {"mean": round(float(d.mean()), 3), "ci95": [round(float(d.mean()) - half, 3),
+                                                        round(float(d.mean()) + half, 3)], "p": round(p, 3)}
+
+
+def laplace(cands, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Standard errors (K,) and correlations (K, K) of the weights from the inverse Fisher information
+    ``sum_d Cov_P(f[d, .])`` at ``theta`` (the Laplace approximation of the posterior; L2 penalty included)."""
+    from drive_irl.irl.sampled import candidate_probabilities
+
+    p = candidate_probabilities(cands, theta)
+    F = np.where(cands.valid[..., None], cands.features, 0.0)
+    Fc = F - np.einsum("dc,dck->dk", p, F)[:, None]
+    H = np.einsum("dc,dck,dcl->kl", p, Fc, Fc) + 1e-3 * len(F) * np.eye(len(theta))
+    cov = np.linalg.inv(H)
+    sd = np.sqrt(np.diag(cov))
+    return sd, cov / np.outer(sd, sd)
+
+
+def part_reall2(quick: bool) -> dict:
+    """``sampled`` on the real scenes with ``l2="auto"`` (cross-validated on the training vehicles) and, for
+    reference only (chosen with the test vehicles in view, so not a method), a fixed 1e-2."""
+    df = real_table()
+    seeds = range(2 if quick else 10)
+    out: dict = {"seeds": list(seeds)}
+    for l2 in ("auto", 1e-2):
+        rows = []
+        for s in seeds:
+            fits, _ = fit_table(df, method="sampled", group_by=None, holdout=0.3, split_seed=s, l2=l2)
+            f = fits["all"]
+            rows.append({**f.extra["test"]["loglik_per_decision"],
+                         "chosen": f.extra["l2"]["chosen"] if "l2" in f.extra else l2})
+        tab = pd.DataFrame(rows)
+        out[str(l2)] = {"chosen": [r["chosen"] for r in rows],
+                        **{c: round(float(tab[c].mean()), 3) for c in ("learned", "bc", "marginal")},
+                        "diff_bc": paired_interval((tab["learned"] - tab["bc"]).to_numpy()),
+                        "diff_marginal": paired_interval((tab["learned"] - tab["marginal"]).to_numpy()),
+                        "learned_ge_bc_seeds": int((tab["learned"] >= tab["bc"]).sum()),
+                        "learned_gt_marginal_seeds": int((tab["learned"] > tab["marginal"]).sum())}
+    return out
+
+
+def part_headway(quick: bool) -> dict:
+    from drive_irl.features.candidates import CandidateConfig, candidate_sets
+    from drive_irl.irl.sampled import fit_sampled
+
+    hw = record_highway_traffic(episodes=3 if quick else 12, seed=0)
+    sumo = read_table(ROOT / "tests" / "data" / "motorway_slice_sumo.parquet")
+    out = {}
+    for name, df, styles, every in (("highway-env", hw, ["calm", "hurried"], 1.0),
+                                    ("motorway slice", sumo, ["cautious", "keep-right", "speedy"], 2.0)):
+        cands = candidate_sets(df, config=CandidateConfig(decision_every=every, headway_clip="auto"))
+        feats = list(cands.config.features)
+        h, t, v = feats.index("headway"), feats.index("ttc"), feats.index("speed")
+        style = cands.rows["style"].astype(str).to_numpy()
+        rows = []
+        for clip in cands.config.clips():
+            c = cands.with_headway_clip(clip)
+            row: dict = {"clip_s": clip, "loglik": 0.0}
+            for st in styles:
+                sub = c.subset(style == st)
+                r = fit_sampled(sub)
+                sd, corr = laplace(sub, r.weights)
+                row["loglik"] += r.diagnostics["loglik"] * len(sub)
+                row[st] = {"headway": round(float(r.weights[h]), 2), "se": round(float(sd[h]), 2),
+                           "corr_ttc": round(float(corr[h, t]), 2), "corr_speed": round(float(corr[h, v]), 2)}
+            row["loglik"] = round(row["loglik"] / int(np.isin(style, styles).sum()), 4)
+            row["order"] = bool(all(row[a]["headway"] > row[b]["headway"] for a, b in zip(styles, styles[1:])))
+            rows.append(row)
+        thw = (pd.to_numeric(df["gap"], errors="coerce") / df["speed"].clip(lower=0.1))
+        out[name] = {"styles": styles, "by_clip": rows,
+                     "median_headway_s": {st: round(float(thw[df["style"] == st].median()), 2) for st in styles},
+                     "share_above_4s": {st: round(float((thw[df["style"] == st].fillna(np.inf) > 4).mean()), 2)
+                                        for st in styles}}
+    return out
+
+
+def part_bayes(quick: bool) -> dict:
+    df = read_table(ROOT / "tests" / "data" / "motorway_slice_sumo.parquet")
+    orders = [("speed", ["speedy", "keep-right", "cautious"]), ("headway", ["cautious", "keep-right", "speedy"]),
+              ("right_lane", ["keep-right", "cautious"]), ("right_lane", ["keep-right", "speedy"])]
+    res = {"scenario": "motorway slice", "vehicles": int(df["vehicle"].nunique())}
+    for method, kw in (("maxent", {}), ("bayesian", {"samples": 200 if quick else 1000, "chains": 2})):
+        t, c = time.perf_counter(), time.process_time()
+        fits, _ = fit_table(df, method=method, group_by="style", **kw)
+        w = weights(fits)
+        res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
+                       "cpu_seconds": round(time.process_time() - c, 1), "settings": kw,
+                       "unsupported_weights": {k: f.extra.get("unsupported_weights", []) for k, f in fits.items()},
+                       "forced_share_of_slower": {k: round(f.extra["passive"]["forced_share_of_slower"], 3)
+                                                  for k, f in fits.items()}}
+    return res
+
+
+def real_table() -> pd.DataFrame:
+    from drive_irl.sources.commonroad import read_commonroad
+
+    files = sorted(REAL.glob("*.xml"))
+    return validate(coerce(pd.concat([read_commonroad(f, period=0.5, episode=i) for i, f in enumerate(files)],
+                                     ignore_index=True)))
+
+
+def part_realmdp(quick: bool) -> dict:
+    from dataclasses import replace
+
+    from drive_irl.evaluate.heldout import split_by_vehicle
+    from drive_irl.fitting import discretisation_for
+    from drive_irl.mdp.driving import build_driving_mdp
+    from drive_irl.schema import ACTIONS
+
+    df = real_table()
+    idx = {a: i for i, a in enumerate(ACTIONS)}
+    A = len(ACTIONS)
+    base = discretisation_for(df)
+    lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
+
+    def grid(n: int) -> tuple[float, ...]:
+        return tuple(float(v) for v in np.round(np.linspace(lo, hi, n), 1))
+
+    variants = {"default (5 speed bins)": {}, "closing flag": {"closing": True}, "3 speed bins": {"speeds": grid(3)},
+                "9 speed bins": {"speeds": grid(9)}, "15 speed bins": {"speeds": grid(15)}}
+    seeds = range(2 if quick else 10)
+    out = {"seeds": list(seeds), "variants": {}}
+    for name, kw in variants.items():
+        rows = []
+        for s in seeds:
+            tr, te = split_by_vehicle(df, frac=0.3, seed=s)
+            model = build_driving_mdp([tr], disc=replace(base, **kw))
+            fits, _ = fit_table(tr, method="maxent", group_by=None, test=te, model=model)
+            d_tr, d_te = (d[d["action"].notna() & ~d["crashed"].astype(bool)] for d in (tr, te))
+            s_tr, s_te = model.disc.encode_table(d_tr), model.disc.encode_table(d_te)
+            y_tr, y_te = (d["action"].map(idx).to_numpy(int) for d in (d_tr, d_te))
+            m = (np.bincount(y_tr, minlength=A) + 1.0) / (len(y_tr) + A)
+            cnt = np.zeros((int(max(s_tr.max(), s_te.max())) + 1, A))
+            np.add.at(cnt, (s_tr, y_tr), 1.0)
+            p = (cnt + A * m) / (cnt.sum(axis=1, keepdims=True) + A)
+            q = np.maximum(p[s_te, y_te], 1e-6)
+            rows.append({**fits["all"].extra["test"]["loglik_per_decision"], "state_freq": float(np.log(q).mean()),
+                         "unseen_test_states": float((~np.isin(s_te, s_tr)).mean()),
+                         "states_visited": int(len(np.unique(s_tr))), "states": int(model.mdp.n_states)})
+        tab = pd.DataFrame(rows)
+        out["variants"][name] = {**{c: round(float(tab[c].mean()), 3) for c in tab.columns},
+                                 "learned_ge_bc_seeds": int((tab["learned"] >= tab["bc"]).sum()),
+                                 "learned_gt_marginal_seeds": int((tab["learned"] > tab["marginal"]).sum())}
+    return out
 
 
 def part_real(quick: bool) -> dict:
@@ -164,6 +344,8 @@ def part_real(quick: bool) -> dict:
         tab = pd.DataFrame(rows)
         res["per_seed"][method] = rows
         res[method] = {c: round(float(tab[c].mean()), 3) for c in tab.columns if c != "seed"}
+        for b in ("bc", "marginal"):
+            res[method][f"diff_{b}"] = paired_interval((tab["ll_learned"] - tab[f"ll_{b}"]).to_numpy())
         res[method]["learned_ge_bc_seeds"] = int((tab["ll_learned"] >= tab["ll_bc"]).sum())
         res[method]["learned_gt_marginal_seeds"] = int((tab["ll_learned"] > tab["ll_marginal"]).sum())
         if "fde_learned" in tab:
@@ -174,15 +356,17 @@ def part_real(quick: bool) -> dict:
 
 def markdown(r: dict) -> str:
     lines = []
-    for key, title in (("sumo", "SUMO"), ("highway", "highway-env IDM/MOBIL")):
+    for key, title in (("sumo", "SUMO"), ("highway", "highway-env IDM/MOBIL"), ("bayes", "MDP route, maxent and bayesian")):
         if key not in r:
             continue
         p = r[key]
         lines.append(f"### {title} ({p.get('scenario', '')} {p.get('vehicles', '')} vehicles)\n")
-        for method in ("maxent", "sampled"):
+        for method in ("maxent", "sampled", "bayesian"):
+            if method not in p:
+                continue
             w = p[method]["weights"]
             feats = list(next(iter(w.values())))
-            lines.append(f"`{method}` ({p[method]['seconds']} s):\n")
+            lines.append(f"`{method}` ({p[method]['seconds']} s wall, {p[method].get('cpu_seconds', '?')} CPU s):\n")
             lines.append("| style | " + " | ".join(feats) + " |")
             lines.append("|---|" + "---|" * len(feats))
             for s, ws in sorted(w.items()):
@@ -190,7 +374,55 @@ def markdown(r: dict) -> str:
             lines.append("")
             lines.append("order as the parameters say: " + "; ".join(f"{k} {'yes' if v else 'NO'}"
                                                                       for k, v in p[method]["order"].items()))
+            if "headway_clip" in p[method]:
+                lines.append(f"\nheadway clip chosen: {p[method]['headway_clip']['chosen_s']:g} s (mean log-likelihood "
+                             "per decision by clip: " + ", ".join(f"{k} s {v:.4f}" for k, v in
+                                                                  p[method]["headway_clip"]["loglik_per_decision_by_clip"].items()) + ")")
+            if "unsupported_weights" in p[method]:
+                lines.append("\nunsupported_weights: " + "; ".join(f"{k} {v}" for k, v in
+                                                                    p[method]["unsupported_weights"].items())
+                             + " (forced share of SLOWER: " + ", ".join(f"{k} {v:.0%}" for k, v in
+                                                                         p[method]["forced_share_of_slower"].items()) + ")")
             lines.append("")
+    if "headway" in r:
+        for name, p in r["headway"].items():
+            st = p["styles"]
+            lines.append(f"### headway weight by clip, `sampled`, {name} (styles by desired headway, longest first)\n")
+            lines.append("median time headway [s]: " + ", ".join(f"{s} {p['median_headway_s'][s]:.2f}" for s in st)
+                         + "; share of rows above 4 s or without a leader: "
+                         + ", ".join(f"{s} {p['share_above_4s'][s]:.0%}" for s in st) + "\n")
+            lines.append("| clip [s] | loglik per decision | " + " | ".join(
+                f"{s}: headway ± se (corr ttc, speed)" for s in st) + " | ordered |")
+            lines.append("|---|---|" + "---|" * len(st) + "---|")
+            for row in p["by_clip"]:
+                lines.append(f"| {row['clip_s']:g} | {row['loglik']:.4f} | " + " | ".join(
+                    f"{row[s]['headway']:+.2f} ± {row[s]['se']:.2f} ({row[s]['corr_ttc']:+.2f}, {row[s]['corr_speed']:+.2f})"
+                    for s in st) + f" | {'yes' if row['order'] else 'NO'} |")
+            lines.append("")
+    if "reall2" in r:
+        p = r["reall2"]
+        lines.append(f"### sampled on the real scenes by L2 penalty ({len(p['seeds'])} seeds)\n")
+        lines.append("| l2 | chosen per seed | loglik learned | bc | marginal | learned - bc [95% CI] | "
+                     "learned - marginal [95% CI] | >= bc | > marginal |")
+        lines.append("|---|---|---|---|---|---|---|---|---|")
+        for k in ("auto", "0.01"):
+            q = p[k]
+            ci = lambda d: f"{d['mean']:+.3f} [{d['ci95'][0]:+.3f}, {d['ci95'][1]:+.3f}]"  # noqa: E731
+            lines.append(f"| {k} | {', '.join(f'{c:g}' for c in q['chosen'])} | {q['learned']:.3f} | {q['bc']:.3f} | "
+                         f"{q['marginal']:.3f} | {ci(q['diff_bc'])} | {ci(q['diff_marginal'])} | "
+                         f"{q['learned_ge_bc_seeds']} | {q['learned_gt_marginal_seeds']} |")
+        lines.append("")
+    if "realmdp" in r:
+        p = r["realmdp"]
+        lines.append(f"### MDP route on the real scenes, by discretisation ({len(p['seeds'])} seeds, mean)\n")
+        lines.append("| discretisation | states (visited in training) | unseen test states | loglik learned | "
+                     "loglik state_freq | loglik marginal | loglik bc | learned >= bc | learned > marginal |")
+        lines.append("|---|---|---|---|---|---|---|---|---|")
+        for name, q in p["variants"].items():
+            lines.append(f"| {name} | {q['states']:.0f} ({q['states_visited']:.0f}) | {q['unseen_test_states']:.0%} | "
+                         f"{q['learned']:.3f} | {q['state_freq']:.3f} | {q['marginal']:.3f} | {q['bc']:.3f} | "
+                         f"{q['learned_ge_bc_seeds']} | {q['learned_gt_marginal_seeds']} |")
+        lines.append("")
     if "real" in r:
         p = r["real"]
         lines.append(f"### Real: CommonRoad NGSIM US-101 + A9 ({p['vehicles']} vehicles, holdout {p['holdout']}, "
@@ -210,19 +442,27 @@ def markdown(r: dict) -> str:
                      f"{q['fde_learned_lt_idm_seeds']}" if "fde_learned_lt_cv_seeds" in q else "")
             lines.append(f"- {m}: learned > marginal in {q['learned_gt_marginal_seeds']} of {len(p['seeds'])} seeds, "
                          f">= BC in {q['learned_ge_bc_seeds']}{extra}")
+            for b in ("bc", "marginal"):
+                d = q.get(f"diff_{b}")
+                if d:
+                    lines.append(f"  - learned - {b}: {d['mean']:+.3f} per decision, 95% CI [{d['ci95'][0]:+.3f}, "
+                                 f"{d['ci95'][1]:+.3f}] over seeds, p = {d['p']:.3f}")
     return "\n".join(lines) + "\n"
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="tiny motorway, 3 highway-env episodes, 2 seeds")
-    ap.add_argument("--part", choices=["sumo", "highway", "real"], action="append", help="run only these parts")
+    ap.add_argument("--part", choices=["sumo", "highway", "real", "reall2", "realmdp", "headway", "bayes"], action="append",
+                    help="run only these parts")
     a = ap.parse_args()
-    parts = a.part or ["sumo", "highway", "real"]
+    parts = a.part or ["sumo", "highway", "real", "reall2", "realmdp", "headway", "bayes"]
     res = {}
     for p in parts:
         t = time.perf_counter()
-        res[p] = {"sumo": part_sumo, "highway": part_highway, "real": part_real}[p](a.quick)
+        res[p] = {"sumo": part_sumo, "highway": part_highway, "real": part_real, "realmdp": part_realmdp,
+                  "headway": part_headway, "bayes": part_bayes,
+                  "reall2": part_reall2}[p](a.quick)
         print(f"{p}: {time.perf_counter() - t:.0f} s", flush=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
     stem = "real_recordings" + ("_quick" if a.quick else "") + ("" if a.part is None else "_" + "_".join(parts))

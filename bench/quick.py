@@ -21,14 +21,18 @@ from pathlib import Path
 QUICK_DIR = Path(__file__).resolve().parent / "results" / "quick"
 
 
-def write_quick(name: str, metrics: dict[str, float], *, lower_is_better: dict[str, bool] | None = None) -> Path:
+def write_quick(name: str, metrics: dict[str, float], *, lower_is_better: dict[str, bool] | None = None,
+                settings: dict | None = None) -> Path:
     """Write ``metrics`` (flat name -> number) to ``bench/results/quick/<name>.json`` atomically.
 
-    ``lower_is_better[name]`` (default True: seconds, megabytes) says which way a ratio is good.
+    ``lower_is_better[name]`` (default True: seconds, megabytes) says which way a ratio is good. ``settings``
+    (JSON-able: sizes, counts) is stored beside them; ``run_quick.py`` gives no ratio against a previous file whose
+    command line or settings differ, so a change of the quick mode's size does not read as a speed-up.
     """
     QUICK_DIR.mkdir(parents=True, exist_ok=True)
     lib = {k: bool((lower_is_better or {}).get(k, True)) for k in metrics}
     doc = {"name": name, "metrics": {k: float(v) for k, v in metrics.items()}, "lower_is_better": lib,
+           "settings": settings,
            "command": " ".join([Path(sys.argv[0]).name] + sys.argv[1:]),
            "time": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
     path = QUICK_DIR / f"{name}.json"

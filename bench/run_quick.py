@@ -1,12 +1,15 @@
 """``make bench-quick``: every benchmark's ``--quick`` mode, JSON results, and ratios against the previous run.
 
 For each ``bench/bench_*.py`` and Bayesian experiment ``bench/bayes_*.py`` (:func:`bench_scripts`) whose command
-line has ``--quick``: run it (``nice``, one at a time, with a time
-limit), record its wall time, and collect the metrics it wrote to ``bench/results/quick/<name>.json``
+line has ``--quick``: run it (``nice``, one at a time, with a time limit) with :func:`quick_flag` (``--smoke``
+where the script has that smaller mode, because its ``--quick`` run is one a docs page cites and takes minutes;
+``--quick`` otherwise), record its wall time and CPU time (user + system of the process and its children, from
+``getrusage(RUSAGE_CHILDREN)``), and collect the metrics it wrote to ``bench/results/quick/<name>.json``
 (:func:`quick.write_quick`). Before running, the current files are the *previous* run; at the end a table prints
 every metric's ratio new / previous, marking those that got worse by more than ``--flag`` (default 1.3x) in
-their bad direction. Benchmarks without a quick mode are listed, not run. Everything the run measured is also
-written to ``bench/results/quick/_run.json`` (the previous one to ``_run.previous.json``).
+their bad direction, and the total wall and CPU time. A metric whose previous file came from another command
+(another mode or size) gets no ratio. Benchmarks without a quick mode are listed, not run. Everything the run
+measured is also written to ``bench/results/quick/_run.json`` (the previous one to ``_run.previous.json``).
 
 Run: ``python bench/run_quick.py [--only maxent,rollouts,bayes_paper] [--timeout 600] [--flag 1.3]``.
 """
@@ -17,6 +20,7 @@ import argparse
 import json
 import os
 import re
+import resource
 import subprocess
 import sys
 import time
@@ -28,6 +32,21 @@ QUICK = HERE / "results" / "quick"
 
 def has_quick(script: Path) -> bool:
     return bool(re.search(r"""add_argument\(\s*["']--quick["']""", script.read_text()))
+
+
+def has_smoke(script: Path) -> bool:
+    return bool(re.search(r"""add_argument\(\s*["']--smoke["']""", script.read_text()))
+
+
+def quick_flag(script: Path) -> str:
+    """The flag ``make bench-quick`` runs ``script`` with: ``--smoke`` where it has one, else ``--quick``."""
+    return "--smoke" if has_smoke(script) else "--quick"
+
+
+def children_cpu() -> float:
+    """User + system seconds of every finished child process so far (and their waited-for children)."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def bench_scripts() -> list[Path]:
@@ -71,19 +90,23 @@ def main() -> int:
             print(f"== {name}: no --quick mode, not run", flush=True)
             run["benchmarks"][name] = {"status": "no quick mode"}
             continue
-        print(f"== {name} --quick", flush=True)
-        t0 = time.perf_counter()
-        cmd = ["nice", sys.executable, str(script), "--quick"]
+        flag = quick_flag(script)
+        print(f"== {name} {flag}", flush=True)
+        cpu0, t0 = children_cpu(), time.perf_counter()
+        cmd = ["nice", sys.executable, str(script), flag]
         try:
             rc = subprocess.run(cmd, env=env, timeout=args.timeout, check=False).returncode
             status = "ok" if rc == 0 else f"failed (exit {rc})"
         except subprocess.TimeoutExpired:
             status = f"stopped after {args.timeout:.0f} s"
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, children_cpu() - cpu0
         written = sorted(p.stem for p in QUICK.glob("*.json")
                          if not p.stem.startswith("_") and p.stat().st_mtime >= time.time() - wall - 1)
-        run["benchmarks"][name] = {"status": status, "wall_s": wall, "results": written}
-        print(f"   {status} in {wall:.1f} s; wrote {written or 'no quick JSON'}", flush=True)
+        run["benchmarks"][name] = {"status": status, "flag": flag, "wall_s": wall, "cpu_s": cpu, "results": written}
+        print(f"   {status} in {wall:.1f} s wall, {cpu:.1f} s CPU; wrote {written or 'no quick JSON'}", flush=True)
+    ran = [i for i in run["benchmarks"].values() if "wall_s" in i]
+    total_wall, total_cpu = sum(i["wall_s"] for i in ran), sum(i["cpu_s"] for i in ran)
+    run["total"] = {"benchmarks": len(ran), "wall_s": total_wall, "cpu_s": total_cpu}
     if (QUICK / "_run.json").exists():
         (QUICK / "_run.previous.json").write_text((QUICK / "_run.json").read_text())
     (QUICK / "_run.json").write_text(json.dumps(run, indent=2))
@@ -91,18 +114,23 @@ def main() -> int:
     # ---- ratios against the previous run
     rows = []
     for name, info in run["benchmarks"].items():
-        old_wall = prev_run.get("benchmarks", {}).get(name, {}).get("wall_s")
-        if "wall_s" in info:
-            rows.append((name, "wall_s", old_wall, info["wall_s"], True))
+        old_info = prev_run.get("benchmarks", {}).get(name, {})
+        same = old_info.get("flag", "--quick") == info.get("flag")  # runs before the flag was recorded: --quick
+        for k in ("wall_s", "cpu_s"):
+            if k in info:
+                rows.append((name, k, old_info.get(k), info[k], True, same))
         for res in info.get("results", []):
             new, old = load(QUICK / f"{res}.json"), previous.get(res, {})
+            # another command line or other recorded settings: the numbers measure something else
+            same_cmd = (old.get("command"), old.get("settings")) == (new.get("command"), new.get("settings"))
             for k, v in new.get("metrics", {}).items():
-                rows.append((res, k, old.get("metrics", {}).get(k), v, new.get("lower_is_better", {}).get(k, True)))
+                rows.append((res, k, old.get("metrics", {}).get(k), v, new.get("lower_is_better", {}).get(k, True),
+                             same_cmd))
     print(f"\n{'benchmark':<22} {'metric':<44} {'previous':>12} {'now':>12} {'now/prev':>9}")
     worse = 0
-    for bench, k, old, new, low in rows:
-        if old in (None, 0):
-            ratio, mark = "", "(new)" if old is None else ""
+    for bench, k, old, new, low, same in rows:
+        if old in (None, 0) or not same:
+            ratio, mark = "", "(new)" if old is None else ("" if same else "(other settings)")
         else:
             r = new / old
             bad = r > args.flag if low else r < 1 / args.flag
@@ -110,6 +138,11 @@ def main() -> int:
             ratio, mark = f"{r:8.2f}x", ("WORSE" if bad else "")
         olds = "-" if old is None else f"{old:.4g}"
         print(f"{bench:<22} {k:<44} {olds:>12} {new:>12.4g} {ratio:>9} {mark}")
+    print(f"\n{'benchmark':<22} {'flag':<8} {'wall [s]':>9} {'CPU [s]':>9}")
+    for name, i in run["benchmarks"].items():
+        if "wall_s" in i:
+            print(f"{name:<22} {i['flag']:<8} {i['wall_s']:>9.1f} {i['cpu_s']:>9.1f}  {i['status']}")
+    print(f"{'total':<22} {'':<8} {total_wall:>9.1f} {total_cpu:>9.1f}  ({len(ran)} benchmarks)")
     failed = [n for n, i in run["benchmarks"].items() if i["status"] not in ("ok", "no quick mode")]
     print(f"\n{len(rows)} metrics, {worse} worse than {args.flag}x (lower_is_better marks the direction); "
           f"load average at start {run['load_avg_at_start'][0]:.1f} (a shared machine's timings are noisy)")

@@ -111,15 +111,17 @@ def driving_case(args) -> tuple:
     return mdp, demos, w
 
 
-def parallel_case(samples: int, repeats: int, demos: int, steps: int) -> dict:
+def parallel_case(samples: int, repeats: int, demos: int, steps: int, warmup: int | None = None,
+                  n_states: int = 1000) -> dict:
     """Wall time of 2 HMC chains serially and in 2 processes, interleaved; identical draws checked."""
-    mdp = random_mdp(1000, n_features=6, seed=5)
+    mdp = random_mdp(n_states, n_features=6, seed=5)
     rng = np.random.default_rng(5)
     theta = rng.normal(size=6)
     _, _, Q = optimal(mdp, mdp.reward(theta))
     dem = rollouts(mdp, boltzmann(Q, 2.0), n=demos, T=steps, seed=6)
+    warmup = samples // 2 if warmup is None else warmup
     kw = dict(prior="gaussian:0,1", chains=2, alpha=2.0, seed=11, compute_map=False, sampler="hmc",
-              samples=samples, warmup=samples // 2, n_leapfrog=8)
+              samples=samples, warmup=warmup, n_leapfrog=8)
     walls: dict[int, list[float]] = {1: [], 2: []}
     res = {}
     for _ in range(repeats):
@@ -134,7 +136,7 @@ def parallel_case(samples: int, repeats: int, demos: int, steps: int) -> dict:
     info1, info2 = res[1].summary["chain_info"], res[2].summary["chain_info"]
     # pool overhead: the 2-process wall time beyond its slower chain (start-up, pickling, result transfer)
     overhead = s2 - max(c["seconds"] for c in info2)
-    r = {"case": "random-1000 hmc", "draws_per_chain": samples, "warmup": samples // 2, "repeats": repeats,
+    r = {"case": f"random-{n_states} hmc", "draws_per_chain": samples, "warmup": warmup, "repeats": repeats,
          "serial_wall_s": walls[1], "parallel_wall_s": walls[2], "speedup": s1 / s2, "identical_draws": same,
          "min_ess": ess, "ess_per_s_serial": ess / s1, "ess_per_s_parallel": ess / s2,
          "chain_seconds": [c["seconds"] for c in info2],
@@ -199,7 +201,9 @@ def parallel_md(r: dict, m: dict) -> str:
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="short chains (smoke test)")
+    ap.add_argument("--quick", action="store_true",
+                    help="the parallel part on 200 states with 10 draws per chain, one round (about 14 CPU s, 6 of "
+                         "them importing ArviZ); writes only bench/results/quick/bayesian.json")
     ap.add_argument("--demos", type=int, default=60)
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--skip-driving", action="store_true")
@@ -228,11 +232,18 @@ def main() -> None:
     if args.quick:
         from quick import write_quick
 
-        r = parallel_case(40, 1, args.demos, args.steps)
+        # the parallel part (random MDP, HMC, 2 chains, workers 1 then 2) on 200 states instead of 1000, 10 draws
+        # after 20 warm-up iterations per chain (fewer and the step size is not adapted: most transitions
+        # diverge): about 2 CPU s per chain, so the pool's start-up weighs more than in the full run
+        samples, warmup, states = 10, 20, 200
+        r = parallel_case(samples, 1, args.demos, args.steps, warmup=warmup, n_states=states)
         print(parallel_md(r, machine()))
+        iters = 2 * (samples + warmup)  # HMC iterations of both chains
         write_quick("bayesian", {"serial_wall_s": min(r["serial_wall_s"]), "parallel_wall_s": min(r["parallel_wall_s"]),
+                                 "chain_cpu_ms_per_iteration": 1e3 * sum(r["chain_cpu_seconds_serial"]) / iters,
                                  "speedup": r["speedup"], "identical_draws": float(r["identical_draws"])},
-                    lower_is_better={"speedup": False, "identical_draws": False})
+                    lower_is_better={"speedup": False, "identical_draws": False},
+                    settings={"states": states, "draws_per_chain": samples, "warmup": warmup, "chains": 2})
         return
     if args.part == "startup":
         trees = {"this tree": ROOT, "baseline": args.baseline_tree.resolve()} if args.baseline_tree else None

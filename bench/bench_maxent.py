@@ -188,7 +188,8 @@ def main() -> None:
     ap.add_argument("--old-max-gb", type=float, default=6.0,
                     help="skip the old implementation where its three (H, S, A) arrays exceed this [GiB]")
     ap.add_argument("--quick", action="store_true",
-                    help="small sizes, one repeat; writes only bench/results/quick/maxent.json")
+                    help="64x64 only, best of 3 passes per implementation (about 8 CPU s); writes only "
+                         "bench/results/quick/maxent.json")
     ap.add_argument("--child", nargs=3, metavar=("N", "IMPL", "MODE"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
@@ -198,13 +199,17 @@ def main() -> None:
     if args.quick:
         from quick import write_quick
 
-        mem = memory_part([32, 64], 1, args.old_max_gb)
+        # one size (64x64, H = 128: 2.6 M S*A*H, a 0.4 s pass): 32x32 took 0.1 s, too short to time on a busy
+        # machine, and every size costs four child processes' imports
+        sizes = [64]
+        mem = memory_part(sizes, 3, args.old_max_gb)  # best of 3 passes: the time children only
         m = {}
         for r in mem:
-            for k in ("old_seconds", "new_seconds", "old_peak_traced_MB", "new_peak_traced_MB",
+            for k in ("old_seconds", "new_seconds", "new_ns_per_SAH", "old_peak_traced_MB", "new_peak_traced_MB",
                       "speed_ratio_old_over_new"):
                 m[f"{r['n']}x{r['n']}.{k}"] = r[k]
-        write_quick("maxent", m, lower_is_better={k: not k.endswith("old_over_new") for k in m})
+        write_quick("maxent", m, lower_is_better={k: not k.endswith("old_over_new") for k in m},
+                    settings={"sizes": sizes, "repeats": 3})
         print(memory_table(mem))
         return
     if args.part in ("memory", "all"):

@@ -84,13 +84,17 @@ def main() -> None:
     ap.add_argument("--grid", type=int, nargs="+", default=[30],
                     help="netgenerate --grid.number of the large network(s): 30 = 3,480 edges, 70 = 19,320")
     ap.add_argument("--repeats", type=int, default=2, help="interleaved rounds (best kept)")
-    ap.add_argument("--quick", action="store_true", help="1,000 trips, 10x10 large grid, one round")
+    ap.add_argument("--quick", action="store_true",
+                    help="1,000 trips on the small grid only, one round (about 11 CPU s); writes only "
+                         "bench/results/quick/routes_predict.json")
     ap.add_argument("--part", choices=["end-to-end", "search"], default="end-to-end",
                     help="end-to-end: fresh processes against duarouter; search: in one process, Dijkstra vs A* "
                          "on the same trips (routing only)")
     args = ap.parse_args()
     if args.quick:
-        args.trips, args.grid, args.repeats = 1000, [10], 1
+        # the small grid only: a run there is mostly start-up (imports, parsing), what the <= 2x duarouter target
+        # is about; a 10x10 netgenerate grid (360 edges) measured the same thing again at twice the cost
+        args.trips, args.grid, args.repeats = 1000, [], 1
     if args.part == "search":
         return search_part(args)
     dua = str(sumo_home() / "bin" / "duarouter")
@@ -167,7 +171,8 @@ def main() -> None:
                 low[f"{k}.{name.replace(' ', '_')}.routes_per_s"] = False
             m[f"{k}.warm_over_best_duarouter_time"] = r["warm_over_best_duarouter_time"]
             m[f"{k}.warm_over_duarouter_astar_cpu"] = r["warm_over_duarouter_astar_cpu"]
-        write_quick("routes_predict", m, lower_is_better=low)
+        write_quick("routes_predict", m, lower_is_better=low,
+                    settings={"trips": args.trips, "grids": args.grid, "repeats": args.repeats})
         return
     res = ROOT / "bench" / "results"
     (res / "routes_predict.json").write_text(json.dumps(rows, indent=2))

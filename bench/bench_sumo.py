@@ -9,7 +9,7 @@
    baseline (see :func:`sumolib_match` for its settings).
 
     nice .venv/bin/python bench/bench_sumo.py            # bench/results/sumo_{recording,matching}.{json,md}
-    nice .venv/bin/python bench/bench_sumo.py --quick    # smaller grid, one sampling period
+    nice .venv/bin/python bench/bench_sumo.py --quick    # both on small settings: only bench/results/quick/sumo.json
     nice .venv/bin/python bench/bench_sumo.py --part recording   # or --part matching
 """
 
@@ -29,6 +29,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "bench"))
 
 from drive_irl.route_table import edge_lists
 from drive_irl.sources import sumo as S
@@ -104,6 +105,14 @@ def fcd_run(cfg: Path, out: Path) -> Clock:
     return c
 
 
+#: ``--quick`` (``make bench-quick``): the recorder against bare stepping on a 5 x 5 grid for 150 s (about 250
+#: vehicles at once, a few CPU s), and both matchers on the first :data:`QUICK_TRACES` town trips at noise 5 m, one
+#: fix per 5 s. The full run: 10 x 10 for 600 s,
+#: 300 trips at 3 noise levels x 3 sampling periods.
+QUICK_GRID = {"n": 5, "period": 0.5, "end": 150}
+QUICK_TRACES = 30
+
+
 def bench_recording(quick: bool, repeats: int) -> dict:
     """Each variant ``repeats`` times, interleaved; the minimum of each is kept (least disturbed run)."""
     best: dict[str, Clock] = {}
@@ -114,23 +123,31 @@ def bench_recording(quick: bool, repeats: int) -> dict:
 
     with tempfile.TemporaryDirectory() as tmp:
         d = Path(tmp)
-        cfg = build_big_grid(d, 6 if quick else 10, 0.6 if quick else 0.25, 300 if quick else 600)
+        g = QUICK_GRID if quick else {"n": 10, "period": 0.25, "end": 600}
+        cfg = build_big_grid(d, g["n"], g["period"], g["end"])
         for _ in range(repeats):
             c, bare_rows, peak = bare_run(cfg)
             keep("bare", c)
             with Clock() as c:
                 df = S.run_sumo(cfg)
             keep("record", c)
+            if quick:  # the recorder against bare stepping only: the other variants are its full run's
+                continue
             with Clock() as c:
                 S.run_sumo(cfg, heading=False, actions=False)
             keep("record_min", c)
+        if quick:
+            assert len(df) == bare_rows, (len(df), bare_rows)
+            return {"grid": f"{g['n']}x{g['n']}", "peak_vehicles": peak, "rows": len(df), "repeats": repeats,
+                    **{f"{k}_cpu_s": c.cpu for k, c in best.items()}, **{f"{k}_wall_s": c.wall for k, c in best.items()},
+                    "ratio_record_vs_bare_cpu": best["record"].cpu / best["bare"].cpu}
         keep("fcd_write", fcd_run(cfg, d / "fcd.xml"))
         with Clock() as c:
             f = S.read_fcd(d / "fcd.xml", net=d / "g.net.xml")
         keep("fcd_read", c)
     rows = len(df)
     assert rows == bare_rows == len(f), (rows, bare_rows, len(f))
-    out = {"grid": "6x6" if quick else "10x10", "peak_vehicles": peak, "rows": rows, "repeats": repeats}
+    out = {"grid": f"{g['n']}x{g['n']}", "peak_vehicles": peak, "rows": rows, "repeats": repeats}
     for k, c in best.items():
         out[f"{k}_cpu_s"], out[f"{k}_wall_s"] = c.cpu, c.wall
     for k in ("record", "record_min"):
@@ -167,9 +184,12 @@ def bench_matching(quick: bool) -> list[dict]:
     df = S.run_sumo(cfg, heading=False, actions=False)
     tr = true_routes(df)
     truth = dict(zip(tr["id"], edge_lists(tr)))
+    if quick:  # the first trips only: the matchers' cost is per trace
+        keep = set(tr["id"].astype(str)[:QUICK_TRACES])
+        df, truth = df[df["vehicle"].astype(str).isin(keep)], {k: v for k, v in truth.items() if k in keep}
     matcher = MapMatcher(net)
     rows = []
-    for noise in (0, 5, 15):
+    for noise in ((5,) if quick else (0, 5, 15)):
         for every in ((5,) if quick else (1, 5, 10)):
             traces = sample_traces(df, every=every, noise=noise, seed=1000 + 10 * noise + every, net=net, coords="xy")
             t0 = time.perf_counter()
@@ -191,14 +211,18 @@ def bench_matching(quick: bool) -> list[dict]:
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="6 x 6 grid, one sampling period")
+    ap.add_argument("--quick", action="store_true",
+                    help=f"a 5 x 5 grid, one repeat; {QUICK_TRACES} town traces at 5 m / 5 s; writes only "
+                         "bench/results/quick/sumo.json")
     ap.add_argument("--part", choices=["all", "recording", "matching"], default="all")
     ap.add_argument("--repeats", type=int, default=2, help="recording runs per variant (min kept)")
     args = ap.parse_args()
     with contextlib.redirect_stdout(io.StringIO()):
         S.sumo_backend()  # libsumo's import-time pyarrow notice
+    if args.quick:
+        return quick(args)
     RESULTS.mkdir(parents=True, exist_ok=True)
-    sfx = "_quick" if args.quick else ""
+    sfx = ""
     cmd = "nice .venv/bin/python bench/bench_sumo.py" + (" --quick" if args.quick else "")
     meta = {"machine": platform.platform(), "cpus": os.cpu_count(), "load_avg_at_start": os.getloadavg()}
     if args.part in ("all", "recording"):
@@ -238,6 +262,26 @@ def main() -> None:
                       f"{r['sumolib_jaccard']:.3f} | {r['sumolib_unmatched']} | {r['sumolib_traces_per_s']:.0f} |")
         (RESULTS / f"sumo_matching{sfx}.md").write_text("\n".join(md) + "\n")
         print("\n".join(md))
+
+
+def quick(args: argparse.Namespace) -> None:
+    """``--quick``: both parts on small settings, CPU seconds per vehicle-row and per trace; only the quick JSON."""
+    from quick import write_quick
+
+    m: dict[str, float] = {}
+    if args.part in ("all", "recording"):
+        r = bench_recording(True, 1)
+        print(r, flush=True)
+        for k in ("bare", "record"):
+            m[f"recording.{k}_cpu_us_per_row"] = 1e6 * r[f"{k}_cpu_s"] / r["rows"]
+        m["recording.record_vs_bare_cpu"] = r["ratio_record_vs_bare_cpu"]
+    if args.part in ("all", "matching"):
+        (row,) = bench_matching(True)
+        m |= {"matching.hmm_traces_per_s": row["hmm_traces_per_s"],
+              "matching.sumolib_traces_per_s": row["sumolib_traces_per_s"],
+              "matching.hmm_exact": row["hmm_exact"], "matching.sumolib_exact": row["sumolib_exact"]}
+    write_quick("sumo", m, lower_is_better={k: not k.startswith("matching.") for k in m},
+                settings={"grid": QUICK_GRID, "traces": QUICK_TRACES, "noise_m": 5, "every_s": 5, "repeats": 1})
 
 
 if __name__ == "__main__":

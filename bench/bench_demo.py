@@ -7,10 +7,14 @@ with ``git archive`` and run with its own default ``drive-irl demo`` (the demo b
 ``bdfd80d``); both runs happen in the same period, one after the other, so that a busy machine slows both.
 
     python bench/bench_demo.py --quick                        # the quick demo only (a few minutes)
+    python bench/bench_demo.py --smoke                        # make bench-quick's: a tiny demo (about 20 CPU s)
     python bench/bench_demo.py --baseline-commit bdfd80d      # + the old demo, then the comparison
     python bench/bench_demo.py --full                         # + drive-irl demo --full
 
-Writes ``bench/results/demo_time.json`` and ``.md`` (``--out`` to change).
+Writes ``bench/results/demo_time.json`` and ``.md`` (``--out`` to change). ``--smoke`` (what ``make bench-quick``
+runs: the quick demo takes minutes, and docs/demo.md cites its ``--quick`` numbers) runs :data:`SMOKE`, the same
+five steps on the ``tiny`` scenario with 2 styles, 3 + 2 episodes each, one process and no transfer step (the
+transfer benchmarks time that), and writes only ``bench/results/quick/demo.json``.
 """
 
 from __future__ import annotations
@@ -26,6 +30,10 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+#: ``--smoke``: the demo's arguments (the settings of tests/test_demo.py, in one process)
+SMOKE = ["--scenario", "tiny", "--styles", "speedy,cautious", "--episodes", "3", "--heldout", "2",
+         "--explore-episodes", "3", "--transfer", "", "--workers", "1"]
 
 
 def _cpu_children() -> float:
@@ -59,10 +67,24 @@ def run_demo(tree: Path, args: list[str], work: Path, label: str) -> dict:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="only the quick demo of this tree")
+    ap.add_argument("--smoke", action="store_true",
+                    help="only a tiny demo (tiny scenario, 2 styles, 3 + 2 episodes, 1 process, no transfer; about "
+                         "20 CPU s); writes only bench/results/quick/demo.json")
     ap.add_argument("--baseline-commit", default=None, help="also run this commit's default demo (e.g. bdfd80d)")
     ap.add_argument("--full", action="store_true", help="also run drive-irl demo --full")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "demo_time"), help="results path stem")
     a = ap.parse_args(argv)
+    if a.smoke:
+        if a.quick or a.full or a.baseline_commit:
+            ap.error("--smoke runs the tiny demo alone: it takes no --quick, --full or --baseline-commit")
+        from quick import write_quick
+
+        with tempfile.TemporaryDirectory(prefix="bench_demo_") as tmp:
+            r = run_demo(ROOT, SMOKE, Path(tmp), "smoke")
+        write_quick("demo", {"wall_s": r["wall_s"], "cpu_s": r["cpu_s"],
+                             **{f"cosine.{s}": c for s, c in r["cosine"].items()}},
+                    lower_is_better={f"cosine.{s}": False for s in r["cosine"]}, settings={"demo_args": SMOKE})
+        return 0
     with tempfile.TemporaryDirectory(prefix="bench_demo_") as tmp:
         work = Path(tmp)
         load = os.getloadavg()[0]

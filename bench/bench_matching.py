@@ -70,10 +70,10 @@ def _xy_links_nodes(links: pd.DataFrame, nodes: pd.DataFrame, traces: pd.DataFra
     return links, nodes, traces
 
 
-def kubicka_cases(data: Path, quick: bool) -> list[dict]:
+def kubicka_cases(data: Path, quick: bool, n_quick: int = 4) -> list[dict]:
     tracks = read_kubicka(data / "kubicka-dev")
     if quick:
-        tracks = sorted(tracks, key=lambda k: len(k.trace))[:4]
+        tracks = sorted(tracks, key=lambda k: len(k.trace))[:n_quick]
     out = []
     for k in tracks:
         links, nodes, traces = _xy_links_nodes(k.links, k.nodes, k.trace)
@@ -239,6 +239,9 @@ def run_leuven(case: dict, cache: dict) -> tuple[dict, float, float]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="4 kubicka tracks, 3 Beijing traces per set at 10 and 30 s")
+    ap.add_argument("--smoke", action="store_true",
+                    help="make bench-quick's run: drive_irl's matcher alone on the 2 shortest kubicka tracks (the "
+                         "peers take 10-12 CPU s per track); writes only bench/results/quick/matching.json")
     ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data" / "real"), help="real data folder")
     ap.add_argument("--no-leuven", action="store_true", help="leave leuvenmapmatching out")
     ap.add_argument("--no-sumolib", action="store_true", help="leave sumolib's mapTrace out")
@@ -249,6 +252,10 @@ def main() -> None:
                     "(default: all)")
     ap.add_argument("--out", default="bench_matching", help="result name under bench/results")
     args = ap.parse_args()
+    if args.smoke:  # no Beijing: its graph alone (70,000 edges) takes minutes to build
+        if args.quick or args.sets != "*":
+            ap.error("--smoke runs 2 kubicka tracks: it takes no --quick or --sets")
+        args.quick, args.sets, args.no_sumolib, args.no_leuven = True, "kubicka 1 Hz", True, True
     PEER_TIMEOUT[:] = [args.peer_timeout, args.peer_per_fix]
     data = Path(args.data)
     if not data.is_dir():
@@ -257,7 +264,7 @@ def main() -> None:
 
     every = [10, 30] if args.quick else [10, 30, 60]
     want = lambda s: fnmatch.fnmatch(s, args.sets)
-    cases = ((kubicka_cases(data, args.quick) if want("kubicka 1 Hz") else [])
+    cases = ((kubicka_cases(data, args.quick, 2 if args.smoke else 4) if want("kubicka 1 Hz") else [])
              + [c for c in (beijing_cases(data, args.quick, every) if any(want(f"beijing {k} {e} s") for k in
                 ("set60", "sparse") for e in every) else []) if want(c["set"])])
     if not cases:
@@ -305,7 +312,21 @@ def main() -> None:
                 a["cpu"] += cpu
                 print(f"{case['set']:<22} {case['key']:<9} {label:<18} J={np.mean(a['J']):.3f} "
                       f"({a['n']} traces so far) {match:.1f} s", file=sys.stderr, flush=True)
-            _write(acc, args, res, name, partial=True)  # a long run leaves what it has measured so far
+            if not args.smoke:
+                _write(acc, args, res, name, partial=True)  # a long run leaves what it has measured so far
+    if args.smoke:
+        sys.path.insert(0, str(ROOT / "bench"))
+        from quick import write_quick
+
+        m = {}
+        for r in _rows(acc):
+            k = r["matcher"].split()[0]
+            m |= {f"{k}.traces_per_s": r["traces_per_s"], f"{k}.cpu_s_per_trace": r["cpu_s"] / r["traces"],
+                  f"{k}.jaccard": r["jaccard"]}
+        write_quick("matching", m, lower_is_better={k: k.endswith("cpu_s_per_trace") for k in m},
+                    settings={"sets": args.sets, "kubicka_tracks": 2, "matchers": ["drive_irl"]})
+        print(_headline(acc))
+        return
     md = _write(acc, args, res, name, partial=False)
     print(md)
     print(_headline(acc))

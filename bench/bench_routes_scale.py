@@ -585,9 +585,51 @@ def write(res, quick):
     print("\n".join(lines))
 
 
+def smoke() -> None:
+    """``--smoke`` (``make bench-quick``): (a)'s linear fit on the shipped grid, one evaluation by either solver,
+    and the growth part's evaluation
+    (factorisation + 64 destinations' solves) on the 16 x 16 and 50 x 50 grids; only the quick JSON is written."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    from quick import write_quick
+
+    from drive_irl.irl.routes import _initial_weights
+    from drive_irl.mdp import recursive_logit as rl
+    from drive_irl.mdp.roads import grid_network
+
+    from drive_irl.irl.routes import prepare_demos
+    from drive_irl.mdp.roads import road_network
+    from drive_irl.route_table import read_routes
+
+    # (a)'s linear fit, and one evaluation by each solver at the start weights (the former solver's whole fit
+    # takes 10x the linear one's: 44 CPU s)
+    net = road_network(SCEN / "grid.net.xml")
+    demos = prepare_demos(net, read_routes(SCEN / "train.rou.xml"))
+    r = fit_row("a: shipped grid", net, demos, "linear")
+    m = {"a.linear_fit.cpu_s": r["cpu_seconds"], "a.linear_fit.cpu_ms_per_evaluation":
+         1e3 * r["cpu_seconds"] / r["evaluations"]}
+    c = net.turn_costs(_initial_weights(net))
+    for solver in ("linear", "value-iteration"):
+        e = eval_row("a: one evaluation", net, demos, solver, c)
+        m[f"a.{solver}.evaluation_cpu_ms"] = 1e3 * e["cpu_seconds"]
+    rng = np.random.default_rng(0)
+    for n in (16, 50):
+        net = grid_network(n, seed=0)
+        c = net.turn_costs(_initial_weights(net))
+        _, _, fac = measured(lambda: rl.factorize(net, c))
+        m[f"growth.grid{n}.factor_cpu_ms"] = 1e3 * CPU["last"]
+        dests, origins = rng.choice(net.n_states, 64, replace=False), rng.choice(net.n_states, 64)
+        measured(lambda: rl.batch_gradient_terms(fac, dests, origins, np.arange(64)))
+        m[f"growth.grid{n}.solve_cpu_ms_per_destination"] = 1e3 * CPU["last"] / 64
+    print(json.dumps(m, indent=1))
+    write_quick("routes_scale", m, settings={"parts": ["a: linear fit, 1 evaluation each", "growth 16, 50"], "destinations": 64})
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller growth sizes; the former fit on a tenth of (b)")
+    ap.add_argument("--smoke", action="store_true",
+                    help="make bench-quick's run: (a) and the growth evaluation on 2 small grids (a few CPU s); "
+                         "writes only bench/results/quick/routes_scale.json")
     ap.add_argument("--parts", default="a,b,c,growth,models,solvers",
                     help="comma-separated: a, b, c, growth, models, solvers")
     ap.add_argument("--suffix", default="", help="results file suffix (parts run in separate processes)")
@@ -602,6 +644,8 @@ def main() -> None:
     SELECT["cases"] = tuple(x.strip() for x in args.cases.split(","))
     SELECT["models"] = tuple(x.strip() for x in args.models.split(","))
     COMPILE.update(compile_kernels())  # numba compiles once per machine (cached after); reported in (b)'s total
+    if args.smoke:
+        return smoke()
 
     res = {"cpus": os.cpu_count(), "quick": args.quick, "suffix": args.suffix}
     prev = RESULTS / (("routes_scale_quick" if args.quick else "routes_scale") + args.suffix + ".json")

@@ -90,16 +90,22 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("period 4, intended, bins 9", {"period": 4, "intended": True, "bins": 9}),
             ("period 5, intended", {"period": 5, "intended": True})]
 QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9"]
+#: ``--smoke`` (``make bench-quick``; ``--quick``'s table is cited by docs/real_recordings.md): the test slice, one
+#: variant (the fit of every style), only bench/results/quick/passive_mdp.json
+SMOKE = ["baseline"]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="the 95-vehicle test slice, four variants")
+    ap.add_argument("--smoke", action="store_true",
+                    help=f"make bench-quick's run: the test slice, variants {SMOKE}; writes only "
+                         "bench/results/quick/passive_mdp.json")
     a = ap.parse_args()
-    df = recording(a.quick)
+    df = recording(a.quick or a.smoke)
     res = {"vehicles": int(df["vehicle"].nunique()), "variants": {}}
     for name, kw in VARIANTS:
-        if a.quick and name not in QUICK:
+        if (a.quick and name not in QUICK) or (a.smoke and name not in SMOKE):
             continue
         t, c = time.perf_counter(), time.process_time()
         w = variant(df, **kw)
@@ -119,6 +125,19 @@ def main() -> None:
                      + " | ".join("yes" if o[k] else "no" for k in ("speed", "speedy speed highest", "headway",
                                                                      "right_lane")) + " |")
     n = len(res["variants"])
+    if a.smoke:
+        sys.path.insert(0, str(ROOT / "bench"))
+        from quick import write_quick
+
+        m = {}
+        for name, v in res["variants"].items():
+            k = name.replace(", ", "_").replace(" ", "")
+            m[f"{k}.cpu_s"] = v["cpu_s"]
+            m[f"{k}.orders_met"] = sum(v["order"][o] for o in ("speed", "headway", "right_lane"))
+        write_quick("passive_mdp", m, lower_is_better={k: not k.endswith("orders_met") for k in m},
+                    settings={"vehicles": res["vehicles"], "variants": SMOKE})
+        print("\n".join(lines))
+        return
     lines.append("")
     lines.append(f"all three orders in {sum(all(v['order'][k] for k in ('speed', 'headway', 'right_lane')) for v in res['variants'].values())} "
                  f"of {n} variants; speed in {sum(v['order']['speed'] for v in res['variants'].values())} of {n}")

@@ -104,12 +104,14 @@ def check_order(w: dict, orders: list[tuple[str, list[str]]]) -> dict:
     return out
 
 
-def part_sumo(quick: bool) -> dict:
+def part_sumo(quick: bool, *, cached: bool = True, methods: tuple[str, ...] = ("maxent", "sampled")) -> dict:
     from drive_irl.sources.sumo import run_sumo
 
     name = "tiny_motorway" if quick else "motorway"
     cache = ROOT / "runs" / "bench_real" / f"{name}.parquet"
-    if cache.exists():
+    if not cached:  # --smoke: the recording is part of what is timed
+        df = run_sumo(ROOT / "scenarios" / "sumo" / name / f"{name}.sumocfg")
+    elif cache.exists():
         df = read_table(cache)
     else:
         df = run_sumo(ROOT / "scenarios" / "sumo" / name / f"{name}.sumocfg")
@@ -117,7 +119,7 @@ def part_sumo(quick: bool) -> dict:
     orders = [("speed", ["speedy", "keep-right", "cautious"]), ("headway", ["cautious", "keep-right", "speedy"]),
               ("right_lane", ["keep-right", "cautious"]), ("right_lane", ["keep-right", "speedy"])]
     res = {"scenario": name, "rows": len(df), "vehicles": int(df["vehicle"].nunique())}
-    for method in ("maxent", "sampled"):
+    for method in methods:
         t = time.perf_counter()
         fits, model = fit_table(df, method=method, group_by="style")
         w = weights(fits)
@@ -142,16 +144,16 @@ def part_highway(quick: bool) -> dict:
     return res
 
 
-def part_real(quick: bool) -> dict:
+def part_real(quick: bool, *, seeds: int | None = None, methods: tuple[str, ...] = ("sampled", "maxent")) -> dict:
     from drive_irl.sources.commonroad import read_commonroad
 
     files = sorted(REAL.glob("*.xml"))
     parts = [read_commonroad(f, period=0.5, episode=i) for i, f in enumerate(files)]
     df = validate(coerce(pd.concat(parts, ignore_index=True)))
-    seeds = range(2 if quick else 10)
+    seeds = range(seeds or (2 if quick else 10))
     res = {"scenes": [f.name for f in files], "vehicles": int(df.groupby(["episode", "vehicle"]).ngroups),
            "rows": len(df), "period_s": 0.5, "holdout": 0.3, "seeds": list(seeds), "per_seed": {}}
-    for method in ("sampled", "maxent"):
+    for method in methods:
         rows = []
         for s in seeds:
             fits, _ = fit_table(df, method=method, group_by=None, holdout=0.3, split_seed=s)
@@ -216,8 +218,13 @@ def markdown(r: dict) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="tiny motorway, 3 highway-env episodes, 2 seeds")
+    ap.add_argument("--smoke", action="store_true",
+                    help="make bench-quick's run: the tiny motorway recorded and fitted by maxent, and the real part "
+                         "with 1 seed, sampled; writes only bench/results/quick/real_recordings.json")
     ap.add_argument("--part", choices=["sumo", "highway", "real"], action="append", help="run only these parts")
     a = ap.parse_args()
+    if a.smoke:
+        return smoke()
     parts = a.part or ["sumo", "highway", "real"]
     res = {}
     for p in parts:
@@ -230,6 +237,26 @@ def main() -> None:
     md = markdown(res)
     (RESULTS / f"{stem}.md").write_text(md)
     print(md)
+
+
+def smoke() -> None:
+    """``--smoke``: CPU seconds of the tiny motorway's recording + fits and of one real-data split; quick JSON only."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    from quick import write_quick
+
+    m, low = {}, {}
+    c = time.process_time()
+    r = part_sumo(True, cached=False, methods=("maxent",))
+    m["sumo.cpu_s"] = time.process_time() - c
+    m["sumo.orders_met_maxent"] = sum(r["maxent"]["order"].values())
+    c = time.process_time()
+    r = part_real(True, seeds=1, methods=("sampled",))
+    m["real.cpu_s"] = time.process_time() - c
+    m["real.sampled_ll_learned"] = r["sampled"]["ll_learned"]
+    low = {k: k.endswith("cpu_s") for k in m}
+    print(m)
+    write_quick("real_recordings", m, lower_is_better=low,
+                settings={"sumo": "tiny_motorway, maxent", "real": "1 seed, sampled"})
 
 
 if __name__ == "__main__":

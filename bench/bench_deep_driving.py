@@ -66,7 +66,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--episodes", type=int, default=20, help="closed-loop episodes per driver and style")
     ap.add_argument("--out", default="deep_driving", help="result name under bench/results")
     ap.add_argument("--quick", action="store_true",
-                    help="make a tiny demo run in a temporary folder, MLP 16-16, L2 0.01, 3 episodes; writes only "
+                    help="make a tiny demo run in a temporary folder, MLP 16-16 (15 L-BFGS iterations), L2 0.01, 1 episode; writes only "
                          "bench/results/quick/deep_driving.json")
     args = ap.parse_args(argv)
     if args.quick:
@@ -80,6 +80,11 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+#: ``--quick``'s demo run and closed loop
+QUICK_RUN = {"scenario": "tiny", "styles": ("speedy",), "episodes": 3, "heldout": 2, "explore_episodes": 3, "closed_loop_episodes": 1,
+             "deep_iterations": 15}
+
+
 def quick() -> int:
     """``--quick``: a tiny demo run of its own, then :func:`experiment` on it; only the quick JSON is written."""
     from quick import cpu_seconds, fresh_cache, write_quick
@@ -89,10 +94,13 @@ def quick() -> int:
     w0, c0 = time.perf_counter(), cpu_seconds()
     with fresh_cache(), tempfile.TemporaryDirectory(prefix="deep_driving_quick_") as tmp:
         run = Path(tmp) / "demo"
-        run_demo(run, scenario="tiny", styles=("speedy", "cautious"), episodes=6, heldout=3, explore_episodes=6,
+        # tests/test_demo.py's tiny run (3 + 2 episodes) for one style, 1 closed-loop episode per driver: the
+        # closed loop drives highway-env, most of the cost
+        run_demo(run, scenario="tiny", styles=QUICK_RUN["styles"], episodes=QUICK_RUN["episodes"],
+                 heldout=QUICK_RUN["heldout"], explore_episodes=QUICK_RUN["explore_episodes"],
                  transfer=None, bayesian=False, workers=1, log=lambda s: None)
         demo_s = time.perf_counter() - w0
-        out = experiment(run, [1e-2], 3, hidden=(16, 16), n_iter=50)
+        out = experiment(run, [1e-2], QUICK_RUN["closed_loop_episodes"], hidden=(16, 16), n_iter=QUICK_RUN["deep_iterations"])
     m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0, "demo_wall_s": demo_s}
     lib = {}
     for r in out["heldout"]:
@@ -105,7 +113,7 @@ def quick() -> int:
         m[f"{c['style']}_{c['driver']}_true_return"] = c["true_return"]
         m[f"{c['style']}_{c['driver']}_collision_rate"] = c["collision_rate"]
         lib[f"{c['style']}_{c['driver']}_true_return"] = False
-    write_quick("deep_driving", m, lower_is_better=lib)
+    write_quick("deep_driving", m, lower_is_better=lib, settings=QUICK_RUN)
     print(f"wrote quick metrics ({m['wall_s']:.0f} s wall, {m['cpu_s']:.0f} s CPU)")
     return 0
 

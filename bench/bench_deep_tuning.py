@@ -38,9 +38,8 @@ a discounted occupancy: the stationary policy's likelihood of every decision, ``
 ``--architectures`` adds other depths and widths at the chosen L2, three network initialisations each. Suffixes
 ``_L100_uniform`` and ``_architectures`` name the output file.
 
-``--quick``: the same tuning on 16x16 maps (Objectworld with 16 objects), 64 demonstrations, MLP 32-32 at most 60
-iterations, L2 grid 0.01 / 0.1, and of the diagnostics only ``convergence`` (300 iterations), ``exact`` and
-``true-features``; writes only ``bench/results/quick/deep_tuning.json``::
+``--quick``: the same tuning on 16x16 maps (Objectworld with 16 objects), 64 demonstrations, MLP 32-32 at most 20
+iterations, L2 grid 0.01 / 0.1, and of the diagnostics only ``exact`` and ``true-features``; writes only ``bench/results/quick/deep_tuning.json``::
 
     OMP_NUM_THREADS=1 nice python bench/bench_deep_tuning.py --quick               # about a minute of CPU
 """
@@ -106,13 +105,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--objectworld-features", choices=["continuous", "discrete"], default="continuous",
                     help="deep MaxEnt's Objectworld features; 'discrete' runs Objectworld only")
     ap.add_argument("--quick", action="store_true",
-                    help="16x16 maps, 64 demonstrations, MLP 32-32 at most 60 iterations, L2 0.01 / 0.1, three "
-                         "diagnostics; writes only bench/results/quick/deep_tuning.json")
+                    help="16x16 maps, 64 demonstrations, MLP 32-32 at most 20 iterations, L2 0.01 / 0.1, the exact-"
+                         "visits and true-features diagnostics; writes only bench/results/quick/deep_tuning.json")
     args = ap.parse_args(argv)
     if args.quick and (args.architectures or args.objectworld_features != "continuous"):
         ap.error("--quick runs the default tuning: it takes no --architectures or --objectworld-features")
     # the experiment's sizes; --quick: the same pipeline on maps a quarter the area
-    size, n_objects, n_demos, n_iter, hidden = (16, 16, 64, 60, (32, 32)) if args.quick else (32, 64, 128, 200, (64, 64))
+    size, n_objects, n_demos, n_iter, hidden = (16, 16, 64, 20, (32, 32)) if args.quick else (32, 64, 128, 200, (64, 64))
     c0, w0 = time.process_time(), time.perf_counter()
     torch.set_num_threads(1)
     optimal = args.expert == "optimal"
@@ -156,7 +155,8 @@ def main(argv: list[str] | None = None) -> int:
         tuned = [fit(world, key, others, demos, "tuning", wd) for wd in grid]
         best = min(tuned, key=lambda r: r["evd_train"] + r["evd_transfer"])["weight_decay"]
         chosen[name] = best
-        fit(world, key, others, demos, "convergence", best, n_iter=5 * n_iter)
+        if not args.quick:  # 5x the iterations: more than the rest of --quick together
+            fit(world, key, others, demos, "convergence", best, n_iter=5 * n_iter)
         if optimal:
             fit(world, key, others, ExactVisits(world, eps_greedy(world, 0.0), args.length, uniform), "exact", best)
             if args.architectures:  # depth and width at the chosen L2, three network initialisations each
@@ -184,7 +184,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.quick:
         from quick import write_quick
 
-        m = {"wall_s": time.perf_counter() - w0, "cpu_s": time.process_time() - c0}
+        m = {"wall_s": time.perf_counter() - w0, "cpu_s": time.process_time() - c0,
+             "deep_cpu_ms_per_evaluation": 1e3 * sum(r["cpu_seconds"] for r in rows if "evaluations" in r)
+             / sum(r["evaluations"] for r in rows if "evaluations" in r)}
         for r in rows:
             tag = f"{r['world']}_{r['run']}" + (f"_{r['optimizer']}" if r["run"] == "tuning" else "")
             tag += f"_l2_{r['weight_decay']:g}" if r["run"] == "tuning" and r["optimizer"] == "lbfgs" else ""
@@ -192,7 +194,8 @@ def main(argv: list[str] | None = None) -> int:
             if "evd_transfer" in r:
                 m[f"{tag}_evd_transfer"] = r["evd_transfer"]
         m |= {f"{w}_chosen_l2": v for w, v in chosen.items()}
-        write_quick("deep_tuning", m, lower_is_better={k: not k.endswith("chosen_l2") for k in m})
+        write_quick("deep_tuning", m, lower_is_better={k: not k.endswith("chosen_l2") for k in m},
+                    settings={"size": size, "demos": n_demos, "n_iter": n_iter, "runs": "tuning, exact"})
         print(f"chosen L2: {chosen}")
         return 0
     stem = ("deep_tuning" + ("_optimal" if optimal else "") + ("_discrete" if discrete else "")

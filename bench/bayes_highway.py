@@ -33,7 +33,7 @@ coverage what a calibrated posterior must give (approximately, as the truth is f
 
     nice .venv/bin/python bench/bayes_highway.py --repeats 3 --fits world/soft/gaussian:0,10 explore/soft/gaussian:0,10/alpha=1
     nice .venv/bin/python bench/bayes_highway.py --data mdp:prior sim:prior --fits world/soft/gaussian:0,3/alpha=1
-    nice .venv/bin/python bench/bayes_highway.py --quick   # scenario tiny, 2 styles, 1 repeat, 3 episodes, 30 draws
+    nice .venv/bin/python bench/bayes_highway.py --quick   # scenario tiny, 1 style, 1 repeat, 2 episodes, 20 draws
 
 Writes bench/results/<out>.{json,md}; ``--quick`` writes only bench/results/quick/bayes_highway.json (its world
 model explored afresh in a temporary cache, so its time compares between runs).
@@ -187,14 +187,14 @@ def main() -> None:
     ap.add_argument("--out", default="bayes_highway")
     ap.add_argument("--styles", default=None, help="comma-separated style names (default: every shipped style)")
     ap.add_argument("--quick", action="store_true",
-                    help="scenario tiny, styles speedy and cautious, 1 repeat, 3 episodes per style, 30 draws per "
-                         "chain after 15 warm-up, a fresh temporary cache; writes only "
+                    help="scenario tiny, style cautious, 1 repeat, 2 episodes, 20 draws per "
+                         "chain after 10 warm-up, a world model from 4 + 2 episodes, a fresh temporary cache; writes only "
                          "bench/results/quick/bayes_highway.json")
     args = ap.parse_args()
     if args.quick:  # the same pipeline (world model, experts in highway-env, HMC) on tiny settings
         if args.gaussian_only:
             ap.error("--quick samples: it takes no --gaussian-only")
-        args.scenario, args.styles, args.repeats, args.episodes, args.samples = "tiny", "speedy,cautious", 1, 3, 30
+        args.scenario, args.styles, args.repeats, args.episodes, args.samples = "tiny", "cautious", 1, 2, 20
         from quick import cpu_seconds, fresh_cache, write_quick
 
         c0 = cpu_seconds()
@@ -206,7 +206,9 @@ def main() -> None:
              "pairing_mismatches": float(s["pairing_mismatches"] or 0)}
         m |= {f"cosine_{k}": v for k, v in s["cosine_by_style"].items()}
         write_quick("bayes_highway", m, lower_is_better={
-            k: k in ("wall_s", "cpu_s", "max_rhat", "pairing_mismatches") for k in m})
+            k: k in ("wall_s", "cpu_s", "max_rhat", "pairing_mismatches") for k in m},
+            settings={"scenario": "tiny", "styles": args.styles, "repeats": 1, "episodes": 2, "samples": 20,
+                      "world_model": {"episodes": 4, "refine_episodes": 2}})
         return
     run(args)
 
@@ -229,10 +231,13 @@ def run(args: argparse.Namespace) -> dict:
     t0 = time.time()
     sc = load_scenario(args.scenario)
     styles = [load_style(n) for n in (args.styles.split(",") if args.styles else list_styles())]
-    world, _ = world_model(sc, refine_styles=styles)  # what ExpertPolicy plans on
+    # what ExpertPolicy plans on; --quick: 4 exploratory + 2 refining episodes (the scenario's default exploration
+    # and 8 per style were most of the quick run's time)
+    wm_kw = {"episodes": 4, "refine_episodes": 2} if args.quick else {}
+    world, _ = world_model(sc, refine_styles=styles, **wm_kw)
     models = {"world": world}
     if any(f[1] == "explore" for f in fits):
-        models["explore"], _ = world_model(sc)  # exploration table only (shared cache with the world model)
+        models["explore"], _ = world_model(sc, **{k: v for k, v in wm_kw.items() if k == "episodes"})  # exploration table only (shared cache with the world model)
     names = list(world.feature_names)
     u = make_env(sc).unwrapped  # decisions per highway-env episode, for the in-MDP rollouts
     horizon = int(u.config.get("duration", 40) * u.config.get("policy_frequency", 1))

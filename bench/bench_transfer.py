@@ -43,6 +43,7 @@ from drive_irl.serialize import jsonable
 from drive_irl.sources.highway import load_style
 
 STYLES = ("speedy", "cautious", "keep-right")
+QUICK_STYLES = ("cautious",)  # --quick
 
 
 def _f(e, d=1):
@@ -73,17 +74,22 @@ def quick() -> int:
     w0, c0 = time.perf_counter(), cpu_seconds()
     with fresh_cache(), tempfile.TemporaryDirectory(prefix="transfer_quick_") as tmp:
         train = Path(tmp) / "train"
-        run_demo(train, scenario="tiny", styles=STYLES, episodes=4, heldout=2, explore_episodes=4, transfer=None,
+        # one style (the pipeline is the same per style), tests/test_demo.py's episode counts; highway-env's
+        # stepping is nearly all the cost
+        styles = QUICK_STYLES
+        run_demo(train, scenario="tiny", styles=styles, episodes=3, heldout=2, explore_episodes=3, transfer=None,
                  bayesian=False, workers=1, log=lambda s: None)
         train_s = time.perf_counter() - w0
-        rewards = {s: load_reward(train / "rewards" / f"{s}.json") for s in STYLES}
-        res = evaluate_transfer(rewards, "dense", episodes=2, out=Path(tmp) / "transfer-dense",
-                                true_styles={s: load_style(s) for s in STYLES},
-                                train_demos=read_table(train / "demos.parquet"), explore_episodes=4,
-                                refine_episodes=2, bootstrap=100, progress=False)
+        rewards = {s: load_reward(train / "rewards" / f"{s}.json") for s in styles}
+        res = evaluate_transfer(rewards, "dense", episodes=1, out=Path(tmp) / "transfer-dense",
+                                true_styles={s: load_style(s) for s in styles},
+                                train_demos=read_table(train / "demos.parquet"), explore_episodes=3,
+                                refine_episodes=1, bootstrap=100, progress=False)
     m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0, "train_wall_s": train_s}
     m.update(transfer_metrics(res["summary"]))
-    write_quick("transfer", m)  # seconds, EVD and collision rates: lower is better
+    write_quick("transfer", m,  # seconds, EVD and collision rates: lower is better
+                settings={"styles": QUICK_STYLES, "train": [3, 2, 3], "transfer": "dense", "episodes": 1,
+                          "explore": 3, "refine": 1})
     print(f"wrote quick metrics ({m['wall_s']:.0f} s wall, {m['cpu_s']:.0f} s CPU)")
     return 0
 

@@ -41,6 +41,7 @@ from drive_irl.evaluate.transfer import targets_tables, transfer_targets
 from drive_irl.serialize import jsonable
 
 STYLES = ("speedy", "cautious", "keep-right")
+QUICK_STYLES = ("speedy", "cautious")  # --quick: two, so that the fit has a contrast
 
 
 def compact_table(results: dict) -> list[str]:
@@ -55,20 +56,21 @@ def quick() -> int:
     w0, c0 = time.perf_counter(), cpu_seconds()
     with fresh_cache(), tempfile.TemporaryDirectory(prefix="transfer_sumo_quick_") as tmp:
         train, out = Path(tmp) / "train", Path(tmp) / "transfer-tiny"
-        rc = cli(["collect", "sumo-ego", "--scenario", "sumo:tiny", "--style", ",".join(STYLES), "--episodes", "2",
+        rc = cli(["collect", "sumo-ego", "--scenario", "sumo:tiny", "--style", ",".join(QUICK_STYLES), "--episodes", "2",
                   "--explore-episodes", "2", "--out", str(train / "demos.parquet")])
         rc = rc or cli(["fit", "--demos", str(train / "demos.parquet"), "--method", "maxent",
                         "--out", str(train / "rewards")])
         train_s = time.perf_counter() - w0
-        rewards = ",".join(str(train / "rewards" / f"{s}.json") for s in STYLES)
-        rc = rc or cli(["evaluate", "transfer", "--reward", rewards, "--scenario", "sumo:tiny", "--episodes", "2",
+        rewards = ",".join(str(train / "rewards" / f"{s}.json") for s in QUICK_STYLES)
+        rc = rc or cli(["evaluate", "transfer", "--reward", rewards, "--scenario", "sumo:tiny", "--episodes", "1",
                         "--explore-episodes", "2", "--out", str(out)])
         if rc:
             return rc
         res = json.loads((out / "transfer.json").read_text())
     m = {"wall_s": time.perf_counter() - w0, "cpu_s": cpu_seconds() - c0, "train_wall_s": train_s}
     m.update(transfer_metrics(res["summary"]))
-    write_quick("transfer_sumo", m)  # seconds, EVD and collision rates: lower is better
+    write_quick("transfer_sumo", m,  # seconds, EVD and collision rates: lower is better
+                settings={"styles": QUICK_STYLES, "episodes": 2, "explore": 2, "transfer_episodes": 1})
     print(f"wrote quick metrics ({m['wall_s']:.0f} s wall, {m['cpu_s']:.0f} s CPU)")
     return 0
 

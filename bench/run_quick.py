@@ -84,6 +84,11 @@ def main() -> int:
     run: dict = {"time": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "load_avg_at_start": os.getloadavg(),
                  "benchmarks": {}}
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(HERE.parent), os.environ.get("PYTHONPATH", "")]))
+    # one BLAS thread per process unless the caller says otherwise (as `make test` does): on a shared 2-core
+    # machine several OpenBLAS pools spin against each other, and the quick runs' times would say more about
+    # the load than about the code
+    for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.setdefault(k, "1")
     for script in scripts:
         name = script.stem
         if not has_quick(script):

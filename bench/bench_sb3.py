@@ -258,6 +258,9 @@ def report(cfg: dict, cells: list[Cell], settings: dict, *, reference: dict) -> 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true", help="smoke run: tiny scenario, 200 steps, 2 eval episodes")
+    p.add_argument("--smoke", action="store_true",
+                   help="make bench-quick's run: --quick with 32 DQN steps and 1 evaluation episode, in a temporary "
+                        "folder; writes only bench/results/quick/sb3.json")
     p.add_argument("--scenario", default="default", help="scenario the rewards are learned on and agents trained in")
     p.add_argument("--vehicles", type=int, default=None, help="training/evaluation traffic: vehicles_count override")
     p.add_argument("--rewards", type=Path, default=None, help="existing fit folder with <style>.json (skip the fit)")
@@ -268,9 +271,19 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=1, help="cells run on this many processes at once")
     p.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "sb3", help="output folder")
     a = p.parse_args(argv)
+    smoke_tmp = None
+    if a.smoke:  # --quick's pipeline, smaller, in a temporary folder with a fresh world-model cache
+        import os
+        import tempfile
+
+        smoke_tmp = Path(tempfile.mkdtemp(prefix="sb3_smoke_"))
+        os.environ["DRIVE_IRL_CACHE"] = str(smoke_tmp / "cache")
+        a.quick, a.out = True, smoke_tmp / "sb3"
     if a.quick:
         a.scenario, a.timesteps, a.eval_episodes, a.demo_episodes = "tiny", 200, 2, 2
         a.out = a.out.with_name(a.out.name + "-quick")
+    if a.smoke:
+        a.timesteps, a.eval_episodes = 32, 1
     if min(a.timesteps, a.seeds, a.eval_episodes, a.demo_episodes, a.workers) < 1:
         p.error("--timesteps, --seeds, --eval-episodes, --demo-episodes and --workers must be >= 1")
     if a.vehicles is not None and a.vehicles < 1:
@@ -330,6 +343,19 @@ def main(argv=None) -> int:
                             "cells_run": len(todo)}
     md = report(cfg, cells, settings, reference=reference)
     print("\n".join(md))
+    if smoke_tmp is not None:
+        import resource
+        import shutil
+
+        sys.path.insert(0, str(ROOT / "bench"))
+        from quick import write_quick
+
+        ch = resource.getrusage(resource.RUSAGE_CHILDREN)
+        write_quick("sb3", {"wall_s": time.perf_counter() - t_all,
+                            "cpu_s": time.process_time() - c_all + ch.ru_utime + ch.ru_stime},
+                    settings={"scenario": a.scenario, "timesteps": a.timesteps, "eval_episodes": a.eval_episodes,
+                              "demo_episodes": a.demo_episodes})
+        shutil.rmtree(smoke_tmp, ignore_errors=True)
     return 0
 
 

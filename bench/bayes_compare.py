@@ -12,7 +12,7 @@ decisions, alpha fixed at 2, HMC with 8 leapfrog steps (2 chains):
 
     nice .venv/bin/python bench/bayes_compare.py [--quick]
 
-Writes bench/results/bayes_compare.{json,md}; ``--quick`` (50 draws per chain) writes only
+Writes bench/results/bayes_compare.{json,md}; ``--quick`` (30 draws per chain) writes only
 bench/results/quick/bayes_compare.json.
 """
 
@@ -32,11 +32,11 @@ from drive_irl.mdp.tabular import TabularMDP
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true", help="50 draws per chain; writes only bench/results/quick/bayes_compare.json")
+    ap.add_argument("--quick", action="store_true", help="30 draws per chain; writes only bench/results/quick/bayes_compare.json")
     ap.add_argument("--samples", type=int, default=200, help="kept draws per chain")
     args = ap.parse_args()
     az = require_arviz()
-    n = 50 if args.quick else args.samples
+    n = 30 if args.quick else args.samples
     t0, c0 = time.time(), time.process_time()
     mdp = random_mdp(60, n_features=6, seed=5)
     rng = np.random.default_rng(5)
@@ -83,7 +83,8 @@ def main() -> None:
              "best_is_6_features": float(best.startswith("6 features")),
              "max_rhat": max(r["max_rhat"] for r in rows.values())}
         write_quick("bayes_compare", m, lower_is_better={"wall_s": True, "cpu_s": True, "max_rhat": True,
-                                                          "elpd_diff_3_features": False, "best_is_6_features": False})
+                                                          "elpd_diff_3_features": False, "best_is_6_features": False},
+                    settings={"samples": n})
     else:
         write_result("bayes_compare", out, md)
 

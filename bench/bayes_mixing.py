@@ -12,7 +12,7 @@ inferred, and fixed at the largest of ``--alphas``): if the trouble is that 10 s
 likelihood forces move too short a distance, a trajectory of about 2 posterior sd mixes at either alpha.
 
     nice .venv/bin/python bench/bayes_mixing.py [--states 100] [--repeats 3] [--alphas 5,25] [--trajectory-lengths 2]
-    nice .venv/bin/python bench/bayes_mixing.py --quick   # 20 states, 1 repeat, alphas 2,25, 60 draws
+    nice .venv/bin/python bench/bayes_mixing.py --quick   # 20 states, 1 repeat, alphas 2,25, 30 draws
 
 Writes bench/results/bayes_mixing.{json,md}; ``--quick`` writes only bench/results/quick/bayes_mixing.json.
 """
@@ -45,11 +45,11 @@ def main(argv: list[str] | None = None) -> int:
                     help="HMC integration times to compare with 10 fixed leapfrog steps (alpha inferred and at "
                          "the largest --alphas)")
     ap.add_argument("--quick", action="store_true",
-                    help="20 states, 1 repeat, alphas 2,25, 60 draws per chain; writes only "
+                    help="20 states, 1 repeat, alphas 2,25, 30 draws per chain; writes only "
                          "bench/results/quick/bayes_mixing.json")
     args = ap.parse_args(argv)
     if args.quick:  # the same comparison on tiny settings
-        args.states, args.repeats, args.alphas, args.samples = 20, 1, "2,25", 60
+        args.states, args.repeats, args.alphas, args.samples = 20, 1, "2,25", 30
     alphas = [float(a) for a in args.alphas.split(",") if a]
     lengths = [float(t) for t in args.trajectory_lengths.split(",") if t]
     settings = [(None, None)] + [(a, None) for a in alphas]
@@ -112,7 +112,8 @@ def main(argv: list[str] | None = None) -> int:
         from quick import write_quick
 
         write_quick("bayes_mixing", quick_metrics,
-                    lower_is_better={k: not k.startswith("min_ess") for k in quick_metrics})
+                    lower_is_better={k: not k.startswith("min_ess") for k in quick_metrics},
+                    settings={"states": args.states, "alphas": args.alphas, "samples": args.samples})
     else:
         atomic_write(RESULTS / "bayes_mixing.md", lambda tmp: Path(tmp).write_text("\n".join(md) + "\n"))
     return 0

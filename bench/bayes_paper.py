@@ -13,7 +13,7 @@ each is standardised (mean 0, sd 1 over states; rewards are only identified up t
 *policy loss* -- L1 norm over states of V*(s) - V^pi(s) under the true reward, pi optimal for the learned one.
 
     nice .venv/bin/python bench/bayes_paper.py [--sizes 10 100 1000] [--repeats 5 3 1]
-    nice .venv/bin/python bench/bayes_paper.py --quick   # N = 10 and 30, one repeat each, 60 draws
+    nice .venv/bin/python bench/bayes_paper.py --quick   # N = 10 and 30, one repeat each, 30 draws
 
 Writes bench/results/bayes_paper.{json,md} (and its rows file); ``--quick`` writes only
 bench/results/quick/bayes_paper.json and leaves the rows file alone.
@@ -62,7 +62,7 @@ def main() -> None:
     ap.add_argument("--table-only", action="store_true",
                     help="fit nothing: rebuild bayes_paper.{json,md} from bench/results/bayes_paper.rows.jsonl")
     ap.add_argument("--quick", action="store_true",
-                    help="N = 10 and 30, one repeat each, 60 draws per chain; writes only "
+                    help="N = 10 and 30, one repeat each, 30 draws per chain; writes only "
                          "bench/results/quick/bayes_paper.json (the rows file is not touched)")
     args = ap.parse_args()
     if args.quick and (args.table_only or args.append or args.reuse_lp):
@@ -71,7 +71,7 @@ def main() -> None:
         args.append, args.sizes, args.repeats = True, [], []
     rows_file = RESULTS / "bayes_paper.rows.jsonl"
     if args.quick:  # the same experiment on tiny settings; its rows go to a temporary file, not the cited one
-        args.sizes, args.repeats, args.samples = [10, 30], [1, 1], 60
+        args.sizes, args.repeats, args.samples = [10, 30], [1, 1], 30
         rows_file = Path(tempfile.mkdtemp(prefix="bayes_paper_quick_")) / "rows.jsonl"
     old = [json.loads(x) for x in rows_file.read_text().splitlines()] if args.append and rows_file.exists() else []
     if not args.append:
@@ -195,7 +195,7 @@ def main() -> None:
             m |= {f"{tag}_birl_reward_loss": a["birl_mean_reward_loss"], f"{tag}_lp_reward_loss": a["lp_reward_loss"],
                   f"{tag}_birl_policy_loss": a["birl_mean_policy_loss"], f"{tag}_lp_policy_loss": a["lp_policy_loss"],
                   f"{tag}_birl_max_rhat": a["birl_max_rhat"]}
-        write_quick("bayes_paper", m)  # every metric here (seconds, losses, R-hat) is better lower
+        write_quick("bayes_paper", m, settings={"sizes": [10, 30], "samples": 30})  # every metric here (seconds, losses, R-hat) is better lower
         shutil.rmtree(rows_file.parent, ignore_errors=True)
     else:
         write_result("bayes_paper", out, md)

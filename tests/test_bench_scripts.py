@@ -63,3 +63,32 @@ def test_development_docs_list_every_benchmark():
     text = (DOCS / "development.md").read_text()
     rows = set(re.findall(r"^\| `(b\w+)\.py` \|", text, flags=re.MULTILINE))
     assert rows == {p.stem for p in _benchmarks()}
+
+
+def _option(path: Path, flag: str) -> ast.Call | None:
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and node.func.attr == "add_argument"
+                and node.args and isinstance(node.args[0], ast.Constant) and node.args[0].value == flag):
+            return node
+    return None
+
+
+@pytest.mark.parametrize("script", [p for p in _benchmarks() if _option(p, "--smoke")], ids=lambda p: p.stem)
+def test_a_smoke_mode_has_help_and_is_what_make_bench_quick_runs(script):
+    # --smoke: a script's smaller bench-quick run where its --quick run is cited by a docs page and takes minutes
+    kw = {k.arg: k.value for k in _option(script, "--smoke").keywords}
+    assert isinstance(kw.get("action"), ast.Constant) and kw["action"].value == "store_true", script.name
+    assert "help" in kw, f"{script.name}: --smoke has no help text"
+    assert _run_quick().quick_flag(script) == "--smoke"
+
+
+def test_run_quick_passes_smoke_only_where_a_script_declares_it(tmp_path):
+    rq = _run_quick()
+    plain, smoky = tmp_path / "bench_a.py", tmp_path / "bench_b.py"
+    plain.write_text('ap.add_argument("--quick", action="store_true", help="q")\n# --smoke in a comment\n')
+    smoky.write_text('ap.add_argument("--quick", action="store_true", help="q")\n'
+                     'ap.add_argument(\n    "--smoke", action="store_true", help="s")\n')
+    assert rq.quick_flag(plain) == "--quick" and rq.quick_flag(smoky) == "--smoke"
+    # the scripts whose documented --quick is too long for make bench-quick have a --smoke
+    smoke = {p.stem for p in _benchmarks() if rq.has_smoke(p)}
+    assert {"bench_demo", "bench_matching", "bench_routes_scale"} <= smoke

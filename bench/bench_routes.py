@@ -110,7 +110,8 @@ def accuracy(*, populations: tuple[str, ...] = ("logit", "logit_sharp_x3", "duar
 
     def run(name, train_demos, test_demos, resampled, true_w):
         fits, timing = {}, {}
-        for label, H in (("maxent", None), ("rhip_h10", 10)):
+        # --quick: MaxEnt only (RHIP H = 10's fit was three quarters of the quick run's time)
+        for label, H in (("maxent", None),) + ((("rhip_h10", 10),) if populations != ("logit",) else ()):
             t = time.perf_counter()
             fit = fit_routes(net, train_demos, horizon=H)
             timing[label] = {"seconds": time.perf_counter() - t, "iterations": fit.diagnostics["iterations"],
@@ -429,7 +430,8 @@ def quick(a: argparse.Namespace) -> None:
           "drive_irl_cli_s": sc["duarouter"]["drive_irl_cli_seconds"]}
     lib |= {k: False for k in ("grid16_routes_per_s", "grid16_fit_ratio_networkx_over_ours",
                                "grid16_predict_ratio_ours_over_networkx", "grid16_networkx_matches_ours")}
-    write_quick("routes", m, lower_is_better=lib | {k: True for k in m if k not in lib})
+    write_quick("routes", m, lower_is_better=lib | {k: True for k in m if k not in lib},
+                settings={"populations": ["logit"], "models": ["maxent"], "scaling": [16]})
 
 
 def main() -> None:

@@ -97,7 +97,7 @@ def main() -> int:
             continue
         flag = quick_flag(script)
         print(f"== {name} {flag}", flush=True)
-        cpu0, t0 = children_cpu(), time.perf_counter()
+        cpu0, t0, started = children_cpu(), time.perf_counter(), time.time()
         cmd = ["nice", sys.executable, str(script), flag]
         try:
             rc = subprocess.run(cmd, env=env, timeout=args.timeout, check=False).returncode
@@ -105,8 +105,8 @@ def main() -> int:
         except subprocess.TimeoutExpired:
             status = f"stopped after {args.timeout:.0f} s"
         wall, cpu = time.perf_counter() - t0, children_cpu() - cpu0
-        written = sorted(p.stem for p in QUICK.glob("*.json")
-                         if not p.stem.startswith("_") and p.stat().st_mtime >= time.time() - wall - 1)
+        written = sorted(p.stem for p in QUICK.glob("*.json")  # what this script wrote: newer than its start
+                         if not p.stem.startswith("_") and p.stat().st_mtime >= started)
         run["benchmarks"][name] = {"status": status, "flag": flag, "wall_s": wall, "cpu_s": cpu, "results": written}
         print(f"   {status} in {wall:.1f} s wall, {cpu:.1f} s CPU; wrote {written or 'no quick JSON'}", flush=True)
     ran = [i for i in run["benchmarks"].values() if "wall_s" in i]

@@ -17,7 +17,7 @@ and full-graph backward pass; MaxEnt on the small sizes), routes predicted per s
 implementation of the same steps in the same process (ratio = networkx time / ours). Also SUMO duarouter's
 throughput on a 960-edge netgenerate grid with 4,283 trips against ``drive-irl routes predict`` on the same trips.
 
-``--quick``: accuracy on the shipped logit population only, scaling on the 16 x 16 grid only (200 routes
+``--quick``: accuracy on the shipped logit population only (MaxEnt, no RHIP fit), scaling on the 16 x 16 grid only (200 routes
 predicted), duarouter against ``drive-irl routes predict`` on 500 trips; writes only
 ``bench/results/quick/routes.json``.
 """

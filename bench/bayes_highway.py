@@ -33,7 +33,7 @@ coverage what a calibrated posterior must give (approximately, as the truth is f
 
     nice .venv/bin/python bench/bayes_highway.py --repeats 3 --fits world/soft/gaussian:0,10 explore/soft/gaussian:0,10/alpha=1
     nice .venv/bin/python bench/bayes_highway.py --data mdp:prior sim:prior --fits world/soft/gaussian:0,3/alpha=1
-    nice .venv/bin/python bench/bayes_highway.py --quick   # scenario tiny, 1 style, 1 repeat, 2 episodes, 20 draws
+    nice .venv/bin/python bench/bayes_highway.py --quick   # scenario tiny, 1 style, 1 repeat, 2 episodes, 12 draws
 
 Writes bench/results/<out>.{json,md}; ``--quick`` writes only bench/results/quick/bayes_highway.json (its world
 model explored afresh in a temporary cache, so its time compares between runs).
@@ -187,14 +187,15 @@ def main() -> None:
     ap.add_argument("--out", default="bayes_highway")
     ap.add_argument("--styles", default=None, help="comma-separated style names (default: every shipped style)")
     ap.add_argument("--quick", action="store_true",
-                    help="scenario tiny, style cautious, 1 repeat, 2 episodes, 20 draws per "
-                         "chain after 10 warm-up, a world model from 4 + 2 episodes, a fresh temporary cache; writes only "
+                    help="scenario tiny, style cautious, 1 repeat, 2 episodes, 12 draws per "
+                         "chain after 12 warm-up, a world model from 4 + 2 episodes, a fresh temporary cache; writes only "
                          "bench/results/quick/bayes_highway.json")
     args = ap.parse_args()
     if args.quick:  # the same pipeline (world model, experts in highway-env, HMC) on tiny settings
         if args.gaussian_only:
             ap.error("--quick samples: it takes no --gaussian-only")
-        args.scenario, args.styles, args.repeats, args.episodes, args.samples = "tiny", "cautious", 1, 2, 20
+        # 12 draws after 12 warm-up per chain: the chains' MDP solves are nearly all of the quick run's time
+        args.scenario, args.styles, args.repeats, args.episodes, args.samples, args.warmup = "tiny", "cautious", 1, 2, 12, 12
         from quick import cpu_seconds, fresh_cache, write_quick
 
         c0 = cpu_seconds()
@@ -207,7 +208,7 @@ def main() -> None:
         m |= {f"cosine_{k}": v for k, v in s["cosine_by_style"].items()}
         write_quick("bayes_highway", m, lower_is_better={
             k: k in ("wall_s", "cpu_s", "max_rhat", "pairing_mismatches") for k in m},
-            settings={"scenario": "tiny", "styles": args.styles, "repeats": 1, "episodes": 2, "samples": 20,
+            settings={"scenario": "tiny", "styles": args.styles, "repeats": 1, "episodes": 2, "samples": 12, "warmup": 12,
                       "world_model": {"episodes": 4, "refine_episodes": 2}})
         return
     run(args)

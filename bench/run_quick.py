@@ -63,6 +63,30 @@ def load(path: Path) -> dict:
         return {}
 
 
+def ratio_rows(run: dict, prev_run: dict, previous: dict[str, dict], current: dict[str, dict]) -> list[tuple]:
+    """``(benchmark, metric, previous value, value, lower_is_better, comparable)`` for every measured number.
+
+    ``run`` / ``prev_run``: this and the previous ``_run.json`` (wall and CPU s per benchmark, with the flag it ran
+    with); ``previous`` / ``current``: the quick JSON files by name before and after the run. A benchmark run with
+    another flag, or a file whose command line or settings differ, is not comparable: no ratio.
+    """
+    rows = []
+    for name, info in run["benchmarks"].items():
+        old_info = prev_run.get("benchmarks", {}).get(name, {})
+        same = old_info.get("flag", "--quick") == info.get("flag")  # runs before the flag was recorded: --quick
+        for k in ("wall_s", "cpu_s"):
+            if k in info:
+                rows.append((name, k, old_info.get(k), info[k], True, same))
+        for res in info.get("results", []):
+            new, old = current.get(res, {}), previous.get(res, {})
+            # another command line or other recorded settings: the numbers measure something else
+            same_cmd = (old.get("command"), old.get("settings")) == (new.get("command"), new.get("settings"))
+            for k, v in new.get("metrics", {}).items():
+                rows.append((res, k, old.get("metrics", {}).get(k), v, new.get("lower_is_better", {}).get(k, True),
+                             same_cmd))
+    return rows
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", default="", help="comma-separated script names (without bench_ / .py; bayes_NAME as is) to run")
@@ -117,20 +141,8 @@ def main() -> int:
     (QUICK / "_run.json").write_text(json.dumps(run, indent=2))
 
     # ---- ratios against the previous run
-    rows = []
-    for name, info in run["benchmarks"].items():
-        old_info = prev_run.get("benchmarks", {}).get(name, {})
-        same = old_info.get("flag", "--quick") == info.get("flag")  # runs before the flag was recorded: --quick
-        for k in ("wall_s", "cpu_s"):
-            if k in info:
-                rows.append((name, k, old_info.get(k), info[k], True, same))
-        for res in info.get("results", []):
-            new, old = load(QUICK / f"{res}.json"), previous.get(res, {})
-            # another command line or other recorded settings: the numbers measure something else
-            same_cmd = (old.get("command"), old.get("settings")) == (new.get("command"), new.get("settings"))
-            for k, v in new.get("metrics", {}).items():
-                rows.append((res, k, old.get("metrics", {}).get(k), v, new.get("lower_is_better", {}).get(k, True),
-                             same_cmd))
+    rows = ratio_rows(run, prev_run, previous, {res: load(QUICK / f"{res}.json") for info in run["benchmarks"].values()
+                                                for res in info.get("results", [])})
     print(f"\n{'benchmark':<22} {'metric':<44} {'previous':>12} {'now':>12} {'now/prev':>9}")
     worse = 0
     for bench, k, old, new, low, same in rows:

@@ -92,3 +92,18 @@ def test_run_quick_passes_smoke_only_where_a_script_declares_it(tmp_path):
     # the scripts whose documented --quick is too long for make bench-quick have a --smoke
     smoke = {p.stem for p in _benchmarks() if rq.has_smoke(p)}
     assert {"bench_demo", "bench_matching", "bench_routes_scale"} <= smoke
+
+
+def test_ratio_rows_compare_only_runs_of_the_same_settings():
+    rq = _run_quick()
+    run = {"benchmarks": {"bench_a": {"flag": "--smoke", "wall_s": 2.0, "cpu_s": 1.0, "results": ["a", "b"]}}}
+    prev = {"benchmarks": {"bench_a": {"flag": "--quick", "wall_s": 9.0, "cpu_s": 8.0}}}
+    doc = lambda v, settings: {"metrics": {"t": v}, "lower_is_better": {"t": True}, "command": "bench_a.py --smoke",
+                               "settings": settings}
+    previous = {"a": doc(4.0, {"n": 1}), "b": doc(4.0, {"n": 1})}
+    current = {"a": doc(3.0, {"n": 1}), "b": doc(3.0, {"n": 2})}
+    rows = {(r[0], r[1]): r[2:] for r in rq.ratio_rows(run, prev, previous, current)}
+    assert rows[("bench_a", "wall_s")] == (9.0, 2.0, True, False)  # --quick before, --smoke now: no ratio
+    assert rows[("bench_a", "cpu_s")] == (8.0, 1.0, True, False)
+    assert rows[("a", "t")] == (4.0, 3.0, True, True)  # same command and settings: a ratio
+    assert rows[("b", "t")] == (4.0, 3.0, True, False)  # resized quick mode: none

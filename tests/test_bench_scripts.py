@@ -107,3 +107,28 @@ def test_ratio_rows_compare_only_runs_of_the_same_settings():
     assert rows[("bench_a", "cpu_s")] == (8.0, 1.0, True, False)
     assert rows[("a", "t")] == (4.0, 3.0, True, True)  # same command and settings: a ratio
     assert rows[("b", "t")] == (4.0, 3.0, True, False)  # resized quick mode: none
+
+
+def test_run_quick_records_wall_and_cpu_and_a_total(tmp_path, monkeypatch, capsys):
+    import json
+    import sys
+
+    rq = _run_quick()
+    fake = tmp_path / "bench_fake.py"
+    fake.write_text("import argparse, json, sys, pathlib\nap = argparse.ArgumentParser()\n"
+                    "ap.add_argument('--quick', action='store_true', help='q')\n"
+                    "ap.add_argument('--smoke', action='store_true', help='s')\n"
+                    "a = ap.parse_args()\nassert a.smoke and not a.quick\n"
+                    "sum(i * i for i in range(200_000))  # some CPU\n"
+                    f"pathlib.Path({str(tmp_path / 'quick' / 'fake.json')!r}).write_text(json.dumps("
+                    "{'metrics': {'t': 1.0}, 'lower_is_better': {'t': True}, 'command': 'x', 'settings': None}))\n")
+    monkeypatch.setattr(rq, "QUICK", tmp_path / "quick")
+    monkeypatch.setattr(rq, "bench_scripts", lambda: [fake])
+    monkeypatch.setattr(sys, "argv", ["run_quick.py"])
+    assert rq.main() == 0
+    run = json.loads((tmp_path / "quick" / "_run.json").read_text())
+    info = run["benchmarks"]["bench_fake"]
+    assert info["status"] == "ok" and info["flag"] == "--smoke" and info["results"] == ["fake"]
+    assert info["wall_s"] > 0 and 0 < info["cpu_s"] < 60
+    assert run["total"] == {"benchmarks": 1, "wall_s": info["wall_s"], "cpu_s": info["cpu_s"]}
+    assert "total" in capsys.readouterr().out

@@ -37,6 +37,7 @@ import argparse
 import contextlib
 import io
 import json
+import math
 import os
 import sys
 import tempfile
@@ -112,14 +113,34 @@ def beijing_cases(data: Path, quick: bool, every: list[int]) -> list[dict]:
 
 PEER_TIMEOUT = [30.0, 0.15]  # [s] per trace, and [s] per fix, for the pure-Python peers (the larger applies)
 TIMEOUTS: dict[str, int] = {}
+# --peer-budget: [s] of wall time per peer and set (matching, and building the per-track networks of kubicka);
+# traces left when it is spent are not run and count as rejected ("skipped"). None: no budget.
+PEER_BUDGET: list = [None]
+SPENT: dict[str, float] = {}
+SKIPPED: dict[str, int] = {}
+
+
+def _left(key: str) -> float:
+    """Seconds of the peer's budget left for this set (inf without a budget)."""
+    return float("inf") if PEER_BUDGET[0] is None else PEER_BUDGET[0] - SPENT.get(key, 0.0)
+
+
+def _skip(key: str) -> bool:
+    """True (and the trace counted as skipped) when the budget of ``key`` (set|peer) is spent."""
+    if _left(key) > 0:
+        return False
+    SKIPPED[key] = SKIPPED.get(key, 0) + 1
+    return True
 
 
 class _Timeout(Exception):
     pass
 
 
-def _limit(n_fixes: int) -> int:
-    return int(max(PEER_TIMEOUT[0], PEER_TIMEOUT[1] * n_fixes))
+def _limit(n_fixes: int, key: str = "") -> int:
+    """Per-trace time limit [s]: the larger of the two limits, within what is left of the budget (>= 1 s)."""
+    lim = max(PEER_TIMEOUT[0], PEER_TIMEOUT[1] * n_fixes)
+    return max(1, int(math.ceil(min(lim, _left(key)))))
 
 
 @contextlib.contextmanager
@@ -172,20 +193,32 @@ def _sumo_net(case: dict, tmp: Path, cache: dict):
 def run_sumolib(case: dict, cache: dict, tmp: Path) -> tuple[dict, float, float]:
     from sumolib.route import mapTrace
 
+    key = case["set"] + "|sumolib mapTrace"
+    pred: dict = {}
+    if case["key"] not in cache and _left(key) <= 0:
+        SKIPPED[key] = SKIPPED.get(key, 0) + case["traces"]["trace"].nunique()
+        return pred, 0.0, 0.0
     t0 = time.perf_counter()
+    shared = case["key"] == "beijing"  # one network for every Beijing set: built once, outside the budget
     net = _sumo_net(case, tmp, cache)
     t1 = time.perf_counter()
-    pred = {}
+    if not shared:
+        SPENT[key] = SPENT.get(key, 0.0) + t1 - t0
     for tid, g in case["traces"].groupby("trace", sort=False):
         pts = list(zip(g["x"].to_numpy(), g["y"].to_numpy()))
+        if _skip(key):
+            continue
+        s0 = time.perf_counter()
         try:
-            with contextlib.redirect_stdout(io.StringIO()), _time_limit(_limit(len(pts))):
+            with contextlib.redirect_stdout(io.StringIO()), _time_limit(_limit(len(pts), key)):
                 edges = mapTrace(pts, net, 50.0, fillGaps=5000.0)
         except _Timeout:
             TIMEOUTS[case["set"] + "|sumolib mapTrace"] = TIMEOUTS.get(case["set"] + "|sumolib mapTrace", 0) + 1
             continue
         except Exception:  # a peer's crash on one trace counts as a rejection
             continue
+        finally:
+            SPENT[key] = SPENT.get(key, 0.0) + time.perf_counter() - s0
         if edges:
             pred[str(tid)] = [e.getID() for e in edges]
     return pred, t1 - t0, time.perf_counter() - t1
@@ -195,6 +228,10 @@ def run_leuven(case: dict, cache: dict) -> tuple[dict, float, float]:
     from leuvenmapmatching.map.inmem import InMemMap
     from leuvenmapmatching.matcher.distance import DistanceMatcher
 
+    key = case["set"] + "|leuvenmapmatching"
+    if case["key"] not in cache and _left(key) <= 0:
+        SKIPPED[key] = SKIPPED.get(key, 0) + case["traces"]["trace"].nunique()
+        return {}, 0.0, 0.0
     t0 = time.perf_counter()
     if case["key"] not in cache:
         m = InMemMap(case["key"], use_latlon=False, use_rtree=True, index_edges=True)
@@ -209,16 +246,21 @@ def run_leuven(case: dict, cache: dict) -> tuple[dict, float, float]:
         cache[case["key"]] = (m, arc)
     m, arc = cache[case["key"]]
     t1 = time.perf_counter()
+    if case["key"] != "beijing":
+        SPENT[key] = SPENT.get(key, 0.0) + t1 - t0
     pred = {}
     import logging
 
     logging.getLogger("be.kuleuven.cs.dtai.mapmatching").setLevel(logging.ERROR)
     for tid, g in case["traces"].groupby("trace", sort=False):
         path = list(zip(g["y"].to_numpy(), g["x"].to_numpy()))
+        if _skip(key):
+            continue
         matcher = DistanceMatcher(m, max_dist=50, obs_noise=10, obs_noise_ne=10, non_emitting_states=True,
                                   max_lattice_width=8)
+        s0 = time.perf_counter()
         try:
-            with _time_limit(_limit(len(path))):
+            with _time_limit(_limit(len(path), key)):
                 matcher.match(path)
                 nodes = matcher.path_pred_onlynodes
         except _Timeout:
@@ -226,6 +268,8 @@ def run_leuven(case: dict, cache: dict) -> tuple[dict, float, float]:
             continue
         except Exception:
             continue
+        finally:
+            SPENT[key] = SPENT.get(key, 0.0) + time.perf_counter() - s0
         edges = [arc.get((a, b)) for a, b in zip(nodes, nodes[1:])]
         edges = [e for e in edges if e is not None]
         if edges:
@@ -245,11 +289,15 @@ def main() -> None:
     ap.add_argument("--peer-timeout", type=float, default=30.0,
                     help="peers' time limit per trace [s] (default 30), or --peer-per-fix times its fixes if more")
     ap.add_argument("--peer-per-fix", type=float, default=0.15, help="peers' time limit per fix [s] (default 0.15)")
+    ap.add_argument("--peer-budget", type=float, default=None,
+                    help="peers' wall-time budget per set [s] (matching, and building kubicka's per-track networks); "
+                    "traces left when it is spent are not run and count as rejected ('skipped'). Default: none")
     ap.add_argument("--sets", default="*", help="only the sets whose name matches this glob, e.g. 'beijing * 30 s' "
                     "(default: all)")
     ap.add_argument("--out", default="bench_matching", help="result name under bench/results")
     args = ap.parse_args()
     PEER_TIMEOUT[:] = [args.peer_timeout, args.peer_per_fix]
+    PEER_BUDGET[0] = args.peer_budget
     data = Path(args.data)
     if not data.is_dir():
         data = Path("/work/shared/data/real")
@@ -314,20 +362,22 @@ def main() -> None:
 def _rows(acc: dict) -> list[dict]:
     return [{"set": s, "matcher": label, "traces": a["n"], "jaccard": float(np.mean(a["J"])),
              "exact": float(np.mean(a["exact"])), "mismatch": float(np.mean(a["mis"])), "rejected": a["rejected"],
-             "timeouts": TIMEOUTS.get(f"{s}|{label}", 0), "traces_per_s": a["n"] / max(a["match"], 1e-9),
+             "timeouts": TIMEOUTS.get(f"{s}|{label}", 0), "skipped": SKIPPED.get(f"{s}|{label}", 0),
+             # traces/s over the traces it ran (skipped ones took no time)
+             "traces_per_s": (a["n"] - SKIPPED.get(f"{s}|{label}", 0)) / max(a["match"], 1e-9),
              "build_s": a["build"], "cpu_s": a["cpu"], "per_trace_jaccard": [float(v) for v in a["J"]]}
             for (s, label), a in acc.items()]
 
 
 def _write(acc: dict, args: argparse.Namespace, res: Path, name: str, *, partial: bool) -> str:
     rows = _rows(acc)
-    lines = [("| set | matcher | traces | mean Jaccard | exact | mismatch | rejected (timeouts) | traces/s | cpu s | "
-              "build s |"), "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = [("| set | matcher | traces | mean Jaccard | exact | mismatch | rejected (timeouts, skipped) | traces/s | "
+              "cpu s | build s |"), "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         lines.append(f"| {r['set']} | {r['matcher']} | {r['traces']} | {r['jaccard']:.3f} | {r['exact']:.2f} | "
-                     f"{r['mismatch']:.3f} | {r['rejected']} ({r['timeouts']}) | {r['traces_per_s']:.2f} | "
+                     f"{r['mismatch']:.3f} | {r['rejected']} ({r['timeouts']}, {r['skipped']}) | {r['traces_per_s']:.2f} | "
                      f"{r['cpu_s']:.1f} | {r['build_s']:.1f} |")
-    cmd = "bench/bench_matching.py" + (" --quick" if args.quick else "") + (f" --sets '{args.sets}'" if args.sets != "*" else "") + (" --no-leuven" if args.no_leuven else "") + (" --no-sumolib" if args.no_sumolib else "")
+    cmd = "bench/bench_matching.py" + (" --quick" if args.quick else "") + (f" --sets '{args.sets}'" if args.sets != "*" else "") + (" --no-leuven" if args.no_leuven else "") + (" --no-sumolib" if args.no_sumolib else "") + (f" --peer-budget {args.peer_budget:g}" if args.peer_budget is not None else "") + (f" --peer-timeout {args.peer_timeout:g} --peer-per-fix {args.peer_per_fix:g}" if (args.peer_timeout, args.peer_per_fix) != (30.0, 0.15) else "")
     md = "\n".join([f"Command: `nice .venv/bin/python {cmd}` (peer time limit per trace: the larger of "
                     f"{args.peer_timeout:g} s and {args.peer_per_fix:g} s per fix)"
                     + (" -- PARTIAL: the run has not finished" if partial else ""), "", *lines, ""])

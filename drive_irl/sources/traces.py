@@ -284,6 +284,7 @@ FIX_STATUS = {
     "far": "no road within the search radius: dropped as an outlier",
     "outlier": "no plausible route to or from it while its neighbours connect: dropped as an outlier",
     "unbridged": "in a piece of the trace that no route joins to the rest: dropped",
+    "offroad": "explained as off the mapped roads (parking area, courtyard, petrol station): no route while off-road",
 }
 
 
@@ -420,6 +421,8 @@ class MapMatcher:
         uturn_penalty: float = 100.0,
         max_dropped: float = 0.1,
         max_run: int = 3,
+        offroad: float | None = 5.0,
+        offroad_cost: float = 15.0,
     ) -> None:
         from drive_irl.validate import finite_float, optional, positive_float, positive_int
 
@@ -432,6 +435,8 @@ class MapMatcher:
             positive_float("min_sigma", min_sigma)
             finite_float("max_dropped", max_dropped, min=0.0)
             positive_int("max_run", max_run)
+            optional(finite_float, "offroad", offroad, min=0.0)
+            finite_float("offroad_cost", offroad_cost, min=0.0)
         except DriveIRLError as exc:
             raise TraceError(str(exc)) from None
         self.net = load_network(net) if isinstance(net, (str, os.PathLike)) else net
@@ -446,6 +451,8 @@ class MapMatcher:
         self.max_candidates, self.max_speed, self.min_sigma = max_candidates, max_speed, min_sigma
         self.min_beta, self.min_radius, self.uturn_penalty = min_beta, min_radius, uturn_penalty
         self.max_dropped, self.max_run = max_dropped, max_run
+        self.offroad, self.offroad_cost = offroad, offroad_cost
+        self._free_join = bool(int(os.environ.get("DRIVE_IRL_FREE_JOIN", "0")))  # DEV
         graph = self.net.graph.tocoo(copy=True)
         rev = getattr(self.net, "reverse", None)
         if rev is not None and uturn_penalty > 0:
@@ -478,10 +485,13 @@ class MapMatcher:
         if self._cached > 5_000_000:  # bound the memory (compressed entries), not the reuse within a trace
             self._rowcache.clear()
             self._cached = 0
-        todo = np.array([s for s in np.unique(sources) if self._rowcache.get(int(s), (-1.0,))[0] < limit],
-                        dtype=int)
+        have = [self._rowcache.get(int(s), (-1.0,))[0] for s in np.unique(sources)]
+        todo = np.array([s for s, h in zip(np.unique(sources), have) if h < limit], dtype=int)
         if not len(todo):
             return
+        # A row searched again is searched twice as far as before: limits that grow step by step (the join after
+        # a long off-road stretch) then cost a logarithmic, not a linear, number of searches.
+        limit = max([limit] + [2.0 * h for h in have if 0 <= h < limit])
         lim = limit if math.isfinite(limit) else np.inf
         for k0 in range(0, len(todo), 64):  # dense (chunk, E) arrays only per chunk
             chunk = todo[k0:k0 + 64]
@@ -636,23 +646,29 @@ class MapMatcher:
         live = np.flatnonzero(status == "matched")
         if len(live) < 2:
             raise TraceError(f"trace {trace!r}: all {P} fixes share one timestamp; a trace needs two times")
+        cache: dict[float, list] = {}
         if self.sigma is not None:
-            res = self._match(trace, t, xy, live, status, float(self.sigma), self.beta, {})
+            res = self._match(trace, t, xy, live, status, float(self.sigma), self.beta, cache, offroad=False)
         else:
             # Newson & Krumm's robust estimate; the roads are not known before matching, so start from the
             # nearest roads (an underestimate where roads are dense: a noisy fix is often nearer another road
             # than its own), match, and re-estimate from the matched positions until the estimate settles.
             near = self.net.tree[0].query(xy[live])[0]
             sigma = max(self.min_sigma, 1.4826 * float(np.median(near)))
-            cache: dict[float, list] = {}
-            res = self._match(trace, t, xy, live, status, sigma, self.beta, cache)
+            res = self._match(trace, t, xy, live, status, sigma, self.beta, cache, offroad=False)
             for _ in range(2):
                 new = max(self.min_sigma, 1.4826 * res._median_distance)
                 beta = self.beta if self.beta is not None else self._beta_from(res)
                 if abs(new - sigma) <= 0.1 * sigma and abs(beta - res.beta) <= 0.1 * res.beta:
                     break
                 sigma = new
-                res = self._match(trace, t, xy, live, status, sigma, beta, cache)
+                res = self._match(trace, t, xy, live, status, sigma, beta, cache, offroad=False)
+        if self.offroad:
+            # The off-road state is priced against the road model's own transitions, so it is added once sigma
+            # and beta describe the trace (with the first guess beta = sigma, a sparse trace's every transition
+            # looked improbable and the whole trace went "off-road"). Beta from the plain match (N&K).
+            beta = self.beta if self.beta is not None else self._beta_from(res)
+            res = self._match(trace, t, xy, live, status, res.sigma, beta, cache, offroad=True)
         return res
 
     def _beta_from(self, res: MatchResult) -> float:
@@ -661,7 +677,7 @@ class MapMatcher:
         return max(self.min_beta, m / math.log(2)) if math.isfinite(m) else res.beta
 
     def _match(self, trace: str, t: np.ndarray, xy: np.ndarray, live: np.ndarray, status0: np.ndarray,
-               sigma: float, beta: float | None, cache: dict) -> MatchResult:
+               sigma: float, beta: float | None, cache: dict, *, offroad: bool = False) -> MatchResult:
         """Match one checked trace with a given sigma [m] (and beta [m], None: ``max(min_beta, sigma)``);
         ``live`` are the fixes left after collapsing duplicates; ``cache`` keeps candidates per radius."""
         status = status0.copy()
@@ -708,7 +724,7 @@ class MapMatcher:
         def cap_of(i: int, j: int) -> float:
             return self.max_speed * float(tf[j] - tf[i]) + 2 * radius
 
-        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False
+        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False, join: bool = False
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             """Viterbi step from kept fix i (log-probabilities ``delta``) to j: (new delta, argmax, |route-line|)."""
             ea, _, pa = cands[i]
@@ -725,7 +741,11 @@ class MapMatcher:
             back = pa[:, None] - pb[None, :]
             route = np.where(same & (back <= 2 * sigma), np.abs(back), route)
             gap = np.abs(route - line)
-            logt = np.where(np.isfinite(route) & (route <= cap), -gap / beta, -np.inf)
+            # A join after an off-road stretch was not driven as a route (the car was off the map meanwhile):
+            # only plausible (within the cap), the shortest preferred (1 nat per km), no N&K comparison.
+            logt = np.where(np.isfinite(route) & (route <= cap), -route * 1e-3 if join else -gap / beta, -np.inf)
+            if join:
+                gap = np.full_like(gap, np.nan)  # not a driven transition: left out of beta's estimate
             score = delta[:, None] + logt
             best = np.argmax(score, axis=0)
             cols = np.arange(len(eb))
@@ -739,15 +759,81 @@ class MapMatcher:
         else:
             budget = max(self.max_run, int(self.max_dropped * len(live)))
         dropped = bridged = 0
-        # chains: list of [kept positions, deltas, backs, gaps]; a new chain starts at an unmendable break.
-        chains = [[[0], [emis(0)], [], []]]
+        # The off-road state (see the class docstring): a fix explained as "not on a mapped road" costs ``c_off``
+        # (the Gaussian emission at ``offroad`` sigma, flat beyond), entering and leaving it ``c_switch`` each;
+        # there is no route while off-road, and leaving it is the N&K transition from the last on-road fix (the
+        # exit) to the first one after. ``off`` is None or [exit position in ``kept`` (-1: the trace started
+        # off-road), log-probabilities over the exit's candidates (a float for -1)] for the last kept fix being
+        # off-road. Of two exits the more probable one is kept (one off-road state per fix, not one per exit).
+        use_off = offroad and self.offroad is not None and self.offroad > 0
+        c_off = 0.5 * float(self.offroad) ** 2 if use_off else math.inf
+        c_switch = float(self.offroad_cost)
+        # chains: [kept positions, deltas, backs, gaps, off]; backs[p] = (predecessor position in kept (-1: none,
+        # the path starts here), predecessor state) per state of kept fix p; a chain starts at an unmendable break.
+        def new_chain(j: int) -> list:
+            return [[j], [emis(j)], [None], [None], None]
+
+        def reentry(kept: list, off: list, j: int, best_on: float) -> tuple | None:
+            """Leave the off-road state at fix j: (delta, back position, back state, gap), or None (not worth it)."""
+            e, v = off
+            top = (float(v) if e < 0 else float(np.max(v))) - c_switch
+            # Beam: an exit that cannot come near the best on-road hypothesis is not searched (route searches
+            # from old exits are the cost of the off-road state).
+            if not top > best_on - 10.0:
+                return None
+            if e < 0:  # the trace began off-road: the route starts here
+                n = len(cands[j][0])
+                return np.full(n, float(v)) - c_switch + emis(j), np.full(n, -1), np.zeros(n, int), np.zeros(n)
+            new2, best2, gap2 = step(kept[e], j, v, join=self._free_join)
+            return new2 - c_switch, np.full(len(new2), e), best2, gap2
+
+        chains = [new_chain(0)]
+        # dead: (first fix, off state before it, len(kept)) of the current run of fixes kept with no on-road
+        # hypothesis (only the off-road state carries the trace through them); at most ``max_run`` such fixes,
+        # then they are rolled back and the break is mended as below.
+        dead: tuple | None = None
+        no_cont = -1
         j = 1
         while j < P:
-            kept, deltas, backs, gaps = chains[-1]
-            new, best, gap = step(kept[-1], j, deltas[-1])
-            if np.isfinite(new).any():
-                kept.append(j), deltas.append(new), backs.append(best), gaps.append(gap)
-                j += 1
+            kept, deltas, backs, gaps, off = chains[-1]
+            if np.isfinite(deltas[-1]).any():
+                new, best, gap = step(kept[-1], j, deltas[-1])
+            else:  # the last kept fix is off-road on every hypothesis
+                n = len(cands[j][0])
+                new, best, gap = np.full(n, -np.inf), np.zeros(n, int), np.zeros(n)
+            bpos = np.full(len(new), len(kept) - 1)
+            if off is not None:
+                fin = new[np.isfinite(new)]
+                r = reentry(kept, off, j, float(fin.max()) if len(fin) else -math.inf)
+                if r is not None:
+                    win = r[0] > new
+                    new, bpos = np.where(win, r[0], new), np.where(win, r[1], bpos)
+                    best, gap = np.where(win, r[2], best), np.where(win, r[3], gap)
+            alive = bool(np.isfinite(new).any())
+            may_pass = (off is not None and j != no_cont and j + 1 < P
+                        and (dead is None or j - dead[0] < self.max_run))
+            if alive or may_pass:
+                off0 = off
+                if use_off:  # fix j off-road: continue the stretch, or leave the road at the last kept fix
+                    d_last = deltas[-1]
+                    cont = None if off is None else (float(off[1]) if off[0] < 0 else float(np.max(off[1])))
+                    if np.isfinite(d_last).any() and (cont is None or d_last.max() - c_switch > cont):
+                        off = [len(kept) - 1, d_last - c_switch - c_off]
+                    elif off is not None:
+                        off = [off[0], off[1] - c_off]
+                if alive or off is not None:
+                    if alive:
+                        dead = None
+                    elif dead is None:
+                        dead = (j, off0, len(kept))
+                    kept.append(j), deltas.append(new), backs.append((bpos, best)), gaps.append(gap)
+                    chains[-1][4] = off
+                    j += 1
+                    continue
+            if dead is not None:  # roll back the fixes that only the off-road state carried; mend the break
+                j, chains[-1][4], n0 = dead
+                del kept[n0:], deltas[n0:], backs[n0:], gaps[n0:]
+                no_cont, dead = j, None
                 continue
             # A run of up to ``max_run`` outliers (multipath near buildings gives runs, not single fixes): the
             # shortest run whose removal mends the break is dropped. A run may hold the last kept fixes (``b``
@@ -759,7 +845,7 @@ class MapMatcher:
                 options = []
                 for b in range(min(run, len(kept) - 1), -1, -1):
                     f = run - b
-                    if j + f < P:
+                    if j + f < P and np.isfinite(deltas[-1 - b]).any():
                         new2, best2, gap2 = step(kept[-1 - b], j + f, deltas[-1 - b])
                         if np.isfinite(new2).any():
                             options.append((float(new2.max()), b, f, new2, best2, gap2))
@@ -770,7 +856,9 @@ class MapMatcher:
                     status[fixes[kept[-1]]] = "outlier"
                     kept.pop(), deltas.pop(), backs.pop(), gaps.pop()
                 status[fixes[j:j + f]] = "outlier"
-                kept.append(j + f), deltas.append(new2), backs.append(best2), gaps.append(gap2)
+                backs.append((np.full(len(new2), len(kept) - 1), best2))
+                kept.append(j + f), deltas.append(new2), gaps.append(gap2)
+                chains[-1][4] = None  # the off-road hypotheses before the dropped run do not carry over it
                 dropped += run
                 j += f + 1
                 mended = True
@@ -779,26 +867,43 @@ class MapMatcher:
                 continue
             # No plausible route: allow any route (the trace has a gap, or the last fixes sat on a wrong road
             # that the decoding can still leave); a transition of any length is then merely improbable.
-            new, best, gap = step(kept[-1], j, deltas[-1], uncapped=True)
+            new, best, gap = step(kept[-1], j, deltas[-1], uncapped=True) if np.isfinite(deltas[-1]).any() else (
+                np.full(len(cands[j][0]), -np.inf), None, None)
             if np.isfinite(new).any():
-                kept.append(j), deltas.append(new), backs.append(best), gaps.append(gap)
+                backs.append((np.full(len(new), len(kept) - 1), best))
+                kept.append(j), deltas.append(new), gaps.append(gap)
+                chains[-1][4] = None
                 bridged += 1
                 j += 1
                 continue
-            chains.append([[j], [emis(j)], [], []])  # split: the pieces are joined after decoding
+            chains.append(new_chain(j))  # split: the pieces are joined after decoding
             j += 1
-        # Decode each chain; join them by the shortest routes between them, from the largest chain outwards.
+        # Decode each chain (it may end off-road: then from its exit); join them by the shortest routes between
+        # them, from the largest chain outwards.
         decoded = []
-        for kept, deltas, backs, gaps in chains:
-            k = int(np.argmax(deltas[-1]))
-            total = float(deltas[-1][k])
-            states, tgap = [k], []
-            for best, gap in zip(reversed(backs), reversed(gaps)):
-                tgap.append(float(gap[k]))
-                k = int(best[k])
-                states.append(k)
-            states.reverse()
-            decoded.append((kept, states, total, tgap))
+        for kept, deltas, backs, gaps, off in chains:
+            p = len(kept) - 1
+            while p > 0 and not np.isfinite(deltas[p]).any():
+                p -= 1  # a chain's last fixes may hold off-road hypotheses only
+            k = int(np.argmax(deltas[p]))
+            total = float(deltas[p][k])
+            if off is not None and off[0] >= 0 and float(np.max(off[1])) > total:
+                p, k = off[0], int(np.argmax(off[1]))
+                total = float(off[1][k])
+            on_path, states, tgap = [p], [k], []
+            while backs[p] is not None:
+                bp, bs = backs[p]
+                if bp[k] < 0:
+                    break
+                tgap.append(float(gaps[p][k]))
+                p, k = int(bp[k]), int(bs[k])
+                on_path.append(p), states.append(k)
+            on_path.reverse(), states.reverse()
+            path_set = set(on_path)
+            for q in range(len(kept)):
+                if q not in path_set:
+                    status[fixes[kept[q]]] = "offroad"
+            decoded.append(([kept[q] for q in on_path], states, total, tgap))
         anchor = max(range(len(decoded)), key=lambda c: len(decoded[c][0]))
         use = [anchor]
         for c in range(anchor + 1, len(decoded)):  # forwards
@@ -849,7 +954,9 @@ class MapMatcher:
         res = MatchResult(trace, [ids[e] for e in route_idx], [ids[e] for e in pe], total / len(pe),
                           float(np.mean(dist)), n_drop, sigma, beta, radius, counts, len(chains), bridged, points)
         res._median_distance = float(np.median(dist))
-        res._median_transition = float(np.median(tgaps)) if tgaps else math.nan
+        tg = np.asarray(tgaps, dtype=float)
+        tg = tg[np.isfinite(tg)]
+        res._median_transition = float(np.median(tg)) if len(tg) else math.nan
         return res
 
     @staticmethod
@@ -923,7 +1030,7 @@ class MapMatcher:
         return out.routes, out.errors
 
 
-_COUNT_COLS = ("duplicate", "stationary", "far", "outlier", "unbridged")
+_COUNT_COLS = ("duplicate", "stationary", "far", "outlier", "unbridged", "offroad")
 
 
 def _xy(traces: pd.DataFrame, net: Network) -> np.ndarray:

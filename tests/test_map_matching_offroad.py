@@ -1,0 +1,76 @@
+"""The off-road hidden state of the map matcher (issue 17, eighth round): fixes in an unmapped parking area
+beside a one-way road are explained as off the map, not by a loop the driver never drove; the decoded route
+skips the stretch. Small synthetic networks; each test also checks what the model without the state did."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from drive_irl.sources.traces import FIX_STATUS, MapMatcher, TraceError
+
+
+def parking_tables() -> tuple[pd.DataFrame, pd.DataFrame]:
+    """A one-way street a -> b -> c along y = 0, and a one-way loop b -> d -> e -> b south of it whose last leg
+    e -> b runs north along x = 200 (the only road near the parking area at x = 205, y = -10 .. -80)."""
+    nodes = pd.DataFrame({"id": list("abcde"), "x": [0.0, 200.0, 400.0, 320.0, 200.0],
+                          "y": [0.0, 0.0, 0.0, -120.0, -120.0]})
+    links = pd.DataFrame({"id": ["ab", "bc", "bd", "de", "eb"], "from_node": list("abbde"),
+                          "to_node": list("bcdeb")})
+    return links, nodes
+
+
+def parking_trace() -> tuple[np.ndarray, np.ndarray]:
+    """Along a -> b, into the parking area 5 m east of leg e -> b (south, against its direction, and back
+    north), then on along b -> c; one fix a second, 10 m apart."""
+    road_in = np.column_stack([np.arange(10.0, 191.0, 10.0), np.zeros(19)])
+    ys = (-10.0, -25.0, -40.0, -55.0, -70.0, -80.0, -70.0, -55.0, -40.0, -25.0, -10.0)
+    lot = np.array([[205.0, y] for y in ys])
+    road_out = np.column_stack([np.arange(215.0, 391.0, 10.0), np.zeros(18)])
+    xy = np.vstack([road_in, lot, road_out])
+    return np.arange(len(xy), dtype=float), xy
+
+
+def test_parking_area_is_off_road_not_a_loop():
+    links, nodes = parking_tables()
+    t, xy = parking_trace()
+    r = MapMatcher.from_tables(links, nodes, sigma=5.0, beta=2.0).match("park", t, xy)
+    assert r.edges == ["ab", "bc"]
+    status = r.points["status"].to_numpy()
+    lot = slice(19, 30)
+    assert r.counts["offroad"] >= 3 and (status[lot] != "matched").sum() >= 3
+    assert (status[:15] == "matched").all() and (status[-12:] == "matched").all()  # the road stays on the road
+    assert "offroad" in FIX_STATUS and r.points["distance"].notna().all()  # every fix placed on the route
+    # Without the off-road state the same fixes are explained by driving the loop b -> d -> e -> b.
+    plain = MapMatcher.from_tables(links, nodes, sigma=5.0, beta=2.0, offroad=None).match("park", t, xy)
+    assert {"bd", "de", "eb"} <= set(plain.edges) and plain.counts["offroad"] == 0
+
+
+def test_off_road_is_not_used_on_a_clean_trace():
+    """Noisy fixes along the street (sigma and beta estimated): nothing is off-road, the route is the street."""
+    links, nodes = parking_tables()
+    x = np.arange(10.0, 391.0, 10.0)
+    rng = np.random.default_rng(0)
+    xy = np.column_stack([x, np.zeros_like(x)]) + rng.normal(0.0, 3.0, (len(x), 2))
+    r = MapMatcher.from_tables(links, nodes).match("clean", np.arange(len(x), dtype=float), xy)
+    assert r.edges == ["ab", "bc"] and r.counts["offroad"] == 0
+
+
+def test_trace_ending_in_the_parking_area_ends_at_the_road():
+    """The trip ends in the lot: the route ends where the car left the road (ab, or the start of bd next to the
+    lot), with no loop around it, and the last fixes are reported off-road."""
+    links, nodes = parking_tables()
+    t, xy = parking_trace()
+    r = MapMatcher.from_tables(links, nodes, sigma=5.0, beta=2.0).match("end", t[:30], xy[:30])
+    assert r.edges[0] == "ab" and not {"de", "eb"} & set(r.edges) and r.counts["offroad"] >= 3
+    status = r.points["status"].to_numpy()
+    assert (status[-3:] == "offroad").all() and r.points["distance"].notna().all()  # the lot's last fixes
+
+
+def test_offroad_options_are_checked():
+    links, nodes = parking_tables()
+    with pytest.raises(TraceError, match="offroad"):
+        MapMatcher.from_tables(links, nodes, offroad=float("nan"))
+    with pytest.raises(TraceError, match="offroad_cost"):
+        MapMatcher.from_tables(links, nodes, offroad_cost=-1.0)

@@ -210,6 +210,9 @@ def _match(args: argparse.Namespace) -> int:
     positive_int("--candidates", args.candidates)
     finite_float("--max-dropped", args.max_dropped, min=0.0)
     finite_float("--uturn-penalty", args.uturn_penalty, min=0.0)
+    finite_float("--offroad", args.offroad, min=0.0)
+    finite_float("--offroad-cost", args.offroad_cost, min=0.0)
+    positive_float("--offroad-speed", args.offroad_speed)
     if bool(args.net) == bool(args.links or args.nodes):
         raise TraceError("give the network as --net NET.net.xml, or as --links LINKS --nodes NODES tables")
     if bool(args.links) != bool(args.nodes):
@@ -226,7 +229,8 @@ def _match(args: argparse.Namespace) -> int:
     for o, opt in outputs:
         check_output(o, force=args.force, option=opt)
     options = dict(sigma=args.sigma, beta=args.beta, radius=args.radius, max_candidates=args.candidates,
-                   max_dropped=args.max_dropped, uturn_penalty=args.uturn_penalty)
+                   max_dropped=args.max_dropped, uturn_penalty=args.uturn_penalty,
+                   offroad=args.offroad or None, offroad_cost=args.offroad_cost, offroad_speed=args.offroad_speed)
     if args.net:
         matcher = MapMatcher(args.net, **options)
     else:
@@ -347,6 +351,13 @@ def register(reg) -> None:
                    help="outlier fixes a trace may lose to mend breaks: count (>=1) or share (default 0.1)")
     p.add_argument("--uturn-penalty", type=float, default=100.0, metavar="M",
                    help="extra route length [m] charged for a U-turn onto the reverse link (default 100)")
+    p.add_argument("--offroad", type=float, default=5.0, metavar="SIGMAS",
+                   help="off-road state: a fix off the mapped roads costs the emission at this many sigma "
+                        "(default 5, the search radius; 0 turns the state off)")
+    p.add_argument("--offroad-cost", type=float, default=15.0, metavar="NATS",
+                   help="log-probability cost of entering and of leaving the off-road state (default 15)")
+    p.add_argument("--offroad-speed", type=float, default=10.0, metavar="M/S",
+                   help="fastest move between two off-road fixes [m/s] (default 10: parking areas, courtyards)")
     p.add_argument("--progress", action="store_true", help="show a progress bar")
     p.add_argument("--force", action="store_true", help="overwrite existing outputs (routes, .match.csv, errors)")
     p.set_defaults(func=_match)

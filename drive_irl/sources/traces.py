@@ -367,6 +367,12 @@ class MapMatcher:
       them (a tunnel gap, a missing road);
     - U-turns onto the reverse link cost ``uturn_penalty`` metres of extra route, and a transition whose route
       exceeds ``max_speed * dt + 2 * radius`` is impossible (implausible detours);
+    - an *off-road* hidden state explains fixes off the mapped roads (parking areas, courtyards, petrol
+      stations): a flat emission (the Gaussian's at ``offroad`` sigma; the search radius by default), entering
+      and leaving it cost ``offroad_cost`` nats each, no route while off-road (the route joins the last fix on
+      the road before to the first one after by the N&K transition), and off the map a car moves at most
+      ``offroad_speed``; it is added once sigma and beta are estimated (priced against the trace's own road
+      model), and a trace may end off-road but not start so. Such fixes have status ``offroad``;
     - sigma, beta and the radius are estimated from the trace (below) unless given.
 
     Parameters
@@ -402,7 +408,17 @@ class MapMatcher:
         Most fixes of one trace that may be dropped as outliers to mend breaks: a count when >= 1, else a
         share of the trace's fixes (default 10%, and at least ``max_run``); further breaks split the trace.
     max_run : int
-        Longest run of consecutive fixes dropped together as outliers to mend one break (default 3).
+        Longest run of consecutive fixes dropped together as outliers to mend one break (default 3); also the
+        longest run of fixes that no road explains which the off-road state may carry.
+    offroad : float or None
+        Off-road emission, in sigmas: a fix off-road costs ``0.5 * offroad**2`` nats, the emission of a road
+        ``offroad`` sigma away (default 5: the search radius, so a fix within it is never cheaper off-road by its
+        emission alone, only by avoiding an implausible route). None or 0: no off-road state.
+    offroad_cost : float
+        Nats to enter and (again) to leave the off-road state (default 15, a probability of 3e-7 per switch).
+    offroad_speed : float
+        [m/s] Fastest move between consecutive fixes while off-road (default 10: parking areas, courtyards;
+        a sparse taxi trace moving 600 m in 30 s is on a road).
     """
 
     def __init__(
@@ -423,6 +439,7 @@ class MapMatcher:
         max_run: int = 3,
         offroad: float | None = 5.0,
         offroad_cost: float = 15.0,
+        offroad_speed: float = 10.0,
     ) -> None:
         from drive_irl.validate import finite_float, optional, positive_float, positive_int
 
@@ -437,6 +454,7 @@ class MapMatcher:
             positive_int("max_run", max_run)
             optional(finite_float, "offroad", offroad, min=0.0)
             finite_float("offroad_cost", offroad_cost, min=0.0)
+            positive_float("offroad_speed", offroad_speed)
         except DriveIRLError as exc:
             raise TraceError(str(exc)) from None
         self.net = load_network(net) if isinstance(net, (str, os.PathLike)) else net
@@ -451,8 +469,7 @@ class MapMatcher:
         self.max_candidates, self.max_speed, self.min_sigma = max_candidates, max_speed, min_sigma
         self.min_beta, self.min_radius, self.uturn_penalty = min_beta, min_radius, uturn_penalty
         self.max_dropped, self.max_run = max_dropped, max_run
-        self.offroad, self.offroad_cost = offroad, offroad_cost
-        self._free_join = bool(int(os.environ.get("DRIVE_IRL_FREE_JOIN", "0")))  # DEV
+        self.offroad, self.offroad_cost, self.offroad_speed = offroad, offroad_cost, offroad_speed
         graph = self.net.graph.tocoo(copy=True)
         rev = getattr(self.net, "reverse", None)
         if rev is not None and uturn_penalty > 0:
@@ -724,7 +741,7 @@ class MapMatcher:
         def cap_of(i: int, j: int) -> float:
             return self.max_speed * float(tf[j] - tf[i]) + 2 * radius
 
-        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False, join: bool = False
+        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             """Viterbi step from kept fix i (log-probabilities ``delta``) to j: (new delta, argmax, |route-line|)."""
             ea, _, pa = cands[i]
@@ -741,11 +758,7 @@ class MapMatcher:
             back = pa[:, None] - pb[None, :]
             route = np.where(same & (back <= 2 * sigma), np.abs(back), route)
             gap = np.abs(route - line)
-            # A join after an off-road stretch was not driven as a route (the car was off the map meanwhile):
-            # only plausible (within the cap), the shortest preferred (1 nat per km), no N&K comparison.
-            logt = np.where(np.isfinite(route) & (route <= cap), -route * 1e-3 if join else -gap / beta, -np.inf)
-            if join:
-                gap = np.full_like(gap, np.nan)  # not a driven transition: left out of beta's estimate
+            logt = np.where(np.isfinite(route) & (route <= cap), -gap / beta, -np.inf)
             score = delta[:, None] + logt
             best = np.argmax(score, axis=0)
             cols = np.arange(len(eb))
@@ -762,29 +775,27 @@ class MapMatcher:
         # The off-road state (see the class docstring): a fix explained as "not on a mapped road" costs ``c_off``
         # (the Gaussian emission at ``offroad`` sigma, flat beyond), entering and leaving it ``c_switch`` each;
         # there is no route while off-road, and leaving it is the N&K transition from the last on-road fix (the
-        # exit) to the first one after. ``off`` is None or [exit position in ``kept`` (-1: the trace started
-        # off-road), log-probabilities over the exit's candidates (a float for -1)] for the last kept fix being
-        # off-road. Of two exits the more probable one is kept (one off-road state per fix, not one per exit).
+        # exit) to the first one after. ``off`` is None or [exit position in ``kept``, log-probabilities over the
+        # exit's candidates] for the last kept fix being off-road. Of two exits the more probable one is kept (one
+        # off-road state per fix, not one per exit). A trace does not start off-road: a start in a parking area
+        # made kubicka 00000009 skip the first roads of its true route (0.98 -> 0.93).
         use_off = offroad and self.offroad is not None and self.offroad > 0
         c_off = 0.5 * float(self.offroad) ** 2 if use_off else math.inf
         c_switch = float(self.offroad_cost)
-        # chains: [kept positions, deltas, backs, gaps, off]; backs[p] = (predecessor position in kept (-1: none,
-        # the path starts here), predecessor state) per state of kept fix p; a chain starts at an unmendable break.
+        # chains: [kept positions, deltas, backs, gaps, off]; backs[p] = (predecessor position in kept, predecessor
+        # state) per state of kept fix p (None for the first); a chain starts at an unmendable break.
         def new_chain(j: int) -> list:
             return [[j], [emis(j)], [None], [None], None]
 
         def reentry(kept: list, off: list, j: int, best_on: float) -> tuple | None:
             """Leave the off-road state at fix j: (delta, back position, back state, gap), or None (not worth it)."""
             e, v = off
-            top = (float(v) if e < 0 else float(np.max(v))) - c_switch
+            top = float(np.max(v)) - c_switch
             # Beam: an exit that cannot come near the best on-road hypothesis is not searched (route searches
             # from old exits are the cost of the off-road state).
             if not top > best_on - 10.0:
                 return None
-            if e < 0:  # the trace began off-road: the route starts here
-                n = len(cands[j][0])
-                return np.full(n, float(v)) - c_switch + emis(j), np.full(n, -1), np.zeros(n, int), np.zeros(n)
-            new2, best2, gap2 = step(kept[e], j, v, join=self._free_join)
+            new2, best2, gap2 = step(kept[e], j, v)
             return new2 - c_switch, np.full(len(new2), e), best2, gap2
 
         chains = [new_chain(0)]
@@ -811,12 +822,17 @@ class MapMatcher:
                     best, gap = np.where(win, r[2], best), np.where(win, r[3], gap)
             alive = bool(np.isfinite(new).any())
             may_pass = (off is not None and j != no_cont and j + 1 < P
+                        and float(np.hypot(*(xf[j] - xf[kept[-1]]))) <= self.offroad_speed * float(tf[j] - tf[kept[-1]])
                         and (dead is None or j - dead[0] < self.max_run))
             if alive or may_pass:
                 off0 = off
-                if use_off:  # fix j off-road: continue the stretch, or leave the road at the last kept fix
+                i = kept[-1]
+                slow = float(np.hypot(*(xf[j] - xf[i]))) <= self.offroad_speed * max(float(tf[j] - tf[i]), 1e-9)
+                if use_off and not slow:
+                    off = None  # off the map a car moves slowly (parking areas, courtyards), not 600 m in 30 s
+                elif use_off:  # fix j off-road: continue the stretch, or leave the road at the last kept fix
                     d_last = deltas[-1]
-                    cont = None if off is None else (float(off[1]) if off[0] < 0 else float(np.max(off[1])))
+                    cont = None if off is None else float(np.max(off[1]))
                     if np.isfinite(d_last).any() and (cont is None or d_last.max() - c_switch > cont):
                         off = [len(kept) - 1, d_last - c_switch - c_off]
                     elif off is not None:
@@ -887,14 +903,12 @@ class MapMatcher:
                 p -= 1  # a chain's last fixes may hold off-road hypotheses only
             k = int(np.argmax(deltas[p]))
             total = float(deltas[p][k])
-            if off is not None and off[0] >= 0 and float(np.max(off[1])) > total:
+            if off is not None and float(np.max(off[1])) > total:
                 p, k = off[0], int(np.argmax(off[1]))
                 total = float(off[1][k])
             on_path, states, tgap = [p], [k], []
             while backs[p] is not None:
                 bp, bs = backs[p]
-                if bp[k] < 0:
-                    break
                 tgap.append(float(gaps[p][k]))
                 p, k = int(bp[k]), int(bs[k])
                 on_path.append(p), states.append(k)

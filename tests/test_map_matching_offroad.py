@@ -23,13 +23,14 @@ def parking_tables() -> tuple[pd.DataFrame, pd.DataFrame]:
 
 def parking_trace() -> tuple[np.ndarray, np.ndarray]:
     """Along a -> b, into the parking area 5 m east of leg e -> b (south, against its direction, and back
-    north), then on along b -> c; one fix a second, 10 m apart."""
+    north, 5 m/s), then on along b -> c; on the road one fix a second, 10 m apart."""
     road_in = np.column_stack([np.arange(10.0, 191.0, 10.0), np.zeros(19)])
     ys = (-10.0, -25.0, -40.0, -55.0, -70.0, -80.0, -70.0, -55.0, -40.0, -25.0, -10.0)
     lot = np.array([[205.0, y] for y in ys])
     road_out = np.column_stack([np.arange(215.0, 391.0, 10.0), np.zeros(18)])
     xy = np.vstack([road_in, lot, road_out])
-    return np.arange(len(xy), dtype=float), xy
+    dt = np.r_[np.ones(len(road_in)), np.full(len(lot), 3.0), np.ones(len(road_out) - 1)]  # 5 m/s in the lot
+    return np.concatenate([[0.0], np.cumsum(dt)]), xy
 
 
 def test_parking_area_is_off_road_not_a_loop():
@@ -55,6 +56,18 @@ def test_off_road_is_not_used_on_a_clean_trace():
     xy = np.column_stack([x, np.zeros_like(x)]) + rng.normal(0.0, 3.0, (len(x), 2))
     r = MapMatcher.from_tables(links, nodes).match("clean", np.arange(len(x), dtype=float), xy)
     assert r.edges == ["ab", "bc"] and r.counts["offroad"] == 0
+
+
+def test_fast_moves_are_not_off_road():
+    """The same fixes crossed at 15 m/s (one a second): faster than a car moves off the map, so the lot's fixes
+    are explained on the roads, not off-road (at 5 m/s they were)."""
+    links, nodes = parking_tables()
+    _, xy = parking_trace()
+    r = MapMatcher.from_tables(links, nodes, sigma=5.0, beta=2.0).match("fast", np.arange(len(xy), dtype=float), xy)
+    assert (r.points["status"].to_numpy()[19:30] != "offroad").all()
+    slow = MapMatcher.from_tables(links, nodes, sigma=5.0, beta=2.0, offroad_speed=20.0).match(
+        "fast", np.arange(len(xy), dtype=float), xy)
+    assert (slow.points["status"].to_numpy()[19:30] == "offroad").sum() >= 3
 
 
 def test_trace_ending_in_the_parking_area_ends_at_the_road():

@@ -140,7 +140,7 @@ class _Timeout(Exception):
 def _limit(n_fixes: int, key: str = "") -> int:
     """Per-trace time limit [s]: the larger of the two limits, within what is left of the budget (>= 1 s)."""
     lim = max(PEER_TIMEOUT[0], PEER_TIMEOUT[1] * n_fixes)
-    return max(1, int(math.ceil(min(lim, _left(key)))))
+    return max(1, math.ceil(min(lim, _left(key))))
 
 
 @contextlib.contextmanager

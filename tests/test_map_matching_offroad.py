@@ -87,3 +87,26 @@ def test_offroad_options_are_checked():
         MapMatcher.from_tables(links, nodes, offroad=float("nan"))
     with pytest.raises(TraceError, match="offroad_cost"):
         MapMatcher.from_tables(links, nodes, offroad_cost=-1.0)
+
+
+def test_cli_offroad_options(tmp_path, capsys):
+    """`traces match --offroad 0` turns the state off (the loop comes back); a bad value is refused before any
+    output is written."""
+    from drive_irl.cli import main
+
+    links, nodes = parking_tables()
+    t, xy = parking_trace()
+    links.to_csv(tmp_path / "links.csv", index=False)
+    nodes.to_csv(tmp_path / "nodes.csv", index=False)
+    pd.DataFrame({"trace": "p", "t": t, "x": xy[:, 0], "y": xy[:, 1]}).to_csv(tmp_path / "tr.csv", index=False)
+    base = ["traces", "match", "--links", str(tmp_path / "links.csv"), "--nodes", str(tmp_path / "nodes.csv"),
+            "--traces", str(tmp_path / "tr.csv"), "--sigma", "5", "--beta", "2"]
+    assert main([*base, "--out", str(tmp_path / "on.csv")]) == 0
+    on = pd.read_csv(tmp_path / "on.csv", dtype={"id": str})
+    assert on["edges"].iloc[0].split() == ["ab", "bc"] and on["offroad"].iloc[0] >= 3
+    assert main([*base, "--out", str(tmp_path / "off.csv"), "--offroad", "0"]) == 0
+    off = pd.read_csv(tmp_path / "off.csv", dtype={"id": str})
+    assert {"bd", "de", "eb"} <= set(off["edges"].iloc[0].split()) and off["offroad"].iloc[0] == 0
+    capsys.readouterr()
+    assert main([*base, "--out", str(tmp_path / "bad.csv"), "--offroad-speed", "-1"]) == 2
+    assert "--offroad-speed" in capsys.readouterr().err and not (tmp_path / "bad.csv").exists()

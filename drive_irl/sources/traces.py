@@ -497,7 +497,7 @@ class MapMatcher:
 
     # ------------------------------------------------------------------ shortest paths
 
-    def _rows(self, sources: np.ndarray, limit: float) -> None:
+    def _rows(self, sources: np.ndarray, limit: float, *, grow: bool = False) -> None:
         """Make sure the shortest-path rows of ``sources`` searched at least ``limit`` m far are cached."""
         if self._cached > 5_000_000:  # bound the memory (compressed entries), not the reuse within a trace
             self._rowcache.clear()
@@ -506,9 +506,11 @@ class MapMatcher:
         todo = np.array([s for s, h in zip(np.unique(sources), have) if h < limit], dtype=int)
         if not len(todo):
             return
-        # A row searched again is searched twice as far as before: limits that grow step by step (the join after
-        # a long off-road stretch) then cost a logarithmic, not a linear, number of searches.
-        limit = max([limit] + [2.0 * h for h in have if 0 <= h < limit])
+        # ``grow``: a row searched again is searched twice as far as before, so that limits growing step by step
+        # (the join after a long off-road stretch) cost a logarithmic, not a linear, number of searches. Only
+        # there: for the road steps, searching twice as far cost 70% more time on the Beijing graph.
+        if grow:
+            limit = max([limit] + [2.0 * h for h in have if 0 <= h < limit])
         lim = limit if math.isfinite(limit) else np.inf
         for k0 in range(0, len(todo), 64):  # dense (chunk, E) arrays only per chunk
             chunk = todo[k0:k0 + 64]
@@ -741,7 +743,7 @@ class MapMatcher:
         def cap_of(i: int, j: int) -> float:
             return self.max_speed * float(tf[j] - tf[i]) + 2 * radius
 
-        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False
+        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False, grow: bool = False
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             """Viterbi step from kept fix i (log-probabilities ``delta``) to j: (new delta, argmax, |route-line|)."""
             ea, _, pa = cands[i]
@@ -749,7 +751,7 @@ class MapMatcher:
             line = float(np.hypot(*(xf[j] - xf[i])))
             cap = math.inf if uncapped else cap_of(i, j)
             # D <= route + (what is left of the target edge): search no farther than that
-            self._rows(ea, cap + float((length[eb] - pb).max()))
+            self._rows(ea, cap + float((length[eb] - pb).max()), grow=grow)
             D = self._dist(ea, eb)  # (Ka, Kb): end of a -> end of b
             route = (length[ea] - pa)[:, None] + D - (length[eb] - pb)[None, :]
             same = ea[:, None] == eb[None, :]
@@ -795,7 +797,7 @@ class MapMatcher:
             # from old exits are the cost of the off-road state).
             if not top > best_on - 10.0:
                 return None
-            new2, best2, gap2 = step(kept[e], j, v)
+            new2, best2, gap2 = step(kept[e], j, v, grow=True)
             return new2 - c_switch, np.full(len(new2), e), best2, gap2
 
         chains = [new_chain(0)]

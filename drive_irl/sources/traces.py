@@ -284,6 +284,7 @@ FIX_STATUS = {
     "far": "no road within the search radius: dropped as an outlier",
     "outlier": "no plausible route to or from it while its neighbours connect: dropped as an outlier",
     "unbridged": "in a piece of the trace that no route joins to the rest: dropped",
+    "offroad": "explained as off the mapped roads (parking area, courtyard, petrol station): no route while off-road",
 }
 
 
@@ -366,6 +367,12 @@ class MapMatcher:
       them (a tunnel gap, a missing road);
     - U-turns onto the reverse link cost ``uturn_penalty`` metres of extra route, and a transition whose route
       exceeds ``max_speed * dt + 2 * radius`` is impossible (implausible detours);
+    - an *off-road* hidden state explains fixes off the mapped roads (parking areas, courtyards, petrol
+      stations): a flat emission (the Gaussian's at ``offroad`` sigma; the search radius by default), entering
+      and leaving it cost ``offroad_cost`` nats each, no route while off-road (the route joins the last fix on
+      the road before to the first one after by the N&K transition), and off the map a car moves at most
+      ``offroad_speed``; it is added once sigma and beta are estimated (priced against the trace's own road
+      model), and a trace may end off-road but not start so. Such fixes have status ``offroad``;
     - sigma, beta and the radius are estimated from the trace (below) unless given.
 
     Parameters
@@ -401,7 +408,17 @@ class MapMatcher:
         Most fixes of one trace that may be dropped as outliers to mend breaks: a count when >= 1, else a
         share of the trace's fixes (default 10%, and at least ``max_run``); further breaks split the trace.
     max_run : int
-        Longest run of consecutive fixes dropped together as outliers to mend one break (default 3).
+        Longest run of consecutive fixes dropped together as outliers to mend one break (default 3); also the
+        longest run of fixes that no road explains which the off-road state may carry.
+    offroad : float or None
+        Off-road emission, in sigmas: a fix off-road costs ``0.5 * offroad**2`` nats, the emission of a road
+        ``offroad`` sigma away (default 5: the search radius, so a fix within it is never cheaper off-road by its
+        emission alone, only by avoiding an implausible route). None or 0: no off-road state.
+    offroad_cost : float
+        Nats to enter and (again) to leave the off-road state (default 15, a probability of 3e-7 per switch).
+    offroad_speed : float
+        [m/s] Fastest move between consecutive fixes while off-road (default 10: parking areas, courtyards;
+        a sparse taxi trace moving 600 m in 30 s is on a road).
     """
 
     def __init__(
@@ -420,6 +437,9 @@ class MapMatcher:
         uturn_penalty: float = 100.0,
         max_dropped: float = 0.1,
         max_run: int = 3,
+        offroad: float | None = 5.0,
+        offroad_cost: float = 15.0,
+        offroad_speed: float = 10.0,
     ) -> None:
         from drive_irl.validate import finite_float, optional, positive_float, positive_int
 
@@ -432,6 +452,9 @@ class MapMatcher:
             positive_float("min_sigma", min_sigma)
             finite_float("max_dropped", max_dropped, min=0.0)
             positive_int("max_run", max_run)
+            optional(finite_float, "offroad", offroad, min=0.0)
+            finite_float("offroad_cost", offroad_cost, min=0.0)
+            positive_float("offroad_speed", offroad_speed)
         except DriveIRLError as exc:
             raise TraceError(str(exc)) from None
         self.net = load_network(net) if isinstance(net, (str, os.PathLike)) else net
@@ -446,6 +469,7 @@ class MapMatcher:
         self.max_candidates, self.max_speed, self.min_sigma = max_candidates, max_speed, min_sigma
         self.min_beta, self.min_radius, self.uturn_penalty = min_beta, min_radius, uturn_penalty
         self.max_dropped, self.max_run = max_dropped, max_run
+        self.offroad, self.offroad_cost, self.offroad_speed = offroad, offroad_cost, offroad_speed
         graph = self.net.graph.tocoo(copy=True)
         rev = getattr(self.net, "reverse", None)
         if rev is not None and uturn_penalty > 0:
@@ -473,15 +497,20 @@ class MapMatcher:
 
     # ------------------------------------------------------------------ shortest paths
 
-    def _rows(self, sources: np.ndarray, limit: float) -> None:
+    def _rows(self, sources: np.ndarray, limit: float, *, grow: bool = False) -> None:
         """Make sure the shortest-path rows of ``sources`` searched at least ``limit`` m far are cached."""
         if self._cached > 5_000_000:  # bound the memory (compressed entries), not the reuse within a trace
             self._rowcache.clear()
             self._cached = 0
-        todo = np.array([s for s in np.unique(sources) if self._rowcache.get(int(s), (-1.0,))[0] < limit],
-                        dtype=int)
+        have = [self._rowcache.get(int(s), (-1.0,))[0] for s in np.unique(sources)]
+        todo = np.array([s for s, h in zip(np.unique(sources), have) if h < limit], dtype=int)
         if not len(todo):
             return
+        # ``grow``: a row searched again is searched twice as far as before, so that limits growing step by step
+        # (the join after a long off-road stretch) cost a logarithmic, not a linear, number of searches. Only
+        # there: for the road steps, searching twice as far cost 70% more time on the Beijing graph.
+        if grow:
+            limit = max([limit] + [2.0 * h for h in have if 0 <= h < limit])
         lim = limit if math.isfinite(limit) else np.inf
         for k0 in range(0, len(todo), 64):  # dense (chunk, E) arrays only per chunk
             chunk = todo[k0:k0 + 64]
@@ -636,23 +665,29 @@ class MapMatcher:
         live = np.flatnonzero(status == "matched")
         if len(live) < 2:
             raise TraceError(f"trace {trace!r}: all {P} fixes share one timestamp; a trace needs two times")
+        cache: dict[float, list] = {}
         if self.sigma is not None:
-            res = self._match(trace, t, xy, live, status, float(self.sigma), self.beta, {})
+            res = self._match(trace, t, xy, live, status, float(self.sigma), self.beta, cache, offroad=False)
         else:
             # Newson & Krumm's robust estimate; the roads are not known before matching, so start from the
             # nearest roads (an underestimate where roads are dense: a noisy fix is often nearer another road
             # than its own), match, and re-estimate from the matched positions until the estimate settles.
             near = self.net.tree[0].query(xy[live])[0]
             sigma = max(self.min_sigma, 1.4826 * float(np.median(near)))
-            cache: dict[float, list] = {}
-            res = self._match(trace, t, xy, live, status, sigma, self.beta, cache)
+            res = self._match(trace, t, xy, live, status, sigma, self.beta, cache, offroad=False)
             for _ in range(2):
                 new = max(self.min_sigma, 1.4826 * res._median_distance)
                 beta = self.beta if self.beta is not None else self._beta_from(res)
                 if abs(new - sigma) <= 0.1 * sigma and abs(beta - res.beta) <= 0.1 * res.beta:
                     break
                 sigma = new
-                res = self._match(trace, t, xy, live, status, sigma, beta, cache)
+                res = self._match(trace, t, xy, live, status, sigma, beta, cache, offroad=False)
+        if self.offroad:
+            # The off-road state is priced against the road model's own transitions, so it is added once sigma
+            # and beta describe the trace (with the first guess beta = sigma, a sparse trace's every transition
+            # looked improbable and the whole trace went "off-road"). Beta from the plain match (N&K).
+            beta = self.beta if self.beta is not None else self._beta_from(res)
+            res = self._match(trace, t, xy, live, status, res.sigma, beta, cache, offroad=True)
         return res
 
     def _beta_from(self, res: MatchResult) -> float:
@@ -661,7 +696,7 @@ class MapMatcher:
         return max(self.min_beta, m / math.log(2)) if math.isfinite(m) else res.beta
 
     def _match(self, trace: str, t: np.ndarray, xy: np.ndarray, live: np.ndarray, status0: np.ndarray,
-               sigma: float, beta: float | None, cache: dict) -> MatchResult:
+               sigma: float, beta: float | None, cache: dict, *, offroad: bool = False) -> MatchResult:
         """Match one checked trace with a given sigma [m] (and beta [m], None: ``max(min_beta, sigma)``);
         ``live`` are the fixes left after collapsing duplicates; ``cache`` keeps candidates per radius."""
         status = status0.copy()
@@ -708,7 +743,7 @@ class MapMatcher:
         def cap_of(i: int, j: int) -> float:
             return self.max_speed * float(tf[j] - tf[i]) + 2 * radius
 
-        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False
+        def step(i: int, j: int, delta: np.ndarray, uncapped: bool = False, grow: bool = False
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             """Viterbi step from kept fix i (log-probabilities ``delta``) to j: (new delta, argmax, |route-line|)."""
             ea, _, pa = cands[i]
@@ -716,7 +751,7 @@ class MapMatcher:
             line = float(np.hypot(*(xf[j] - xf[i])))
             cap = math.inf if uncapped else cap_of(i, j)
             # D <= route + (what is left of the target edge): search no farther than that
-            self._rows(ea, cap + float((length[eb] - pb).max()))
+            self._rows(ea, cap + float((length[eb] - pb).max()), grow=grow)
             D = self._dist(ea, eb)  # (Ka, Kb): end of a -> end of b
             route = (length[ea] - pa)[:, None] + D - (length[eb] - pb)[None, :]
             same = ea[:, None] == eb[None, :]
@@ -739,15 +774,84 @@ class MapMatcher:
         else:
             budget = max(self.max_run, int(self.max_dropped * len(live)))
         dropped = bridged = 0
-        # chains: list of [kept positions, deltas, backs, gaps]; a new chain starts at an unmendable break.
-        chains = [[[0], [emis(0)], [], []]]
+        # The off-road state (see the class docstring): a fix explained as "not on a mapped road" costs ``c_off``
+        # (the Gaussian emission at ``offroad`` sigma, flat beyond), entering and leaving it ``c_switch`` each;
+        # there is no route while off-road, and leaving it is the N&K transition from the last on-road fix (the
+        # exit) to the first one after. ``off`` is None or [exit position in ``kept``, log-probabilities over the
+        # exit's candidates] for the last kept fix being off-road. Of two exits the more probable one is kept (one
+        # off-road state per fix, not one per exit). A trace does not start off-road: a start in a parking area
+        # made kubicka 00000009 skip the first roads of its true route (0.98 -> 0.93).
+        use_off = offroad and self.offroad is not None and self.offroad > 0
+        c_off = 0.5 * float(self.offroad) ** 2 if use_off else math.inf
+        c_switch = float(self.offroad_cost)
+        # chains: [kept positions, deltas, backs, gaps, off]; backs[p] = (predecessor position in kept, predecessor
+        # state) per state of kept fix p (None for the first); a chain starts at an unmendable break.
+        def new_chain(j: int) -> list:
+            return [[j], [emis(j)], [None], [None], None]
+
+        def reentry(kept: list, off: list, j: int, best_on: float) -> tuple | None:
+            """Leave the off-road state at fix j: (delta, back position, back state, gap), or None (not worth it)."""
+            e, v = off
+            top = float(np.max(v)) - c_switch
+            # Beam: an exit that cannot come near the best on-road hypothesis is not searched (route searches
+            # from old exits are the cost of the off-road state).
+            if not top > best_on - 10.0:
+                return None
+            new2, best2, gap2 = step(kept[e], j, v, grow=True)
+            return new2 - c_switch, np.full(len(new2), e), best2, gap2
+
+        chains = [new_chain(0)]
+        # dead: (first fix, off state before it, len(kept)) of the current run of fixes kept with no on-road
+        # hypothesis (only the off-road state carries the trace through them); at most ``max_run`` such fixes,
+        # then they are rolled back and the break is mended as below.
+        dead: tuple | None = None
+        no_cont = -1
         j = 1
         while j < P:
-            kept, deltas, backs, gaps = chains[-1]
-            new, best, gap = step(kept[-1], j, deltas[-1])
-            if np.isfinite(new).any():
-                kept.append(j), deltas.append(new), backs.append(best), gaps.append(gap)
-                j += 1
+            kept, deltas, backs, gaps, off = chains[-1]
+            if np.isfinite(deltas[-1]).any():
+                new, best, gap = step(kept[-1], j, deltas[-1])
+            else:  # the last kept fix is off-road on every hypothesis
+                n = len(cands[j][0])
+                new, best, gap = np.full(n, -np.inf), np.zeros(n, int), np.zeros(n)
+            bpos = np.full(len(new), len(kept) - 1)
+            if off is not None:
+                fin = new[np.isfinite(new)]
+                r = reentry(kept, off, j, float(fin.max()) if len(fin) else -math.inf)
+                if r is not None:
+                    win = r[0] > new
+                    new, bpos = np.where(win, r[0], new), np.where(win, r[1], bpos)
+                    best, gap = np.where(win, r[2], best), np.where(win, r[3], gap)
+            alive = bool(np.isfinite(new).any())
+            may_pass = (off is not None and j != no_cont and j + 1 < P
+                        and float(np.hypot(*(xf[j] - xf[kept[-1]]))) <= self.offroad_speed * float(tf[j] - tf[kept[-1]])
+                        and (dead is None or j - dead[0] < self.max_run))
+            if alive or may_pass:
+                off0 = off
+                i = kept[-1]
+                slow = float(np.hypot(*(xf[j] - xf[i]))) <= self.offroad_speed * max(float(tf[j] - tf[i]), 1e-9)
+                if use_off and not slow:
+                    off = None  # off the map a car moves slowly (parking areas, courtyards), not 600 m in 30 s
+                elif use_off:  # fix j off-road: continue the stretch, or leave the road at the last kept fix
+                    d_last = deltas[-1]
+                    cont = None if off is None else float(np.max(off[1]))
+                    if np.isfinite(d_last).any() and (cont is None or d_last.max() - c_switch > cont):
+                        off = [len(kept) - 1, d_last - c_switch - c_off]
+                    elif off is not None:
+                        off = [off[0], off[1] - c_off]
+                if alive or off is not None:
+                    if alive:
+                        dead = None
+                    elif dead is None:
+                        dead = (j, off0, len(kept))
+                    kept.append(j), deltas.append(new), backs.append((bpos, best)), gaps.append(gap)
+                    chains[-1][4] = off
+                    j += 1
+                    continue
+            if dead is not None:  # roll back the fixes that only the off-road state carried; mend the break
+                j, chains[-1][4], n0 = dead
+                del kept[n0:], deltas[n0:], backs[n0:], gaps[n0:]
+                no_cont, dead = j, None
                 continue
             # A run of up to ``max_run`` outliers (multipath near buildings gives runs, not single fixes): the
             # shortest run whose removal mends the break is dropped. A run may hold the last kept fixes (``b``
@@ -759,7 +863,7 @@ class MapMatcher:
                 options = []
                 for b in range(min(run, len(kept) - 1), -1, -1):
                     f = run - b
-                    if j + f < P:
+                    if j + f < P and np.isfinite(deltas[-1 - b]).any():
                         new2, best2, gap2 = step(kept[-1 - b], j + f, deltas[-1 - b])
                         if np.isfinite(new2).any():
                             options.append((float(new2.max()), b, f, new2, best2, gap2))
@@ -770,7 +874,9 @@ class MapMatcher:
                     status[fixes[kept[-1]]] = "outlier"
                     kept.pop(), deltas.pop(), backs.pop(), gaps.pop()
                 status[fixes[j:j + f]] = "outlier"
-                kept.append(j + f), deltas.append(new2), backs.append(best2), gaps.append(gap2)
+                backs.append((np.full(len(new2), len(kept) - 1), best2))
+                kept.append(j + f), deltas.append(new2), gaps.append(gap2)
+                chains[-1][4] = None  # the off-road hypotheses before the dropped run do not carry over it
                 dropped += run
                 j += f + 1
                 mended = True
@@ -779,26 +885,41 @@ class MapMatcher:
                 continue
             # No plausible route: allow any route (the trace has a gap, or the last fixes sat on a wrong road
             # that the decoding can still leave); a transition of any length is then merely improbable.
-            new, best, gap = step(kept[-1], j, deltas[-1], uncapped=True)
+            new, best, gap = step(kept[-1], j, deltas[-1], uncapped=True) if np.isfinite(deltas[-1]).any() else (
+                np.full(len(cands[j][0]), -np.inf), None, None)
             if np.isfinite(new).any():
-                kept.append(j), deltas.append(new), backs.append(best), gaps.append(gap)
+                backs.append((np.full(len(new), len(kept) - 1), best))
+                kept.append(j), deltas.append(new), gaps.append(gap)
+                chains[-1][4] = None
                 bridged += 1
                 j += 1
                 continue
-            chains.append([[j], [emis(j)], [], []])  # split: the pieces are joined after decoding
+            chains.append(new_chain(j))  # split: the pieces are joined after decoding
             j += 1
-        # Decode each chain; join them by the shortest routes between them, from the largest chain outwards.
+        # Decode each chain (it may end off-road: then from its exit); join them by the shortest routes between
+        # them, from the largest chain outwards.
         decoded = []
-        for kept, deltas, backs, gaps in chains:
-            k = int(np.argmax(deltas[-1]))
-            total = float(deltas[-1][k])
-            states, tgap = [k], []
-            for best, gap in zip(reversed(backs), reversed(gaps)):
-                tgap.append(float(gap[k]))
-                k = int(best[k])
-                states.append(k)
-            states.reverse()
-            decoded.append((kept, states, total, tgap))
+        for kept, deltas, backs, gaps, off in chains:
+            p = len(kept) - 1
+            while p > 0 and not np.isfinite(deltas[p]).any():
+                p -= 1  # a chain's last fixes may hold off-road hypotheses only
+            k = int(np.argmax(deltas[p]))
+            total = float(deltas[p][k])
+            if off is not None and float(np.max(off[1])) > total:
+                p, k = off[0], int(np.argmax(off[1]))
+                total = float(off[1][k])
+            on_path, states, tgap = [p], [k], []
+            while backs[p] is not None:
+                bp, bs = backs[p]
+                tgap.append(float(gaps[p][k]))
+                p, k = int(bp[k]), int(bs[k])
+                on_path.append(p), states.append(k)
+            on_path.reverse(), states.reverse()
+            path_set = set(on_path)
+            for q in range(len(kept)):
+                if q not in path_set:
+                    status[fixes[kept[q]]] = "offroad"
+            decoded.append(([kept[q] for q in on_path], states, total, tgap))
         anchor = max(range(len(decoded)), key=lambda c: len(decoded[c][0]))
         use = [anchor]
         for c in range(anchor + 1, len(decoded)):  # forwards
@@ -849,7 +970,9 @@ class MapMatcher:
         res = MatchResult(trace, [ids[e] for e in route_idx], [ids[e] for e in pe], total / len(pe),
                           float(np.mean(dist)), n_drop, sigma, beta, radius, counts, len(chains), bridged, points)
         res._median_distance = float(np.median(dist))
-        res._median_transition = float(np.median(tgaps)) if tgaps else math.nan
+        tg = np.asarray(tgaps, dtype=float)
+        tg = tg[np.isfinite(tg)]
+        res._median_transition = float(np.median(tg)) if len(tg) else math.nan
         return res
 
     @staticmethod
@@ -923,7 +1046,7 @@ class MapMatcher:
         return out.routes, out.errors
 
 
-_COUNT_COLS = ("duplicate", "stationary", "far", "outlier", "unbridged")
+_COUNT_COLS = ("duplicate", "stationary", "far", "outlier", "unbridged", "offroad")
 
 
 def _xy(traces: pd.DataFrame, net: Network) -> np.ndarray:

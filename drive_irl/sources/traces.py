@@ -532,8 +532,15 @@ class MapMatcher:
 
     def _path(self, a: int, b: int) -> list[int]:
         """Edges strictly between a and b on the cached shortest path a -> b."""
-        if a not in self._rowcache or not np.isfinite(self._dist(np.array([a]), np.array([b]))[0, 0]):
-            self._rows(np.array([a]), math.inf)  # evicted, or searched not far enough: search again
+        # Evicted, or searched not far enough: search again, twice as far each time. An unbounded search reaches
+        # the whole graph (70k links on Beijing, tens of times a local search), and a route between two decoded
+        # fixes is short; a limited search gives the same paths within its limit (same order of settling).
+        lim = max(self._rowcache.get(a, (0.0,))[0], 500.0)
+        while a not in self._rowcache or not np.isfinite(self._dist(np.array([a]), np.array([b]))[0, 0]):
+            lim = 2.0 * lim if lim < 1e7 else math.inf
+            self._rows(np.array([a]), lim)
+            if not math.isfinite(lim):
+                break
         _, idx, _, pred = self._rowcache[a]
 
         def p(k: int) -> int:

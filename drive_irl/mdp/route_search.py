@@ -141,6 +141,17 @@ def _heap_distances(ptr: list[int], to: list[int], cost: list[float], root: int,
     return dist
 
 
+def _floored(costs: np.ndarray) -> np.ndarray:
+    """Edge costs as float, floored at :data:`COST_FLOOR` (Dijkstra needs positive weights)."""
+    return np.maximum(np.asarray(costs, dtype=float), COST_FLOOR)
+
+
+def _search_inputs(costs: np.ndarray, origins: np.ndarray, dests: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The searches' common inputs: floored costs and int64 origin / destination edge indices."""
+    return _floored(costs), np.asarray(origins, dtype=np.int64), np.asarray(dests, dtype=np.int64)
+
+
 def dijkstra_routes(net: RoadNetwork, costs: np.ndarray, origins: np.ndarray, dests: np.ndarray, *,
                     block: int = 256) -> list[np.ndarray | None]:
     """Canonical least-cost route of each trip by Dijkstra from every distinct origin (the reference search).
@@ -149,9 +160,7 @@ def dijkstra_routes(net: RoadNetwork, costs: np.ndarray, origins: np.ndarray, de
     :data:`RADIUS_MIN_EDGES` edges each origin is searched alone, to a radius that grows 4x until all its trips'
     destinations are reached: most trips need a small part of the tree.
     """
-    c = np.maximum(np.asarray(costs, dtype=float), COST_FLOOR)
-    origins = np.asarray(origins, dtype=np.int64)
-    dests = np.asarray(dests, dtype=np.int64)
+    c, origins, dests = _search_inputs(costs, origins, dests)
     out: list[np.ndarray | None] = [None] * len(origins)
     if not len(origins):
         return out
@@ -206,7 +215,7 @@ class Landmarks:
 
         Costs 2 k full Dijkstra searches.
         """
-        c = np.maximum(np.asarray(costs, dtype=float), COST_FLOOR)
+        c = _floored(costs)
         S = net.n_states
         G = _csr(net, c)
         Gr = net.graph(c, reverse=True)
@@ -276,9 +285,7 @@ def astar_routes(net: RoadNetwork, costs: np.ndarray, origins: np.ndarray, dests
     list of numpy.ndarray or None
         Edge indices origin first; None where the destination is unreachable.
     """
-    c = np.maximum(np.asarray(costs, dtype=float), COST_FLOOR)
-    origins = np.asarray(origins, dtype=np.int64)
-    dests = np.asarray(dests, dtype=np.int64)
+    c, origins, dests = _search_inputs(costs, origins, dests)
     out: list[np.ndarray | None] = [None] * len(origins)
     if not len(origins):
         return out

@@ -325,11 +325,8 @@ def part_realmdp(quick: bool) -> dict:
 
 
 def part_real(quick: bool, *, seeds: int | None = None, methods: tuple[str, ...] = ("sampled", "maxent")) -> dict:
-    from drive_irl.sources.commonroad import read_commonroad
-
     files = sorted(REAL.glob("*.xml"))
-    parts = [read_commonroad(f, period=0.5, episode=i) for i, f in enumerate(files)]
-    df = validate(coerce(pd.concat(parts, ignore_index=True)))
+    df = real_table()
     seeds = range(seeds or (2 if quick else 10))
     res = {"scenes": [f.name for f in files], "vehicles": int(df.groupby(["episode", "vehicle"]).ngroups),
            "rows": len(df), "period_s": 0.5, "holdout": 0.3, "seeds": list(seeds), "per_seed": {}}

@@ -169,16 +169,17 @@ def test_outliers_stationary_and_duplicates_are_handled_not_fatal():
 @pytest.mark.parametrize("every", [30.0, 60.0, 120.0])
 def test_sparse_sampling_still_gives_the_route(every):
     """Taxi-log sampling: fixes 300 m to 1.2 km apart (several links each), the route is still exact where the
-    grid has one shortest route between the fixes, and as long as the true one where it has several."""
+    grid has one shortest route between the fixes, and as long as the true one where it has several (at 60 s the
+    second fix lies 17 m past a corner: two routes of one length reach it, and which is kept is a tie)."""
     links, nodes = grid_tables(6)
     path = [(0, 0), (1, 0), (2, 0), (2, 1), (2, 2), (3, 2), (4, 2), (5, 2), (5, 3), (5, 4), (5, 5)]
     t, xy, truth = drive(path, every=every, noise=5.0, seed=3)
     t, xy = np.append(t, 1960.0 / 10.0), np.vstack([xy, [1000.0, 980.0]])  # and the trip's last fix
     r = MapMatcher.from_tables(links, nodes).match("taxi", t, xy)
     assert r.dropped == 0 and r.edges[0] == truth[0] and r.edges[-1] == truth[-1]
-    if every <= 60:
+    if every <= 30:
         assert r.edges == truth
-    else:  # 1.2 km between fixes: several equally short routes across the grid's blocks
+    else:  # 600 m to 1.2 km between fixes: several equally short routes across the grid's blocks
         assert len(r.edges) == len(truth)
     to = dict(zip(links["id"], links["to_node"]))
     fr = dict(zip(links["id"], links["from_node"]))

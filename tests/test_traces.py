@@ -239,7 +239,7 @@ def test_sigma_is_estimated_from_the_matched_roads(town):
     for tid, g in tr.groupby("trace"):
         sig.append(m.match(tid, g["t"].to_numpy(), g[["x", "y"]].to_numpy()).sigma)
     assert 8.0 < float(np.median(sig)) < 16.0
-    near = net.tree[0].query(tr[["x", "y"]].to_numpy())[0]
+    near = net.nearest_distance(tr[["x", "y"]].to_numpy())
     assert 1.4826 * float(np.median(near)) < float(np.median(sig))  # the first guess alone is lower
 
 

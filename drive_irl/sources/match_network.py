@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.spatial import cKDTree
+import shapely
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.sources.sumo_base import SumoError, read_sumolib_net
@@ -66,28 +66,32 @@ class Network:
     reverse: np.ndarray | None = None
     length_source: str = "lanes"
     _tree: Any = None
-    _tree_seg: np.ndarray | None = None
     _sumolib_net: Any = None
 
     def __post_init__(self) -> None:
         self.index = {e: i for i, e in enumerate(self.edge_ids)}
 
-    @property
-    def tree(self) -> tuple[cKDTree, np.ndarray]:
-        """KD-tree over points every <= 5 m along the lane segments, and each point's segment index.
+    def segments_near(self, xy: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
+        """All (fix, lane segment) pairs within ``radius`` [m]: ``(fix index (N,), segment index (N,))``.
 
-        Built lazily: sampling a trace needs the projection only, not the tree."""
+        An R-tree over the segments themselves (shapely's ``STRtree``, built lazily once per network): exact
+        distances, and built in a tenth of the time of a KD-tree over points sampled along the lanes (0.16 s
+        against 1.5 s for the 70,000-link Beijing graph), which matching a few traces used to spend mostly on.
+        """
+        fix, seg = self._index().query(shapely.points(np.asarray(xy, dtype=float)), predicate="dwithin",
+                                       distance=float(radius))
+        return fix.astype(np.int64), seg.astype(np.int64)
+
+    def nearest_distance(self, xy: np.ndarray) -> np.ndarray:
+        """Distance [m] of each point (P, 2) to the nearest lane segment, shape (P,)."""
+        _, dist = self._index().query_nearest(shapely.points(np.asarray(xy, dtype=float)), return_distance=True,
+                                              all_matches=False)
+        return np.asarray(dist, dtype=float)
+
+    def _index(self) -> Any:
         if self._tree is None:
-            x0, y0, x1, y1 = self.seg.T
-            seg_len = np.hypot(x1 - x0, y1 - y0)
-            n = np.maximum(1, np.ceil(seg_len / 5.0)).astype(int)
-            rep = np.repeat(np.arange(len(self.seg)), n + 1)
-            within = np.arange(len(rep)) - np.repeat(np.cumsum(n + 1) - (n + 1), n + 1)
-            frac = within / n[rep]  # 0, 1/n, ..., 1 along each segment
-            pts = np.column_stack([x0[rep] + frac * (x1 - x0)[rep], y0[rep] + frac * (y1 - y0)[rep]])
-            self._tree = cKDTree(pts)
-            self._tree_seg = rep
-        return self._tree, self._tree_seg
+            self._tree = shapely.STRtree(shapely.linestrings(np.stack([self.seg[:, :2], self.seg[:, 2:]], axis=1)))
+        return self._tree
 
     @property
     def sumolib_net(self) -> Any:

@@ -8,10 +8,12 @@ Map matching follows Newson & Krumm (2009), "Hidden Markov map matching through 
 - transition: an exponential on the difference between the route distance between two consecutive candidates
   and the straight-line distance between the two points, ``log p = -|d_route - d_line| / beta``;
 
-decoded with Viterbi. Route distances come from one shortest-path search per candidate edge over the network's
-edge graph (``scipy.sparse.csgraph.dijkstra``, cached per matcher); the edges between consecutive matched
-positions are filled in from the same search's predecessors. Candidates are found with a KD-tree over points
-densified along the lanes (vectorised, no per-point Python calls into sumolib).
+decoded with Viterbi. Route distances come from bounded shortest-path searches over the network's edge graph
+(:mod:`drive_irl.sources.bounded_dijkstra`, rows cached per matcher) that stop once every candidate of the next
+fix that a source could still win is found (an exact pruning: see ``step`` in :meth:`MapMatcher._match`); the
+edges between consecutive matched positions are filled in from the same searches' predecessors. Candidates are
+found with an R-tree over the lane segments (shapely's ``STRtree``; vectorised, no per-point Python calls into
+sumolib).
 
 Traces table (CSV/Parquet): one row per fix, columns ``trace`` (str), ``t`` [s], and ``x``, ``y`` [m, network
 frame] and/or ``lon``, ``lat`` [deg, WGS84; only for georeferenced networks].
@@ -40,6 +42,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.schema import atomic_write
+from drive_irl.sources.bounded_dijkstra import BoundedDijkstra
 from drive_irl.sources.match_network import Network, TraceError, load_network
 
 __all__ = [
@@ -477,6 +480,7 @@ class MapMatcher:
             graph.data[rev[graph.row] == graph.col] += uturn_penalty
         graph = graph.tocsr()
         self.graph = graph
+        self._search = BoundedDijkstra(graph)
         # Shortest-path rows, compressed to the reached edges: source -> (limit, idx, dist, pred).
         self._rowcache: dict[int, tuple[float, np.ndarray, np.ndarray, np.ndarray]] = {}
         self._cached = 0
@@ -497,38 +501,77 @@ class MapMatcher:
 
     # ------------------------------------------------------------------ shortest paths
 
-    def _rows(self, sources: np.ndarray, limit: float, *, grow: bool = False) -> None:
-        """Make sure the shortest-path rows of ``sources`` searched at least ``limit`` m far are cached."""
+    def _row(self, source: int, limit: float, targets: np.ndarray | None = None, bounds: np.ndarray | None = None,
+             *, grow: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The cached shortest-path row ``(idx, dist, pred)`` of ``source``, searched far enough first.
+
+        Far enough: ``limit`` m, or (given ``targets``) far enough that each target is in the row or farther
+        than its bound [m] (default ``limit``). A cached row is complete up to its radius."""
+        source = int(source)
+        got = self._rowcache.get(source)
+        h = got[0] if got is not None else -1.0
+        if h >= limit:
+            return got[1:]
+        if targets is not None and got is not None and len(got[1]):
+            idx = got[1]
+            found = idx[np.minimum(np.searchsorted(idx, targets), len(idx) - 1)] == targets
+            if np.all(found | ((limit if bounds is None else bounds) <= h)):
+                return got[1:]
         if self._cached > 5_000_000:  # bound the memory (compressed entries), not the reuse within a trace
             self._rowcache.clear()
             self._cached = 0
-        have = [self._rowcache.get(int(s), (-1.0,))[0] for s in np.unique(sources)]
-        todo = np.array([s for s, h in zip(np.unique(sources), have) if h < limit], dtype=int)
-        if not len(todo):
-            return
         # ``grow``: a row searched again is searched twice as far as before, so that limits growing step by step
         # (the join after a long off-road stretch) cost a logarithmic, not a linear, number of searches. Only
         # there: for the road steps, searching twice as far cost 70% more time on the Beijing graph.
-        if grow:
-            limit = max([limit] + [2.0 * h for h in have if 0 <= h < limit])
-        lim = limit if math.isfinite(limit) else np.inf
-        for k0 in range(0, len(todo), 64):  # dense (chunk, E) arrays only per chunk
-            chunk = todo[k0:k0 + 64]
-            d, p = dijkstra(self.graph, directed=True, indices=chunk, limit=lim, return_predecessors=True)
-            for k, s in enumerate(chunk):
-                idx = np.flatnonzero(np.isfinite(d[k]))
-                self._rowcache[int(s)] = (float(limit), idx, d[k, idx], p[k, idx].astype(np.int64))
-                self._cached += len(idx)
+        if grow and 0 <= h < limit:
+            limit = max(limit, 2.0 * h)
+        # The compiled search touches only the links it reaches and stops once every target is found or beyond
+        # its bound (bounded_dijkstra: why); csgraph searches to the limit.
+        idx, dist, pred, radius = self._search.row(source, limit, targets, bounds)
+        self._rowcache[source] = (radius, idx, dist, pred)
+        self._cached += len(idx)
+        return idx, dist, pred
 
-    def _dist(self, sources: np.ndarray, targets: np.ndarray) -> np.ndarray:
-        """(len(sources), len(targets)) cached distances [m] end of source -> end of target (inf: beyond)."""
-        out = np.full((len(sources), len(targets)), np.inf)
-        for i, s in enumerate(sources):
-            _, idx, dist, _ = self._rowcache[int(s)]
+    def _dist(self, source: int, targets: np.ndarray) -> np.ndarray:
+        """(len(targets),) cached distances [m] end of source -> end of target (inf: not in the row)."""
+        _, idx, dist, _ = self._rowcache[int(source)]
+        out = np.full(len(targets), np.inf)
+        if len(idx):
             pos = np.minimum(np.searchsorted(idx, targets), len(idx) - 1)
             ok = idx[pos] == targets
-            out[i, ok] = dist[pos[ok]]
+            out[ok] = dist[pos[ok]]
         return out
+
+    def _step_distances(self, ea: np.ndarray, eb: np.ndarray, delta: np.ndarray, rest_a: np.ndarray,
+                        rest_b: np.ndarray, short: np.ndarray, back: np.ndarray, line: float, cap: float,
+                        beta: float, grow: bool) -> np.ndarray:
+        """:meth:`BoundedDijkstra.step` on the cached rows (csgraph, and the joins after off-road stretches,
+        whose growing limits the cache serves); the pruning is the same, in two rounds instead of per source."""
+        D = np.full((len(ea), len(eb)), np.inf)  # end of source -> end of target [m]
+        live = np.flatnonzero(np.isfinite(delta))
+        live = live[np.argsort(-delta[live], kind="stable")]
+        top = np.full(len(eb), -np.inf)  # best score of each target so far
+        for group in (live[:1], live[1:]):
+            group = group[delta[group] >= top.min()] if len(eb) else group[:0]
+            if not len(group):
+                break
+            # route = rest_a + D - rest_b <= min(cap, line + beta (delta - top))
+            need = (np.minimum(cap, line + beta * (delta[group, None] - top[None, :]))
+                    - rest_a[group, None] + rest_b[None, :])
+            want = (need >= 0) & ~short[group]
+            for k, a in enumerate(group.tolist()):
+                w = want[k]
+                if w.any():
+                    idx, dist, _ = self._row(ea[a], float(need[k, w].max()), eb[w], need[k, w], grow=grow)
+                    if len(idx):
+                        pos = np.minimum(np.searchsorted(idx, eb), len(idx) - 1)
+                        ok = idx[pos] == eb
+                        D[a, ok] = dist[pos[ok]]
+            if len(live) > 1 and group[0] == live[0]:
+                r = np.where(short[live[0]], np.abs(back[live[0]]), rest_a[live[0]] + D[live[0]] - rest_b)
+                ok = np.isfinite(r) & (r <= cap)
+                top[ok] = delta[live[0]] - np.abs(r[ok] - line) / beta
+        return D
 
     def _path(self, a: int, b: int) -> list[int]:
         """Edges strictly between a and b on the cached shortest path a -> b."""
@@ -536,9 +579,9 @@ class MapMatcher:
         # the whole graph (70k links on Beijing, tens of times a local search), and a route between two decoded
         # fixes is short; a limited search gives the same paths within its limit (same order of settling).
         lim = max(self._rowcache.get(a, (0.0,))[0], 500.0)
-        while a not in self._rowcache or not np.isfinite(self._dist(np.array([a]), np.array([b]))[0, 0]):
+        while a not in self._rowcache or not np.isfinite(self._dist(a, np.array([b]))[0]):
             lim = 2.0 * lim if lim < 1e7 else math.inf
-            self._rows(np.array([a]), lim)
+            self._row(a, lim, np.array([b]))
             if not math.isfinite(lim):
                 break
         _, idx, _, pred = self._rowcache[a]
@@ -558,8 +601,8 @@ class MapMatcher:
         """Edges strictly between a and b on the shortest path of any length; None when b is unreachable."""
         if a == b:
             return []
-        self._rows(np.array([a]), math.inf)
-        if not np.isfinite(self._dist(np.array([a]), np.array([b]))[0, 0]):
+        self._row(a, math.inf, np.array([b]))
+        if not np.isfinite(self._dist(a, np.array([b]))[0]):
             return None
         return self._path(a, b)
 
@@ -573,17 +616,13 @@ class MapMatcher:
         xy : ndarray, shape (P, 2)
         """
         P = len(xy)
-        tree, tree_seg = self.net.tree
-        hits = tree.query_ball_point(xy, r=radius + 5.0)  # + half the densification step: no lane is missed
-        n_hit = np.fromiter((len(h) for h in hits), dtype=np.int64, count=P)
+        pt, sg = self.net.segments_near(xy, radius)
+        o = np.lexsort((sg, pt))  # a fixed order for the stable sorts below
+        pt, sg = pt[o], sg[o]
         empty = (np.empty(0, int), np.empty(0), np.empty(0))
-        if n_hit.sum() == 0:
+        if not len(pt):
             return [empty] * P
         # All (fix, segment) pairs at once, projected in one vectorised pass.
-        pt = np.repeat(np.arange(P), n_hit)
-        sg = tree_seg[np.concatenate([np.asarray(h, dtype=np.int64) for h in hits if h])]
-        key = np.unique(pt * len(self.net.seg) + sg)
-        pt, sg = key // len(self.net.seg), key % len(self.net.seg)
         e, d, pos = self._project(xy[pt], sg)
         # Per (fix, edge) its nearest segment; then per fix the K nearest edges within the radius.
         o = np.lexsort((d, e, pt))
@@ -679,7 +718,7 @@ class MapMatcher:
             # Newson & Krumm's robust estimate; the roads are not known before matching, so start from the
             # nearest roads (an underestimate where roads are dense: a noisy fix is often nearer another road
             # than its own), match, and re-estimate from the matched positions until the estimate settles.
-            near = self.net.tree[0].query(xy[live])[0]
+            near = self.net.nearest_distance(xy[live])
             sigma = max(self.min_sigma, 1.4826 * float(np.median(near)))
             res = self._match(trace, t, xy, live, status, sigma, self.beta, cache, offroad=False)
             for _ in range(2):
@@ -717,7 +756,7 @@ class MapMatcher:
             if not len(cand_of[int(i)][0]):
                 status[i] = "far"
         if not kept_fix:
-            near = float(self.net.tree[0].query(xy[live[0]])[0])
+            near = float(self.net.nearest_distance(xy[live[:1]])[0])
             raise TraceError(f"trace {trace!r}: no fix lies within the search radius {radius:g} m of a road "
                              f"(fix {live[0]}: nearest road {near:.0f} m away); is the trace in the network's "
                              "frame?")
@@ -757,18 +796,18 @@ class MapMatcher:
             eb, db, pb = cands[j]
             line = float(np.hypot(*(xf[j] - xf[i])))
             cap = math.inf if uncapped else cap_of(i, j)
-            # D <= route + (what is left of the target edge): search no farther than that
-            self._rows(ea, cap + float((length[eb] - pb).max()), grow=grow)
-            D = self._dist(ea, eb)  # (Ka, Kb): end of a -> end of b
-            route = (length[ea] - pa)[:, None] + D - (length[eb] - pb)[None, :]
-            same = ea[:, None] == eb[None, :]
+            rest_a, rest_b = length[ea] - pa, length[eb] - pb  # what is left of each edge after its fix
             # Same edge: forward moves are the distance travelled; backward moves within 2 sigma are noise, not
             # loops; a longer backward move needs a real route (a loop or a U-turn elsewhere).
             back = pa[:, None] - pb[None, :]
-            route = np.where(same & (back <= 2 * sigma), np.abs(back), route)
+            short = (ea[:, None] == eb[None, :]) & (back <= 2 * sigma)
+            if self._search.compiled:  # the same pruned search, compiled (BoundedDijkstra.step)
+                D = self._search.step(ea, eb, delta, rest_a, rest_b, short, back, line=line, cap=cap, beta=beta)
+            else:
+                D = self._step_distances(ea, eb, delta, rest_a, rest_b, short, back, line, cap, beta, grow)
+            route = np.where(short, np.abs(back), rest_a[:, None] + D - rest_b[None, :])
             gap = np.abs(route - line)
-            logt = np.where(np.isfinite(route) & (route <= cap), -gap / beta, -np.inf)
-            score = delta[:, None] + logt
+            score = np.where(np.isfinite(route) & (route <= cap), delta[:, None] - gap / beta, -np.inf)
             best = np.argmax(score, axis=0)
             cols = np.arange(len(eb))
             return score[best, cols] - 0.5 * (db / sigma) ** 2 + tie.get(j, 0.0), best, gap[best, cols]

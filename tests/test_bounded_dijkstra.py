@@ -145,6 +145,6 @@ def test_pruned_step_matches_like_the_exhaustive_one(every):
     slow = MapMatcher.from_tables(links, nodes)
     slow._search = BoundedDijkstra(slow.graph, compiled=False)
     assert fast._search.compiled and not slow._search.compiled
-    (r1, e1, p1), (r2, e2, p2) = fast.match_all(traces), slow.match_all(traces)
+    (r1, _, p1), (r2, _, p2) = fast.match_all(traces), slow.match_all(traces)
     assert len(r1) == 2 and r1["edges"].tolist() == r2["edges"].tolist()
     pd.testing.assert_frame_equal(p1, p2)

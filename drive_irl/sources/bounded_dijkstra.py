@@ -158,8 +158,8 @@ if HAVE_NUMBA:
                 k = np.argsort(-bd[:n], kind="mergesort")
                 otg = tg[:n][k]
                 obd = bd[:n][k]
-                m, w, radius = _search(indptr, indices, data, ea[a], obd[0], dist, pred, done, heap_d, heap_n,
-                                       out_n, touched, otg, obd)
+                _, w, _ = _search(indptr, indices, data, ea[a], obd[0], dist, pred, done, heap_d, heap_n,
+                                  out_n, touched, otg, obd)
                 for t in range(Kb):
                     if done[eb[t]]:
                         D[a, t] = dist[eb[t]]

@@ -38,7 +38,6 @@ from typing import Any, NamedTuple
 
 import numpy as np
 import pandas as pd
-from scipy.sparse.csgraph import dijkstra
 
 from drive_irl.errors import DriveIRLError
 from drive_irl.schema import atomic_write

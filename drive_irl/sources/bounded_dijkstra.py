@@ -187,6 +187,10 @@ class BoundedDijkstra:
     compiled : bool, optional
         Use the numba search (default: where numba is installed); False: csgraph.
 
+    Notes
+    -----
+    The compiled searches share scratch arrays (O(N + nnz) memory, allocated once): one instance per thread.
+
     Examples
     --------
     >>> search = BoundedDijkstra(graph)  # doctest: +SKIP

@@ -33,8 +33,10 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from drive_irl.features.driving import DEFAULT_FEATURES, preferred_speed
 from drive_irl.fitting import fit_table
-from drive_irl.mdp.driving import Discretisation, build_driving_mdp
+from drive_irl.mdp.driving import Discretisation, build_driving_mdp, long_run_speed
+from drive_irl.mdp.tabular import soft_value_iteration
 from drive_irl.mdp.passive import forced_mask
 from drive_irl.schema import read_table, write_table
 from drive_irl.sources.sumo import infer_actions
@@ -55,7 +57,8 @@ def recording(quick: bool) -> pd.DataFrame:
     return df
 
 
-def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False):
+def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False,
+            quadratic: bool = False, free: bool = False, speed_by_headway: bool = False):
     d = df
     if period > 1:
         d = df[np.round(df["t"].to_numpy(float)).astype(int) % period == 0].copy()
@@ -67,14 +70,30 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
     lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
     disc = Discretisation(speeds=tuple(float(v) for v in np.round(np.linspace(lo, hi, bins), 1)),
                           lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing)
-    model = build_driving_mdp([d], disc=disc)
-    fits, _ = fit_table(d, method="maxent", group_by="style", model=model)
-    return {k: f.reward.weight_dict() for k, f in fits.items()}
+    feats = DEFAULT_FEATURES + (("speed_sq",) if quadratic else ())
+    model = build_driving_mdp([d], disc=disc, features=feats, speed_by_headway=speed_by_headway)
+    demo = d
+    if free:  # decisions taken behind a close leader are not the driver's to choose: condition them out
+        demo = d.copy()
+        demo["action"] = demo["action"].astype("string").mask(forced_mask(d), pd.NA)
+    fits, _ = fit_table(demo, method="maxent", group_by="style", model=model)
+    ref = float(np.nanmedian(df["speed"].to_numpy(float)))
+    out = {}
+    for k, f in fits.items():
+        w = f.reward.weight_dict()
+        p = preferred_speed(w, reference=ref)
+        plan = soft_value_iteration(model.mdp, model.mdp.reward(f.reward.weights))
+        out[k] = {**w, "v_pref": p["preferred_speed_m_s"], "slope": p["slope_per_m_s"],
+                  "v_drive": long_run_speed(model, plan.pi)["mean_m_s"]}
+    return out
 
 
 def orders(w: dict) -> dict:
     return {"speed": bool(w["speedy"]["speed"] > w["keep-right"]["speed"] > w["cautious"]["speed"]),
             "speedy speed highest": bool(w["speedy"]["speed"] > max(w["keep-right"]["speed"], w["cautious"]["speed"])),
+            "slope": bool(w["speedy"]["slope"] > w["keep-right"]["slope"] > w["cautious"]["slope"]),
+            "long-run speed": bool(w["speedy"]["v_drive"] > w["keep-right"]["v_drive"] > w["cautious"]["v_drive"]),
+            "preferred speed": bool(w["speedy"]["v_pref"] > w["keep-right"]["v_pref"] > w["cautious"]["v_pref"]),
             "headway": bool(w["cautious"]["headway"] > w["keep-right"]["headway"] > w["speedy"]["headway"]),
             "right_lane": bool(w["keep-right"]["right_lane"] > max(w["speedy"]["right_lane"],
                                                                    w["cautious"]["right_lane"]))}

@@ -11,8 +11,10 @@ own speed and lane changes, so a deceleration forced by the traffic ahead reads 
 transitions know nothing of what would have happened had the driver kept its speed. The fit's summary says where
 the transitions came from and carries a warning for passive data (:data:`PASSIVE_WARNING`); per group it measures
 how many of the SLOWER decisions were forced by a close leader (:func:`drive_irl.mdp.passive.forced_braking`,
-``extra["passive"]``) and, above :data:`drive_irl.mdp.passive.UNSUPPORTED_SHARE`, names the weights the data
-cannot support (``extra["unsupported_weights"]``) with a warning of its own.
+``extra["passive"]``) and checks whether the learned reward drives at the group's speed in the shared world
+model (:func:`drive_irl.mdp.passive.speed_check`, ``extra["speed_check"]``: the long-run speed of the learned
+policy against that of the group's own decision frequencies); where it does not, it names the weights the data
+cannot support (``extra["unsupported_weights"]``: speed and accel) with a warning of its own.
 
 ``method="sampled"`` (:mod:`drive_irl.irl.sampled`) needs no transitions: candidates are scored against the
 recorded motion of the surrounding vehicles.
@@ -39,7 +41,8 @@ from drive_irl.mdp.driving import (
     has_side_gaps,
     to_demonstrations,
 )
-from drive_irl.mdp.passive import UNSUPPORTED_SHARE, forced_braking
+from drive_irl.mdp.passive import UNSUPPORTED_SHARE, forced_braking, speed_check
+from drive_irl.mdp.tabular import soft_value_iteration
 from drive_irl.reward import Reward, cosine
 from drive_irl.schema import get_meta
 
@@ -258,17 +261,28 @@ def fit_table(
         if dyn_source.startswith("every vehicle"):
             fits[name].extra["warnings"] = [PASSIVE_WARNING]
             fits[name].extra["passive"] = fb = forced_braking(part)
-            if fb["forced_share_of_slower"] > UNSUPPORTED_SHARE:
-                fits[name].extra["unsupported_weights"] = [n for n in ("speed", "accel") if n in model.feature_names]
-                fits[name].extra["warnings"].append(
-                    f"group {name}: {fb['forced_share_of_slower']:.0%} of its SLOWER decisions "
-                    f"({fb['forced_share']:.1%} of all) were braking less than {fb['headway_s']:g} s behind a leader "
-                    f"it was not slower than; the MDP reads them as chosen, so this group's "
-                    f"{' and '.join(fits[name].extra['unsupported_weights'])} weights are not its preferences "
-                    f"(summary: unsupported_weights); use --method sampled to compare speed preferences")
+            # the predictive check: does the learned reward drive at the speed the group's own decisions drive at?
+            # (linear rewards; a deep reward's table is checked by its own held-out evaluation)
+            if not reward.network and "speed" in model.feature_names:
+                pi = soft_value_iteration(model.mdp, model.mdp.reward(reward.weights)).pi
+                fits[name].extra["speed_check"] = sc = speed_check(model, pi, demos)
+                if not sc["supported"]:
+                    bad = [n for n in ("speed", "speed_sq", "accel") if n in model.feature_names]
+                    fits[name].extra["unsupported_weights"] = bad
+                    why = ""
+                    if fb["forced_share_of_slower"] > UNSUPPORTED_SHARE:
+                        why = (f"; {fb['forced_share_of_slower']:.0%} of its SLOWER decisions ({fb['forced_share']:.1%} "
+                               f"of all) were braking less than {fb['headway_s']:g} s behind a leader it was not "
+                               f"slower than, which the MDP reads as chosen")
+                    fits[name].extra["warnings"].append(
+                        f"group {name}: in the shared world model the learned reward settles at "
+                        f"{sc['learned_long_run_m_s']:.1f} m/s, the group's own decisions at "
+                        f"{sc['empirical_long_run_m_s']:.1f} m/s (more than {sc['tolerance_m_s']:.1f} m/s apart): the "
+                        f"reward does not carry the group's speed level, so its {' and '.join(bad)} weights are not "
+                        f"its preferences (summary: speed_check, unsupported_weights){why}; use --method sampled to "
+                        f"compare speed preferences")
         if test is not None:
             from drive_irl.evaluate.heldout import mdp_test_metrics
-            from drive_irl.mdp.tabular import soft_value_iteration
 
             test_part = test[test["style"] != EXPLORE_STYLE]
             if key is not None:

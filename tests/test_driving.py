@@ -213,3 +213,73 @@ def test_closing_aware_transitions_separate_closing_from_following():
     np.testing.assert_allclose(P.sum(axis=2), 1.0)
     # the crash risk of the closing state carries over to the unseen speed bin through the (h, k, c, a) back-off
     assert P[disc.index(0, 0, 0, 0, 1), idle, disc.crashed] > 0.5 > P[disc.index(0, 0, 0, 0, 0), idle, disc.crashed]
+
+
+def test_speed_sq_is_the_squared_speed_feature_on_rows_and_states():
+    d = rows([20.0, 30.0, 50.0], [0, 0, 0], [np.nan] * 3, ["IDLE", "IDLE", None])
+    f = step_features(d, ("speed", "speed_sq"))
+    np.testing.assert_allclose(f["speed_sq"], f["speed"] ** 2)
+    np.testing.assert_allclose(f["speed_sq"], [0.25, 0.5625, 1.0])  # 50 m/s clipped like speed, at 40 m/s
+    disc = Discretisation(speeds=(20.0, 30.0), lanes=1)
+    F = state_features(disc, ("speed", "speed_sq"))
+    np.testing.assert_allclose(F[:-1, :, 1], F[:-1, :, 0] ** 2)
+
+
+def test_preferred_speed_of_a_quadratic_speed_reward():
+    from drive_irl.features.driving import preferred_speed
+
+    p = preferred_speed({"speed": 1.5, "speed_sq": -1.0}, reference=20.0)  # peak at s = 0.75: 30 m/s
+    assert p["preferred_speed_m_s"] == 30.0 and not p["at_bound"]
+    assert p["slope_per_m_s"] == pytest.approx((1.5 - 2 * 0.5) / 40.0)  # dr/dv at 20 m/s, positive below the peak
+    assert preferred_speed({"speed": -1.0}, reference=20.0) == {"preferred_speed_m_s": 0.0, "at_bound": True,
+                                                                "slope_per_m_s": -1.0 / 40.0, "reference_speed_m_s": 20.0}
+    assert preferred_speed({"speed": 3.0, "speed_sq": -1.0}, reference=20.0)["preferred_speed_m_s"] == 40.0
+
+
+def test_long_run_speed_of_a_policy_is_where_it_settles():
+    """Two speeds, one lane, no leader: FASTER always reaches the upper speed, SLOWER the lower. A policy that
+    takes FASTER with probability q at the lower speed and SLOWER with probability p at the upper one settles at
+    the upper speed with probability q / (p + q) (the two-state chain's stationary law), whatever it starts at."""
+    from drive_irl.mdp.driving import long_run_speed
+
+    eps = [rows([20.0, 25.0, 20.0, 25.0], [0] * 4, [np.nan] * 4, ["FASTER", "SLOWER", "FASTER", None], episode=e)
+           for e in range(20)]
+    disc = Discretisation(speeds=(20.0, 25.0), lanes=1)
+    # per-pair counts: an action never recorded (IDLE) keeps its intended outcome, the speed, and never crashes
+    m = build_driving_mdp(coerce(pd.concat(eps)), disc=disc, smoothing=1e-9, transitions="counts")
+    lo, hi = disc.index(0, 0, disc.n_headway - 1), disc.index(1, 0, disc.n_headway - 1)
+    pi = np.zeros((disc.n_states, 5))
+    pi[:, ACTIONS.index("IDLE")] = 1.0
+    q, p = 0.2, 0.6
+    pi[lo] = 0.0
+    pi[lo, ACTIONS.index("FASTER")], pi[lo, ACTIONS.index("IDLE")] = q, 1 - q
+    pi[hi] = 0.0
+    pi[hi, ACTIONS.index("SLOWER")], pi[hi, ACTIONS.index("IDLE")] = p, 1 - p
+    r = long_run_speed(m, pi)
+    share_hi = q / (p + q)
+    assert r["by_speed"]["25"] == pytest.approx(share_hi, abs=1e-6)
+    assert r["mean_m_s"] == pytest.approx(20.0 + 5.0 * share_hi, abs=1e-5)
+
+
+def test_speed_by_headway_lets_the_leader_set_the_speed_outcome():
+    """Behind a close leader a recorded IDLE ends one speed bin lower; with no leader it keeps the speed. The
+    pooled speed factor mixes the two; ``speed_by_headway`` keeps them apart."""
+    disc = Discretisation(speeds=(20.0, 25.0), lanes=1, headway_edges=(1.0,))
+    eps = []
+    for e in range(20):
+        close = e % 2 == 0
+        sp = [25.0, 20.0] if close else [25.0, 25.0]
+        eps.append(rows(sp, [0, 0], [15.0, 15.0] if close else [np.nan] * 2, ["IDLE", None], episode=e))
+    t = coerce(pd.concat(eps))
+    idle = ACTIONS.index("IDLE")
+    s_close, s_free = disc.index(1, 0, 0), disc.index(1, 0, 1)
+    for by_h in (False, True):
+        m = build_driving_mdp(t, disc=disc, smoothing=1.0, speed_by_headway=by_h)
+        P = m.mdp.P.toarray().reshape(disc.n_states, 5, disc.n_states)
+        np.testing.assert_allclose(P.sum(axis=2), 1.0)
+        down_close = P[s_close, idle, [disc.index(0, 0, h) for h in range(2)]].sum()
+        down_free = P[s_free, idle, [disc.index(0, 0, h) for h in range(2)]].sum()
+        if by_h:
+            assert down_close > 0.8 and down_free < 0.2
+        else:
+            assert down_close == pytest.approx(down_free)

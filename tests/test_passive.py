@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from drive_irl.cli import main
-from drive_irl.mdp.passive import forced_braking, forced_mask
+from drive_irl.mdp.passive import empirical_policy, forced_braking, forced_mask
 from drive_irl.schema import read_table
 
 DATA = Path(__file__).resolve().parent / "data"
@@ -49,6 +49,14 @@ def test_mdp_fit_names_the_weights_a_passive_recording_cannot_support(tmp_path):
     assert "unsupported_weights" not in g["cautious"]
     assert any(w.startswith("group speedy:") and "speed and accel weights are not its preferences" in w
                for w in s["warnings"])
+    # the predictive check behind the flags: each group's own decisions, run in the shared world model, drive at
+    # the group's speed in the vTypes' order (the level is in the decisions) ...
+    sc = {k: g[k]["speed_check"] for k in ("speedy", "keep-right", "cautious")}
+    emp = {k: v["empirical_long_run_m_s"] for k, v in sc.items()}
+    assert emp["speedy"] > emp["keep-right"] > emp["cautious"]
+    # ... but speedy's learned reward settles far below it (the reward family does not carry it); cautious's holds
+    assert sc["speedy"]["miss_m_s"] < -5.0 and not sc["speedy"]["supported"]
+    assert sc["cautious"]["supported"] and abs(sc["cautious"]["miss_m_s"]) <= sc["cautious"]["tolerance_m_s"]
 
 
 @pytest.mark.slow
@@ -71,3 +79,22 @@ def test_bayesian_fit_carries_the_same_passive_flags(tmp_path):
     assert "unsupported_weights" not in g["cautious"]
     assert g["speedy"]["passive"]["forced_share_of_slower"] > 0.5
     assert g["speedy"]["dynamics_from"].startswith("every vehicle of the recording")
+
+
+def test_empirical_policy_is_the_demonstrations_action_frequencies():
+    """Counts plus one pseudo-count spread as the marginal; an unvisited state gets the marginal."""
+    from drive_irl.mdp.demonstrations import Demonstrations
+    from drive_irl.mdp.driving import Discretisation, build_driving_mdp
+
+    t = pd.DataFrame({"episode": 0, "vehicle": [1] * 4, "t": [0.0, 1.0, 2.0, 3.0], "speed": [20.0] * 4,
+                      "lane": 0, "lanes": 1, "gap": np.nan, "leader_speed": np.nan, "crashed": False,
+                      "action": ["IDLE", "IDLE", "FASTER", None], "style": "x"})
+    disc = Discretisation(speeds=(20.0, 25.0), lanes=1)
+    model = build_driving_mdp(t, disc=disc)
+    s0 = int(disc.encode_table(t.iloc[:1])[0])
+    pi = empirical_policy(model, Demonstrations([np.array([s0, s0, s0])], [np.array([1, 1, 3])]))
+    marg = np.array([0, 2, 0, 1, 0]) / 3.0
+    assert np.allclose(pi[s0], (np.array([0, 2, 0, 1, 0]) + marg) / 4.0)
+    other = disc.index(1, 0, disc.n_headway - 1)
+    assert np.allclose(pi[other], marg)
+    assert np.allclose(pi.sum(axis=1), 1.0)

@@ -113,3 +113,24 @@ def test_logsumexp_rows_matches_scipy_with_masked_actions():
     np.testing.assert_allclose(_logsumexp_rows(Q), logsumexp(Q, axis=1), rtol=1e-13)
     Q3 = rng.normal(size=(3, 5, 2))
     np.testing.assert_allclose(_logsumexp_rows(Q3), logsumexp(Q3, axis=-1), rtol=1e-13)
+
+
+def test_long_run_distribution_is_the_quasi_stationary_law():
+    """A chain 0 <-> 1 with a leak into an absorbing state 2: excluding 2, the long run is the normalised left
+    eigenvector of the substochastic block; without the leak, the stationary law; a periodic chain is averaged."""
+    from drive_irl.mdp.tabular import long_run_distribution
+
+    def chain(P):
+        S = P.shape[0]
+        return TabularMDP(sp.csr_matrix(P), 1, np.zeros((S, 1, 1)), np.eye(S)[0], ["f"], discount=0.9)
+
+    P = np.array([[0.7, 0.2, 0.1], [0.3, 0.6, 0.1], [0.0, 0.0, 1.0]])
+    d = long_run_distribution(chain(P), np.ones((3, 1)), exclude=np.array([False, False, True]))
+    w, v = np.linalg.eig(P[:2, :2].T)
+    q = np.abs(v[:, np.argmax(w.real)].real)
+    np.testing.assert_allclose(d, np.r_[q / q.sum(), 0.0], atol=1e-8)
+    # the periodic flip 0 <-> 1 never converges step by step; its Cesaro average does, to (1/2, 1/2)
+    flip = np.array([[0.0, 1.0], [1.0, 0.0]])
+    np.testing.assert_allclose(long_run_distribution(chain(flip), np.ones((2, 1))), [0.5, 0.5], atol=1e-3)
+    with pytest.raises(MDPError, match="excluded"):
+        long_run_distribution(chain(P), np.ones((3, 1)), p0=np.array([0.0, 0.0, 1.0]), exclude=np.array([0, 0, 1], bool))

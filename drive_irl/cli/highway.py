@@ -305,7 +305,8 @@ def _fit(a) -> int:
                                    "trajectories": f.n_trajectories, "decisions": f.n_decisions,
                                    "true_weights": f.true_weights, "cosine": f.cosine,
                                    **{k: f.extra[k] for k in ("dynamics_from", "warnings", "passive",
-                                                              "unsupported_weights", "candidates", "headway_clip",
+                                                              "unsupported_weights", "speed_check", "candidates",
+                                                              "headway_clip",
                                                               "l2", "test")
                                       if k in f.extra}}
         if a.method == "bayesian" and getattr(f.result, "samples", None) is not None:

@@ -9,6 +9,9 @@ so that a reward learned on the MDP scores raw trajectories with the same meanin
 feature       unit      definition
 ============  ========  ================================================================================
 speed         m/s       ``speed / 40``, clipped to [0, 1]
+speed_sq      m/s       ``(speed / 40)^2``, the speed feature squared: with ``speed`` beside it a reward can prefer a
+                        speed (a concave quadratic peaks at ``-40 w_speed / (2 w_speed_sq)`` m/s), which a reward
+                        linear in speed cannot (it says "always faster" or "always slower")
 right_lane    lane      ``1 - lane / (lanes - 1)``: 1 on the rightmost lane, 0 on the leftmost (1 if one lane)
 headway       s         time headway ``gap / speed`` clipped to [0, 4] s, divided by 4; 1 without a leader
 gap           m         gap to the leader clipped to [0, 100] m, divided by 100; 1 without a leader
@@ -22,7 +25,7 @@ ttc           s         ``min(1, 2 s / TTC)`` when closing on the leader (TTC = 
 
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -34,6 +37,7 @@ __all__ = [
     "DRIVING_FEATURES",
     "DEFAULT_FEATURES",
     "SPEED_SCALE",
+    "preferred_speed",
     "HEADWAY_CLIP",
     "GAP_CLIP",
     "ACCEL_CLIP",
@@ -51,6 +55,8 @@ TTC_REF = 2.0  # [s]
 
 DRIVING_FEATURES: dict[str, FeatureSpec] = {
     "speed": FeatureSpec("speed", "m/s", f"speed / {SPEED_SCALE:g}, clipped to [0, 1]", "ego speed"),
+    "speed_sq": FeatureSpec("speed_sq", "m/s", f"(speed / {SPEED_SCALE:g})^2, speed clipped to [0, {SPEED_SCALE:g}]",
+                            "ego speed squared: with speed, a preferred speed"),
     "right_lane": FeatureSpec("right_lane", "lane", "1 - lane / (lanes - 1); 1 if one lane",
                               "position across the road: 1 on the rightmost lane"),
     "headway": FeatureSpec("headway", "s", f"min(gap / speed, {HEADWAY_CLIP:g}) / {HEADWAY_CLIP:g}; 1 without leader",
@@ -90,6 +96,8 @@ def step_features(df: pd.DataFrame, names: Sequence[str] = DEFAULT_FEATURES) -> 
     for n in names:
         if n == "speed":
             out[n] = np.clip(speed / SPEED_SCALE, 0.0, 1.0)
+        elif n == "speed_sq":
+            out[n] = np.clip(speed / SPEED_SCALE, 0.0, 1.0) ** 2
         elif n == "right_lane":
             lane = df["lane"].to_numpy(dtype=float, na_value=np.nan)
             lanes = df["lanes"].to_numpy(dtype=float, na_value=np.nan)
@@ -163,3 +171,43 @@ def feature_counts(
     weighted = phi.mul(w, axis=0)
     weighted[list(by)] = keys.to_numpy()
     return weighted.groupby(list(by), sort=True).sum()
+
+
+def preferred_speed(weights: Mapping[str, float], *, reference: float) -> dict:
+    """The speed a linear driving reward prefers, from its ``speed`` and ``speed_sq`` weights.
+
+    The reward's speed part is ``r(v) = w_speed s + w_speed_sq s^2`` with ``s = min(v / 40, 1)``. Concave
+    (``w_speed_sq < 0``), it peaks at ``s* = -w_speed / (2 w_speed_sq)``; otherwise, or when ``s*`` falls outside
+    [0, 1], the better end of the range is preferred (``at_bound``). A reward without ``speed_sq`` is linear: its
+    preferred speed is always an end of the range, so only the slope says anything.
+
+    Parameters
+    ----------
+    weights : mapping of feature name to weight
+    reference : float
+        Speed [m/s] at which to report the slope (e.g. the recording's median speed), so that groups compare at
+        one speed.
+
+    Returns
+    -------
+    dict
+        ``preferred_speed_m_s`` [m/s], ``at_bound`` (bool: the peak is at 0 or 40 m/s, not inside),
+        ``slope_per_m_s`` (``dr/dv`` at ``reference``, reward per step per m/s), ``reference_speed_m_s``.
+
+    Examples
+    --------
+    >>> preferred_speed({"speed": 1.5, "speed_sq": -1.0}, reference=20.0)["preferred_speed_m_s"]
+    30.0
+    """
+    w1, w2 = float(weights.get("speed", 0.0)), float(weights.get("speed_sq", 0.0))
+    s_ref = min(max(reference / SPEED_SCALE, 0.0), 1.0)
+    slope = (w1 + 2.0 * w2 * s_ref) / SPEED_SCALE
+    if w2 < 0:
+        s_star = -w1 / (2.0 * w2)
+        at_bound = not 0.0 < s_star < 1.0
+        s_star = min(max(s_star, 0.0), 1.0)
+    else:  # convex or linear: the better end
+        s_star = 1.0 if w1 + w2 > 0 else 0.0
+        at_bound = True
+    return {"preferred_speed_m_s": round(s_star * SPEED_SCALE, 3), "at_bound": bool(at_bound),
+            "slope_per_m_s": slope, "reference_speed_m_s": float(reference)}

@@ -30,11 +30,11 @@ from drive_irl.features.driving import (
     feature_specs,
 )
 from drive_irl.mdp.demonstrations import Demonstrations
-from drive_irl.mdp.tabular import TabularMDP
+from drive_irl.mdp.tabular import TabularMDP, long_run_distribution
 from drive_irl.schema import ACTIONS, SIDE_COLUMNS
 
 __all__ = ["DISCRETISATION_KEYS", "Discretisation", "DrivingMDP", "SIDE_GAPS", "build_driving_mdp", "has_side_gaps", "to_demonstrations",
-           "state_features"]
+           "state_features", "long_run_speed"]
 
 A_LEFT, A_IDLE, A_RIGHT, A_FASTER, A_SLOWER = range(5)
 
@@ -300,6 +300,7 @@ def state_features(disc: Discretisation, names: Sequence[str] = DEFAULT_FEATURES
         for a in range(A):
             vals = {
                 "speed": min(speed / SPEED_SCALE, 1.0),
+                "speed_sq": min(speed / SPEED_SCALE, 1.0) ** 2,
                 "right_lane": 1.0 - l / (disc.lanes - 1) if disc.lanes > 1 else 1.0,
                 "headway": min(hw[h], HEADWAY_CLIP) / HEADWAY_CLIP,
                 "gap": 1.0 if h == disc.n_headway - 1 else min(hw[h] * speed, GAP_CLIP) / GAP_CLIP,
@@ -325,7 +326,8 @@ def _change_context(disc: Discretisation, l: np.ndarray, o: np.ndarray, a: np.nd
     return np.where(exists, 1 + clear, 0)
 
 
-def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2: np.ndarray, alpha: float) -> np.ndarray:
+def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2: np.ndarray, alpha: float, *,
+                          speed_by_headway: bool = False) -> np.ndarray:
     """Factored estimate of P(s' | s, a), shape (S*A, S).
 
     ``P(s'|s,a) = p_crash(v,h,k,c,a) [s' = crashed]
@@ -334,7 +336,9 @@ def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2
     ``p_crash`` backs off to the crash rate per (h, k, c, a) and that to the rate per (c, a);
     ``P(h',k'|v,h,k,c,a)`` backs off to the pooled ``P(h',k'|h,k,c)``, the speed and lane factors to the intended
     outcome of the action, each side flag to its rate per (o, a); each with pseudo-count ``alpha``. A side flag of
-    a lane that does not exist at ``l'`` is 0.
+    a lane that does not exist at ``l'`` is 0. With ``speed_by_headway`` the speed factor is ``P(v'|v,h,k,a)``,
+    backed off to ``P(v'|v,a)``: what an action does to the speed depends on how close the leader is (behind a
+    close leader a recorded IDLE or FASTER still ends slower), the world's part of a speed change.
     """
     nv, L, nh, A, no, nk = disc.n_speeds, disc.lanes, disc.n_headway, len(ACTIONS), disc.n_side, disc.n_closing
     crash = s2 == disc.crashed
@@ -354,6 +358,10 @@ def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2
     # speed and lane factors, backed off to the intended outcome
     Pv = np.zeros((nv, A, nv))
     np.add.at(Pv, (v[ok], a[ok], v2), 1.0)
+    Nvh = None
+    if speed_by_headway:  # counts per headway bin, backed off below to the pooled P(v'|v,a)
+        Nvh = np.zeros((nv, nh * nk, A, nv))
+        np.add.at(Nvh, (v[ok], (h * nk + k)[ok], a[ok], v2), 1.0)
     Pl = np.zeros((L, A, L))
     np.add.at(Pl, (l[ok], a[ok], l2), 1.0)
     for vi in range(nv):
@@ -364,6 +372,10 @@ def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2
             Pl[li, ai, min(li + 1, L - 1) if ai == A_LEFT else max(li - 1, 0) if ai == A_RIGHT else li] += alpha
     Pv /= Pv.sum(axis=2, keepdims=True)
     Pl /= Pl.sum(axis=2, keepdims=True)
+    if Nvh is not None:
+        Pvh = (Nvh + alpha * Pv[:, None, :, :]) / (Nvh.sum(axis=3, keepdims=True) + alpha)  # (v, hk, a, v')
+    else:
+        Pvh = np.broadcast_to(Pv[:, None, :, :], (nv, nh * nk, A, nv))
     # joint headway-and-closing factor over hk = h * nk + k, backed off to the pooled P(h',k'|h,k,c)
     nhk = nh * nk
     hk, hk2 = h * nk + k, h2 * nk + k2
@@ -402,7 +414,7 @@ def _factored_transitions(disc: Discretisation, s: np.ndarray, a: np.ndarray, s2
             else:
                 lo = Pl[li, ai][:, None]
             # state order (v, l, h, k, o): hk' is the flattened (h', k') axis
-            joint = np.einsum("i,jl,k->ijkl", Pv[vi, ai], lo, Ph[vi, hki, ci, ai])  # (v', l', hk', o')
+            joint = np.einsum("i,jl,k->ijkl", Pvh[vi, hki, ai], lo, Ph[vi, hki, ci, ai])  # (v', l', hk', o')
             P[si, ai, : S - 1] = (1 - p_crash[vi, hi, ki, ci, ai]) * joint.ravel()
             P[si, ai, S - 1] = p_crash[vi, hi, ki, ci, ai]
     return P.reshape(S * A, S)
@@ -468,6 +480,7 @@ def build_driving_mdp(
     smoothing: float = 1.0,
     p0: np.ndarray | None = None,
     transitions: str = "factored",
+    speed_by_headway: bool = False,
 ) -> DrivingMDP:
     """Estimate a driving MDP from trajectory tables.
 
@@ -488,6 +501,9 @@ def build_driving_mdp(
         looking safe (per-pair counts make an unobserved action look crash-free, and a planner seeks those).
     p0 : numpy.ndarray, optional
         Initial distribution; default the empirical distribution of first rows.
+    speed_by_headway : bool
+        ``"factored"`` only: the speed outcome of an action also depends on the headway bin (and closing flag),
+        backed off to the pooled outcome (see :func:`_factored_transitions`).
 
     Returns
     -------
@@ -508,7 +524,7 @@ def build_driving_mdp(
     if len(s) == 0:
         raise DriveIRLError("build_driving_mdp: the tables hold no transition (rows with an action followed by a row of the same vehicle)")
     if transitions == "factored":
-        P = _factored_transitions(disc, s, a, s2, smoothing)
+        P = _factored_transitions(disc, s, a, s2, smoothing, speed_by_headway=speed_by_headway)
     elif transitions == "counts":
         counts = np.zeros((S * A, S))
         np.add.at(counts, (s * A + a, s2), 1.0)
@@ -535,6 +551,35 @@ def build_driving_mdp(
     seen = n_sa.sum(axis=1) > 0
     unseen = [disc.state_name(i) for i in range(S - 1) if not seen[i] and disc.possible(i)]
     return DrivingMDP(mdp, disc, n_sa, unseen, tuple(features))
+
+
+def long_run_speed(model: DrivingMDP, pi: np.ndarray) -> dict:
+    """Where a policy drives in the MDP's world model, in the long run: its mean speed and speed distribution.
+
+    The quasi-stationary state distribution of ``pi`` (:func:`drive_irl.mdp.tabular.long_run_distribution`, the
+    crashed state excluded) from the MDP's start distribution, read through the states' representative speeds.
+    On a passive recording this is how a learned reward's speed preference is compared across groups that share
+    one world model: it is the speed the reward's soft-optimal policy settles at, whatever the features.
+
+    Parameters
+    ----------
+    pi : numpy.ndarray, shape (S, A)
+        Stationary policy on ``model.mdp`` (e.g. ``soft_value_iteration(...).pi``).
+
+    Returns
+    -------
+    dict
+        ``mean_m_s`` [m/s] and ``by_speed`` (share of the long run per representative speed [m/s]).
+    """
+    disc = model.disc
+    S = model.mdp.n_states
+    exclude = np.zeros(S, bool)
+    exclude[disc.crashed] = True
+    d = long_run_distribution(model.mdp, pi, exclude=exclude)
+    v_bin = np.array([disc.unravel(s)[0] for s in range(S - 1)])
+    share = np.bincount(v_bin, weights=d[: S - 1], minlength=disc.n_speeds)
+    return {"mean_m_s": float(share @ np.asarray(disc.speeds)),
+            "by_speed": {f"{v:g}": float(p) for v, p in zip(disc.speeds, share)}}
 
 
 def to_demonstrations(df: pd.DataFrame, disc: Discretisation) -> Demonstrations:

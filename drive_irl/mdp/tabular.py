@@ -33,6 +33,7 @@ __all__ = [
     "SoftPlan",
     "soft_value_iteration",
     "occupancy",
+    "long_run_distribution",
     "value_iteration",
     "policy_evaluation",
     "policy_iteration",
@@ -387,6 +388,51 @@ def occupancy(
     if per_step:
         return D, np.array(steps)
     return D
+
+
+def long_run_distribution(
+    mdp: TabularMDP, pi: np.ndarray, *, p0: np.ndarray | None = None, exclude: np.ndarray | None = None,
+    tol: float = 1e-10, max_iter: int = 10_000,
+) -> np.ndarray:
+    """Long-run state distribution of a stationary policy, conditional on staying out of ``exclude``.
+
+    Power iteration of ``d <- d P_pi`` from ``p0``, the mass that enters an ``exclude`` state (e.g. an absorbing
+    crashed state) dropped and the rest renormalised at every step: the quasi-stationary distribution of the
+    chain on the other states (Darroch & Seneta 1965), i.e. where the policy's vehicles are in the long run among
+    those still driving. Unlike :func:`occupancy` it does not depend on the discount: it says where a policy
+    *goes*, not where it starts.
+
+    Parameters
+    ----------
+    pi : numpy.ndarray, shape (S, A)
+        Stationary policy.
+    p0 : numpy.ndarray, shape (S,), optional
+        Start of the iteration (default ``mdp.p0``); it matters only if the chain has several closed classes.
+    exclude : numpy.ndarray of bool, shape (S,), optional
+        States whose mass is dropped.
+
+    Returns
+    -------
+    numpy.ndarray, shape (S,)
+        Sums to 1 (0 on ``exclude``). Iterates of a periodic chain are averaged (Cesaro) so that it converges.
+    """
+    S, A = mdp.n_states, mdp.n_actions
+    keep = np.ones(S, bool) if exclude is None else ~np.asarray(exclude, bool)
+    d = (mdp.p0 if p0 is None else np.asarray(p0, dtype=float)) * keep
+    if d.sum() <= 0:
+        raise MDPError("long_run_distribution: the start distribution lies entirely on excluded states")
+    d = d / d.sum()
+    avg = d.copy()
+    for i in range(1, max_iter + 1):
+        nxt = (mdp.PT @ (d[:, None] * pi).ravel()) * keep
+        if nxt.sum() <= 0:
+            raise MDPError("long_run_distribution: every trajectory of the policy ends in an excluded state")
+        nxt /= nxt.sum()
+        new_avg = avg + (nxt - avg) / (i + 1)
+        if np.abs(nxt - d).sum() < tol or np.abs(new_avg - avg).sum() < tol:
+            return nxt if np.abs(nxt - d).sum() < tol else new_avg
+        d, avg = nxt, new_avg
+    return avg
 
 
 def value_iteration(

@@ -11,9 +11,19 @@ vehicle, in variants that each address one suspected cause of the reversed speed
 * ``closing``: the closing-on-the-leader flag in the state;
 * ``bins N``: N speed bins (a FASTER step changes the speed by ~1 m/s, a 5-bin grid step is ~5 m/s);
 * ``period P``: decisions every P s (rows subsampled, actions re-derived over P s), so one step moves a bin;
+* ``quadratic``: ``speed_sq`` beside ``speed``, so that a reward can prefer a speed (its peak,
+  ``drive_irl.features.driving.preferred_speed``, is the reported preference);
+* ``free``: the decisions taken behind a close leader (``forced_mask``) left out of the likelihood (their rows
+  still count for the transitions);
+* ``speed by headway``: the world model's speed outcome of an action depends on the headway bin
+  (``build_driving_mdp(speed_by_headway=True)``): a forced deceleration is the world's, not the driver's;
 * combinations.
 
-For each: do the speed, headway and right-lane weights order the styles as the vTypes do?
+For each: do the speed, headway and right-lane weights order the styles as the vTypes do? And where does each
+learned policy drive in the shared world model in the long run (``drive_irl.mdp.driving.long_run_speed``)? The
+row ``own decisions`` is no fit: each style's recorded action frequencies per state
+(``drive_irl.mdp.passive.empirical_policy``) run in the same world model -- whether the decisions carry the
+speed level at all.
 
     nice .venv/bin/python bench/bench_passive_mdp.py            # bench/results/passive_mdp.{json,md}
     nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, four variants
@@ -88,6 +98,59 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
     return out
 
 
+def own_decisions(df: pd.DataFrame) -> dict:
+    """Long-run speed [m/s] of each style's own action frequencies in the shared world model (no reward)."""
+    from drive_irl.fitting import discretisation_for
+    from drive_irl.mdp.driving import to_demonstrations
+    from drive_irl.mdp.passive import empirical_policy
+
+    disc = discretisation_for(df)
+    model = build_driving_mdp([df], disc=disc)
+    return {k: {"own_long_run": round(long_run_speed(model, empirical_policy(model, to_demonstrations(part, disc)))
+                                      ["mean_m_s"], 2), "recorded_mean": round(float(part["speed"].mean()), 2)}
+            for k, part in df.groupby("style")}
+
+
+def profile(df: pd.DataFrame, grid: tuple[float, ...]) -> dict:
+    """Profile log-likelihood of each style's speed weight on the baseline MDP: the weight fixed at each grid
+    value, every other weight re-fitted (L-BFGS-B with the speed weight's bounds pinned). Reported as the drop
+    [nats, summed over the style's demonstrations] below the unconstrained maximum: a drop above 1.92 (chi-square,
+    1 degree of freedom, 95%) rejects that value of the weight *under this model*."""
+    import scipy.optimize
+
+    from drive_irl.fitting import discretisation_for
+    from drive_irl.irl.maxent import maxent_objective
+    from drive_irl.mdp.driving import to_demonstrations
+
+    disc = discretisation_for(df)
+    model = build_driving_mdp([df], disc=disc)
+    mdp = model.mdp
+    k_speed = list(mdp.feature_names).index("speed")
+    out = {}
+    for style, part in df.groupby("style"):
+        demos = to_demonstrations(part, disc)
+        n = len(demos)
+
+        def best(fixed: float | None) -> tuple[float, float]:
+            bounds = [(None, None)] * mdp.n_features
+            x0 = np.zeros(mdp.n_features)
+            if fixed is not None:
+                bounds[k_speed] = (fixed, fixed)
+                x0[k_speed] = fixed
+            f = lambda th: tuple(-x for x in maxent_objective(mdp, demos, th, l2=1e-3)[:2])  # noqa: E731
+            r = scipy.optimize.minimize(f, x0, jac=True, method="L-BFGS-B", bounds=bounds,
+                                        options={"maxiter": 300, "gtol": 1e-7})
+            return -float(r.fun) * n, float(r.x[k_speed])
+
+        top, w_hat = best(None)
+        out[style] = {"speed_weight": round(w_hat, 3), "demonstrations": n,
+                      "drop_nats": {f"{g:g}": round(top - best(g)[0], 2) for g in grid}}
+    return out
+
+
+PROFILE_GRID = (-3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0)
+
+
 def orders(w: dict) -> dict:
     return {"speed": bool(w["speedy"]["speed"] > w["keep-right"]["speed"] > w["cautious"]["speed"]),
             "speedy speed highest": bool(w["speedy"]["speed"] > max(w["keep-right"]["speed"], w["cautious"]["speed"])),
@@ -107,8 +170,14 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("period 3, intended, bins 9", {"period": 3, "intended": True, "bins": 9}),
             ("period 3, intended, bins 11", {"period": 3, "intended": True, "bins": 11}),
             ("period 4, intended, bins 9", {"period": 4, "intended": True, "bins": 9}),
-            ("period 5, intended", {"period": 5, "intended": True})]
-QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9"]
+            ("period 5, intended", {"period": 5, "intended": True}),
+            ("quadratic", {"quadratic": True}), ("quadratic, bins 9", {"quadratic": True, "bins": 9}),
+            ("quadratic, intended", {"quadratic": True, "intended": True}), ("free", {"free": True}),
+            ("quadratic, free", {"quadratic": True, "free": True}), ("speed by headway", {"speed_by_headway": True}),
+            ("speed by headway, intended", {"speed_by_headway": True, "intended": True}),
+            ("speed by headway, intended, quadratic", {"speed_by_headway": True, "intended": True, "quadratic": True})]
+QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
+         "free", "speed by headway, intended, quadratic"]
 #: ``--smoke`` (``make bench-quick``; ``--quick``'s table is cited by docs/real_recordings.md): the test slice, one
 #: variant (the fit of every style), only bench/results/quick/passive_mdp.json
 SMOKE = ["baseline"]
@@ -132,17 +201,31 @@ def main() -> None:
                                  "order": orders(w), "wall_s": round(time.perf_counter() - t, 1),
                                  "cpu_s": round(time.process_time() - c, 1)}
         print(name, res["variants"][name]["order"], flush=True)
+    res["own_decisions"] = own = own_decisions(df)
+    if not a.smoke:
+        t, c = time.perf_counter(), time.process_time()
+        res["profile"] = prof = profile(df, PROFILE_GRID)
+        res["profile_wall_s"], res["profile_cpu_s"] = round(time.perf_counter() - t, 1), round(time.process_time() - c, 1)
     lines = [(f"MDP route (maxent, transitions from all {res['vehicles']} vehicles), weights speed / headway / "
-              "right_lane per style, and whether they order the styles as the vTypes do:\n"),
-             ("| variant | speedy | keep-right | cautious | speed order | speedy speed highest | headway order | "
-              "right_lane order |"), "|---|---|---|---|---|---|---|---|"]
+              "right_lane per style, the long-run speed [m/s] of each learned policy in the shared world model, "
+              "and whether they order the styles as the vTypes do (preferred speed: the peak of the quadratic "
+              "speed reward, quadratic variants only):\n"),
+             ("| variant | speedy | keep-right | cautious | long-run speed speedy / keep-right / cautious | "
+              "speed order | preferred speed order | long-run speed order | headway order | right_lane order |"),
+             "|---|---|---|---|---|---|---|---|---|---|",
+             (f"| own decisions (no reward) | | | | {own['speedy']['own_long_run']:.1f} / "
+              f"{own['keep-right']['own_long_run']:.1f} / {own['cautious']['own_long_run']:.1f} | | | "
+              f"{'yes' if own['speedy']['own_long_run'] > own['keep-right']['own_long_run'] > own['cautious']['own_long_run'] else 'no'} | | |")]
     for name, v in res["variants"].items():
         w = v["weights"]
         cell = lambda s, w=w: f"{w[s]['speed']:+.2f} / {w[s]['headway']:+.2f} / {w[s]['right_lane']:+.2f}"
         o = v["order"]
+        quad = "speed_sq" in w["speedy"]
         lines.append(f"| {name} | {cell('speedy')} | {cell('keep-right')} | {cell('cautious')} | "
-                     + " | ".join("yes" if o[k] else "no" for k in ("speed", "speedy speed highest", "headway",
-                                                                     "right_lane")) + " |")
+                     f"{w['speedy']['v_drive']:.1f} / {w['keep-right']['v_drive']:.1f} / {w['cautious']['v_drive']:.1f} | "
+                     + " | ".join("-" if (k == "preferred speed" and not quad) else "yes" if o[k] else "no"
+                                  for k in ("speed", "preferred speed", "long-run speed", "headway", "right_lane"))
+                     + " |")
     n = len(res["variants"])
     if a.smoke:
         sys.path.insert(0, str(ROOT / "bench"))
@@ -158,8 +241,20 @@ def main() -> None:
         print("\n".join(lines))
         return
     lines.append("")
+    lines.append("Profile log-likelihood of the speed weight (baseline MDP): drop [nats, summed over each style's "
+                 "demonstrations] below the maximum when the speed weight is fixed at the column's value and the "
+                 "other weights re-fitted; above 1.92 the value is rejected at 5% under this model:\n")
+    lines.append("| style | demonstrations | fitted speed weight | " + " | ".join(f"{g:+g}" for g in PROFILE_GRID) + " |")
+    lines.append("|---|---|---|" + "---|" * len(PROFILE_GRID))
+    for st in ("speedy", "keep-right", "cautious"):
+        q = prof[st]
+        lines.append(f"| {st} | {q['demonstrations']} | {q['speed_weight']:+.2f} | "
+                     + " | ".join(f"{q['drop_nats'][f'{g:g}']:.1f}" for g in PROFILE_GRID) + " |")
+    lines.append("")
     lines.append(f"all three orders in {sum(all(v['order'][k] for k in ('speed', 'headway', 'right_lane')) for v in res['variants'].values())} "
-                 f"of {n} variants; speed in {sum(v['order']['speed'] for v in res['variants'].values())} of {n}")
+                 f"of {n} variants; speed weight in {sum(v['order']['speed'] for v in res['variants'].values())} of {n}; "
+                 f"long-run speed in {sum(v['order']['long-run speed'] for v in res['variants'].values())} of {n}; "
+                 f"recorded mean speed [m/s]: " + ", ".join(f"{k} {v['recorded_mean']:.1f}" for k, v in sorted(own.items())))
     md = "\n".join(lines) + "\n"
     RESULTS.mkdir(parents=True, exist_ok=True)
     stem = "passive_mdp" + ("_quick" if a.quick else "")

@@ -113,6 +113,15 @@ def weights(fits) -> dict:
     return {k: {n: round(v, 3) for n, v in f.reward.weight_dict().items()} for k, f in fits.items()}
 
 
+def mdp_checks(fits) -> dict:
+    """The MDP route's passive-data verdicts per group: speed_check (long-run speeds) and unsupported_weights."""
+    out = {}
+    for k, f in fits.items():
+        if "speed_check" in f.extra:
+            out[k] = {**f.extra["speed_check"], "unsupported_weights": f.extra.get("unsupported_weights", [])}
+    return out
+
+
 def check_order(w: dict, orders: list[tuple[str, list[str]]]) -> dict:
     """For each (feature, styles from highest to lowest expected), whether the weights are in that order."""
     out = {}
@@ -145,6 +154,8 @@ def part_sumo(quick: bool, *, cached: bool = True, methods: tuple[str, ...] = ("
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
                        "cpu_seconds": round(time.process_time() - c, 1),
                        "dynamics_from": next(iter(fits.values())).extra.get("dynamics_from")}
+        if method != "sampled":
+            res[method]["checks"] = mdp_checks(fits)
         if "headway_clip" in next(iter(fits.values())).extra:
             res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
     return res
@@ -165,6 +176,8 @@ def part_highway(quick: bool) -> dict:
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
                        "cpu_seconds": round(time.process_time() - c, 1)}
+        if method != "sampled":
+            res[method]["checks"] = mdp_checks(fits)
         if "headway_clip" in next(iter(fits.values())).extra:
             res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
     return res
@@ -267,7 +280,8 @@ def part_bayes(quick: bool) -> dict:
                        "cpu_seconds": round(time.process_time() - c, 1), "settings": kw,
                        "unsupported_weights": {k: f.extra.get("unsupported_weights", []) for k, f in fits.items()},
                        "forced_share_of_slower": {k: round(f.extra["passive"]["forced_share_of_slower"], 3)
-                                                  for k, f in fits.items()}}
+                                                  for k, f in fits.items()},
+                       "checks": mdp_checks(fits)}
     return res
 
 
@@ -377,11 +391,15 @@ def markdown(r: dict) -> str:
                 lines.append(f"\nheadway clip chosen: {p[method]['headway_clip']['chosen_s']:g} s (mean log-likelihood "
                              "per decision by clip: " + ", ".join(f"{k} s {v:.4f}" for k, v in
                                                                   p[method]["headway_clip"]["loglik_per_decision_by_clip"].items()) + ")")
-            if "unsupported_weights" in p[method]:
-                lines.append("\nunsupported_weights: " + "; ".join(f"{k} {v}" for k, v in
-                                                                    p[method]["unsupported_weights"].items())
-                             + " (forced share of SLOWER: " + ", ".join(f"{k} {v:.0%}" for k, v in
-                                                                         p[method]["forced_share_of_slower"].items()) + ")")
+            if p[method].get("checks"):
+                lines.append("\nspeed_check, long-run speed [m/s] in the shared world model of the learned policy / of "
+                             "the group's own decisions (supported?); unsupported_weights: " + "; ".join(
+                                 f"{k} {c['learned_long_run_m_s']:.1f} / {c['empirical_long_run_m_s']:.1f} "
+                                 f"({'yes' if c['supported'] else 'NO'}) {c['unsupported_weights']}"
+                                 for k, c in sorted(p[method]["checks"].items())))
+            if "forced_share_of_slower" in p[method]:
+                lines.append("\nforced share of SLOWER: " + ", ".join(
+                    f"{k} {v:.0%}" for k, v in p[method]["forced_share_of_slower"].items()))
             lines.append("")
     if "headway" in r:
         for name, p in r["headway"].items():

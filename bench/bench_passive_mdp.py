@@ -17,6 +17,8 @@ vehicle, in variants that each address one suspected cause of the reversed speed
   still count for the transitions);
 * ``speed by headway``: the world model's speed outcome of an action depends on the headway bin
   (``build_driving_mdp(speed_by_headway=True)``): a forced deceleration is the world's, not the driver's;
+* ``open ends``: the lowest and highest speed bins are open (``Discretisation.open_ends``, ``fit
+  --open-speed-ends``): a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration;
 * combinations.
 
 For each: do the speed, headway and right-lane weights order the styles as the vTypes do? And where does each
@@ -26,7 +28,7 @@ row ``own decisions`` is no fit: each style's recorded action frequencies per st
 speed level at all.
 
     nice .venv/bin/python bench/bench_passive_mdp.py            # bench/results/passive_mdp.{json,md}
-    nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, four variants
+    nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, eleven variants
 """
 
 from __future__ import annotations
@@ -68,7 +70,7 @@ def recording(quick: bool) -> pd.DataFrame:
 
 
 def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False,
-            quadratic: bool = False, free: bool = False, speed_by_headway: bool = False):
+            quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool = False):
     d = df
     if period > 1:
         d = df[np.round(df["t"].to_numpy(float)).astype(int) % period == 0].copy()
@@ -79,7 +81,8 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
         d["action"] = a.mask((a == "SLOWER").fillna(False) & forced_mask(d), "IDLE")
     lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
     disc = Discretisation(speeds=tuple(float(v) for v in np.round(np.linspace(lo, hi, bins), 1)),
-                          lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing)
+                          lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing,
+                          open_ends=open_ends)
     feats = DEFAULT_FEATURES + (("speed_sq",) if quadratic else ())
     model = build_driving_mdp([d], disc=disc, features=feats, speed_by_headway=speed_by_headway)
     demo = d
@@ -111,7 +114,7 @@ def own_decisions(df: pd.DataFrame) -> dict:
             for k, part in df.groupby("style")}
 
 
-def profile(df: pd.DataFrame, grid: tuple[float, ...]) -> dict:
+def profile(df: pd.DataFrame, grid: tuple[float, ...], *, open_ends: bool = False) -> dict:
     """Profile log-likelihood of each style's speed weight on the baseline MDP: the weight fixed at each grid
     value, every other weight re-fitted (L-BFGS-B with the speed weight's bounds pinned). Reported as the drop
     [nats, summed over the style's demonstrations] below the unconstrained maximum: a drop above 1.92 (chi-square,
@@ -122,7 +125,7 @@ def profile(df: pd.DataFrame, grid: tuple[float, ...]) -> dict:
     from drive_irl.irl.maxent import maxent_objective
     from drive_irl.mdp.driving import to_demonstrations
 
-    disc = discretisation_for(df)
+    disc = discretisation_for(df, open_speed_ends=open_ends)
     model = build_driving_mdp([df], disc=disc)
     mdp = model.mdp
     k_speed = list(mdp.feature_names).index("speed")
@@ -148,7 +151,7 @@ def profile(df: pd.DataFrame, grid: tuple[float, ...]) -> dict:
     return out
 
 
-PROFILE_GRID = (-3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0)
+PROFILE_GRID = (-7.0, -5.0, -3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0)
 
 
 def orders(w: dict) -> dict:
@@ -175,9 +178,14 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("quadratic, intended", {"quadratic": True, "intended": True}), ("free", {"free": True}),
             ("quadratic, free", {"quadratic": True, "free": True}), ("speed by headway", {"speed_by_headway": True}),
             ("speed by headway, intended", {"speed_by_headway": True, "intended": True}),
-            ("speed by headway, intended, quadratic", {"speed_by_headway": True, "intended": True, "quadratic": True})]
+            ("speed by headway, intended, quadratic", {"speed_by_headway": True, "intended": True, "quadratic": True}),
+            ("open ends", {"open_ends": True}), ("open ends, intended", {"open_ends": True, "intended": True}),
+            ("open ends, bins 9", {"open_ends": True, "bins": 9}), ("open ends, closing", {"open_ends": True, "closing": True}),
+            ("open ends, quadratic, intended", {"open_ends": True, "quadratic": True, "intended": True}),
+            ("open ends, speed by headway, intended", {"open_ends": True, "speed_by_headway": True, "intended": True}),
+            ("open ends, period 3", {"open_ends": True, "period": 3})]
 QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
-         "free", "speed by headway, intended, quadratic"]
+         "free", "speed by headway, intended, quadratic", "open ends", "open ends, intended", "open ends, closing"]
 #: ``--smoke`` (``make bench-quick``; ``--quick``'s table is cited by docs/real_recordings.md): the test slice, one
 #: variant (the fit of every style), only bench/results/quick/passive_mdp.json
 SMOKE = ["baseline"]
@@ -185,7 +193,7 @@ SMOKE = ["baseline"]
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="the 95-vehicle test slice, four variants")
+    ap.add_argument("--quick", action="store_true", help="the 95-vehicle test slice, eleven variants")
     ap.add_argument("--smoke", action="store_true",
                     help=f"make bench-quick's run: the test slice, variants {SMOKE}; writes only "
                          "bench/results/quick/passive_mdp.json")
@@ -204,7 +212,8 @@ def main() -> None:
     res["own_decisions"] = own = own_decisions(df)
     if not a.smoke:
         t, c = time.perf_counter(), time.process_time()
-        res["profile"] = prof = profile(df, PROFILE_GRID)
+        res["profile"] = profile(df, PROFILE_GRID)
+        res["profile_open_ends"] = profile(df, PROFILE_GRID, open_ends=True)
         res["profile_wall_s"], res["profile_cpu_s"] = round(time.perf_counter() - t, 1), round(time.process_time() - c, 1)
     lines = [(f"MDP route (maxent, transitions from all {res['vehicles']} vehicles), weights speed / headway / "
               "right_lane per style, the long-run speed [m/s] of each learned policy in the shared world model, "
@@ -241,15 +250,19 @@ def main() -> None:
         print("\n".join(lines))
         return
     lines.append("")
-    lines.append("Profile log-likelihood of the speed weight (baseline MDP): drop [nats, summed over each style's "
-                 "demonstrations] below the maximum when the speed weight is fixed at the column's value and the "
-                 "other weights re-fitted; above 1.92 the value is rejected at 5% under this model:\n")
-    lines.append("| style | demonstrations | fitted speed weight | " + " | ".join(f"{g:+g}" for g in PROFILE_GRID) + " |")
-    lines.append("|---|---|---|" + "---|" * len(PROFILE_GRID))
-    for st in ("speedy", "keep-right", "cautious"):
-        q = prof[st]
-        lines.append(f"| {st} | {q['demonstrations']} | {q['speed_weight']:+.2f} | "
-                     + " | ".join(f"{q['drop_nats'][f'{g:g}']:.1f}" for g in PROFILE_GRID) + " |")
+    for key, what in (("profile", "baseline MDP"), ("profile_open_ends", "open speed ends")):
+        prof = res[key]
+        lines.append(f"Profile log-likelihood of the speed weight ({what}): drop [nats, discounted as the fit's "
+                     "objective, summed over each style's demonstrations] below the maximum when the speed weight is "
+                     "fixed at the column's value and the other weights re-fitted; above 1.92 the value is rejected at "
+                     "5% under this model:\n")
+        lines.append("| style | demonstrations | fitted speed weight | " + " | ".join(f"{g:+g}" for g in PROFILE_GRID) + " |")
+        lines.append("|---|---|---|" + "---|" * len(PROFILE_GRID))
+        for st in ("speedy", "keep-right", "cautious"):
+            q = prof[st]
+            lines.append(f"| {st} | {q['demonstrations']} | {q['speed_weight']:+.2f} | "
+                         + " | ".join(f"{q['drop_nats'][f'{g:g}']:.1f}" for g in PROFILE_GRID) + " |")
+        lines.append("")
     lines.append("")
     lines.append(f"all three orders in {sum(all(v['order'][k] for k in ('speed', 'headway', 'right_lane')) for v in res['variants'].values())} "
                  f"of {n} variants; speed weight in {sum(v['order']['speed'] for v in res['variants'].values())} of {n}; "

@@ -168,10 +168,11 @@ def part_highway(quick: bool) -> dict:
     res = {"episodes": int(df["episode"].nunique()), "vehicles": int(demos.groupby(["episode", "vehicle"]).ngroups),
            "styles": HIGHWAY_STYLES}
     orders = [("speed", ["hurried", "calm"]), ("headway", ["calm", "hurried"])]
-    for method in ("maxent", "sampled"):
+    for method in ("maxent", "maxent_open", "sampled"):
         t = time.perf_counter()
         c = time.process_time()
-        fits, _ = fit_table(df, method=method, group_by="style")
+        fits, _ = fit_table(df, method=method.split("_")[0], group_by="style",
+                            **({"open_speed_ends": True} if method.endswith("_open") else {}))
         fits.pop("ego", None)
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
@@ -272,9 +273,11 @@ def part_bayes(quick: bool) -> dict:
     orders = [("speed", ["speedy", "keep-right", "cautious"]), ("headway", ["cautious", "keep-right", "speedy"]),
               ("right_lane", ["keep-right", "cautious"]), ("right_lane", ["keep-right", "speedy"])]
     res = {"scenario": "motorway slice", "vehicles": int(df["vehicle"].nunique())}
-    for method, kw in (("maxent", {}), ("bayesian", {"samples": 200 if quick else 1000, "chains": 2})):
+    chain = {"samples": 200 if quick else 1000, "chains": 2}
+    for method, kw in (("maxent", {}), ("bayesian", chain), ("maxent_open", {"open_speed_ends": True}),
+                       ("bayesian_open", {**chain, "open_speed_ends": True})):
         t, c = time.perf_counter(), time.process_time()
-        fits, _ = fit_table(df, method=method, group_by="style", **kw)
+        fits, _ = fit_table(df, method=method.split("_")[0], group_by="style", **kw)
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
                        "cpu_seconds": round(time.process_time() - c, 1), "settings": kw,
@@ -374,12 +377,13 @@ def markdown(r: dict) -> str:
             continue
         p = r[key]
         lines.append(f"### {title} ({p.get('scenario', '')} {p.get('vehicles', '')} vehicles)\n")
-        for method in ("maxent", "sampled", "bayesian"):
+        for method in ("maxent", "maxent_open", "sampled", "bayesian", "bayesian_open"):
             if method not in p:
                 continue
             w = p[method]["weights"]
             feats = list(next(iter(w.values())))
-            lines.append(f"`{method}` ({p[method]['seconds']} s wall, {p[method].get('cpu_seconds', '?')} CPU s):\n")
+            label = f"`{method.split('_')[0]}`" + (", `--open-speed-ends`" if method.endswith("_open") else "")
+            lines.append(f"{label} ({p[method]['seconds']} s wall, {p[method].get('cpu_seconds', '?')} CPU s):\n")
             lines.append("| style | " + " | ".join(feats) + " |")
             lines.append("|---|" + "---|" * len(feats))
             for s, ws in sorted(w.items()):

@@ -87,8 +87,13 @@ class GroupFit:
         return cosine(self.reward.weights, np.array([self.true_weights.get(n, 0.0) for n in names]))
 
 
-def discretisation_for(df: pd.DataFrame) -> Discretisation:
-    """The discretisation recorded in the table's metadata (highway-env scenarios), else one fitted to the data."""
+def discretisation_for(df: pd.DataFrame, *, open_speed_ends: bool = False) -> Discretisation:
+    """The discretisation recorded in the table's metadata (highway-env scenarios), else one fitted to the data.
+
+    ``open_speed_ends`` (a grid fitted to the data only): the lowest and highest speed bins are open, so that a
+    recorded FASTER in the top bin or SLOWER in the bottom one still costs an acceleration
+    (:attr:`~drive_irl.mdp.driving.Discretisation.open_ends`).
+    """
     meta = get_meta(df)
     sc = meta.get("scenario") or {}
     if "discretisation" in sc:
@@ -97,7 +102,7 @@ def discretisation_for(df: pd.DataFrame) -> Discretisation:
     speeds = df["speed"].to_numpy(dtype=float)
     lo, hi = np.nanpercentile(speeds, [5, 95]) if len(speeds) else (15.0, 35.0)
     grid = tuple(float(v) for v in np.round(np.linspace(lo, max(hi, lo + 1.0), 5), 1))
-    return Discretisation(speeds=grid, lanes=max(lanes, 1), side_lanes=has_side_gaps(df))
+    return Discretisation(speeds=grid, lanes=max(lanes, 1), side_lanes=has_side_gaps(df), open_ends=open_speed_ends)
 
 
 def dynamics_model(
@@ -175,6 +180,7 @@ def fit_table(
     holdout: float | None = None,
     split_seed: int = 0,
     candidates: Any = None,
+    open_speed_ends: bool = False,
     **method_kwargs: Any,
 ) -> tuple[dict[str, GroupFit], DrivingMDP | None]:
     """Learn one reward per group of a trajectory table.
@@ -201,6 +207,10 @@ def fit_table(
         Held-out vehicles to measure prediction on (``GroupFit.extra["test"]``).
     holdout : float, optional
         Instead of ``test``: hold out this share of the vehicles (split by vehicle with ``split_seed``).
+    open_speed_ends : bool
+        MDP methods, speed grid fitted to the data: open lowest and highest speed bins (see
+        :func:`discretisation_for`). On the SUMO motorway it orders the speed weights of the three vTypes, which
+        closed ends reverse, but loses their headway order (``docs/real_recordings.md``); not the default.
 
     Returns
     -------
@@ -239,7 +249,7 @@ def fit_table(
     demos_df = df[df["style"] != EXPLORE_STYLE]
     if demos_df.empty:
         raise DriveIRLError(f"{source}: no demonstrations (every row has style '{EXPLORE_STYLE}')")
-    disc = model.disc if model is not None else discretisation_for(df)
+    disc = model.disc if model is not None else discretisation_for(df, open_speed_ends=open_speed_ends)
     dyn_source = "given model"
     if model is None:
         model, dyn_source = dynamics_model(df, disc, dynamics=dynamics, features=features, discount=discount)

@@ -77,6 +77,11 @@ def register(reg) -> None:
                    help="sampled: time headways above S seconds count as S in the headway feature; 'auto' (default): "
                         "the most likely of 1, 1.5, 2, 3, 4, 6 s on the training vehicles, one for all groups")
     p.add_argument("--dynamics", default=None, help="extra trajectory table for the transition estimate")
+    p.add_argument("--open-speed-ends", action="store_true",
+                   help="maxent/bayesian/deep on a table without a scenario grid: open lowest and highest speed bins, "
+                        "so that a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration; "
+                        "on the SUMO motorway it orders the vTypes' speed weights but not their headway weights "
+                        "(docs/real_recordings.md)")
     p.add_argument("--discount", type=float, default=0.9,
                    help="discount factor of the driving MDP, in (0, 1) (default 0.9, the experts' planner's)")
     p.add_argument("--l2", default=None,
@@ -222,6 +227,9 @@ def _fit(a) -> int:
     finite_float("--target-accept", a.target_accept, min=0.0, max=1.0, min_open=True, max_open=True)
     nonneg_int("--seed", a.seed)
 
+    if a.open_speed_ends and a.method == "sampled":
+        raise DriveIRLError("--open-speed-ends is an option of the driving MDP (--method maxent, bayesian or deep); "
+                            "--method sampled has no speed grid")
     if a.test and a.holdout is not None:
         raise DriveIRLError("give --test or --holdout, not both")
     if a.holdout is not None:
@@ -285,7 +293,7 @@ def _fit(a) -> int:
                                                 headway_clip=a.headway_clip)}
     fits, model = fit_table(df, method=a.method, group_by=group_by, dynamics=dyn, discount=a.discount, l2=l2,
                             source=str(a.demos), progress=progress, test=test, holdout=a.holdout, split_seed=a.seed,
-                            **kwargs)
+                            open_speed_ends=a.open_speed_ends, **kwargs)
     for b in bars.values():
         b.close()
     out.mkdir(parents=True, exist_ok=True)

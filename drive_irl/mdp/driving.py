@@ -79,6 +79,14 @@ class Discretisation:
         Add the closing flag to the state (needs ``leader_speed`` in the tables).
     closing_speed : float
         Speed excess over the leader [m/s] above which the ego is closing on it.
+    open_ends : bool
+        Whether the lowest and highest speeds are open bins (a grid fitted to a recording's speed percentiles: the
+        speeds beyond them fall into them). Then FASTER in the top bin and SLOWER in the bottom one still cost an
+        acceleration (``accel`` feature), as the recorded action was read off a real speed change. Closed (the
+        default: highway-env's target speeds), FASTER at the top speed does nothing and costs nothing. With closed
+        ends on a recording, a FASTER in the top bin would be an IDLE without its rare chance of slowing down,
+        for free: a softmax policy can make the drivers who sit in the top bin and rarely accelerate there (the
+        SUMO motorway's speedy) likely only by a negative speed weight.
     """
 
     speeds: tuple[float, ...] = (15.0, 20.0, 25.0, 30.0, 35.0)
@@ -90,6 +98,7 @@ class Discretisation:
     side_rear_gap: float = 5.0
     closing: bool = False
     closing_speed: float = 2.5
+    open_ends: bool = False
 
     @property
     def n_speeds(self) -> int:
@@ -306,7 +315,8 @@ def state_features(disc: Discretisation, names: Sequence[str] = DEFAULT_FEATURES
                 "gap": 1.0 if h == disc.n_headway - 1 else min(hw[h] * speed, GAP_CLIP) / GAP_CLIP,
                 "collision": 0.0,
                 "lane_change": float((a == A_LEFT and l < disc.lanes - 1) or (a == A_RIGHT and l > 0)),
-                "accel": float((a == A_FASTER and v < disc.n_speeds - 1) or (a == A_SLOWER and v > 0))
+                "accel": float((a == A_FASTER and (v < disc.n_speeds - 1 or disc.open_ends))
+                               or (a == A_SLOWER and (v > 0 or disc.open_ends)))
                 * min(step / disc.decision_period, ACCEL_CLIP) / ACCEL_CLIP,
             }
             f[s, a] = [vals[n] for n in names]

@@ -283,3 +283,15 @@ def test_speed_by_headway_lets_the_leader_set_the_speed_outcome():
             assert down_close > 0.8 and down_free < 0.2
         else:
             assert down_close == pytest.approx(down_free)
+
+
+def test_open_speed_ends_keep_the_accel_cost_of_edge_speed_changes():
+    closed = Discretisation(speeds=(20.0, 25.0), lanes=1)
+    opened = Discretisation(speeds=(20.0, 25.0), lanes=1, open_ends=True)
+    k = list(DEFAULT_FEATURES).index("accel")
+    top, bottom = closed.index(1, 0, 0), closed.index(0, 0, 0)
+    f_c, f_o = state_features(closed)[..., k], state_features(opened)[..., k]
+    faster, slower = ACTIONS.index("FASTER"), ACTIONS.index("SLOWER")
+    assert f_c[top, faster] == 0.0 and f_c[bottom, slower] == 0.0  # highway-env: FASTER at the top does nothing
+    assert f_o[top, faster] == f_o[bottom, faster] > 0 and f_o[bottom, slower] == f_o[top, slower] > 0
+    assert Discretisation.from_dict(opened.to_dict()) == opened

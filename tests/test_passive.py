@@ -98,3 +98,33 @@ def test_empirical_policy_is_the_demonstrations_action_frequencies():
     other = disc.index(1, 0, disc.n_headway - 1)
     assert np.allclose(pi[other], marg)
     assert np.allclose(pi.sum(axis=1), 1.0)
+
+
+def test_open_speed_ends_order_the_motorway_speed_weights(tmp_path):
+    """With closed speed-grid ends a recorded FASTER in the top bin is a free IDLE (no accel cost, same outcome),
+    and on the whole motorway speedy -- a third of its steps in the top bin, rarely accelerating there -- gets the
+    lowest speed weight (``bench/bench_passive_mdp.py``; this 60-s slice happens to be ordered either way). With
+    ``--open-speed-ends`` the speed weights follow the vTypes' speedFactors (speedy > keep-right > cautious), and
+    so do the long-run speeds of the learned policies; the headway order is not claimed (it is lost)."""
+    df = read_table(DATA / "motorway_slice_sumo.parquet")
+    path = tmp_path / "slice.parquet"
+    df[df["t"] < 480].to_parquet(path)
+    out = tmp_path / "fit"
+    assert main(["fit", "--demos", str(path), "--group-by", "style", "--out", str(out), "--open-speed-ends"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    g = s["groups"]
+    w = {k: g[k]["weights"]["speed"] for k in ("speedy", "keep-right", "cautious")}
+    assert w["speedy"] > w["keep-right"] > w["cautious"]
+    lr = {k: g[k]["speed_check"]["learned_long_run_m_s"] for k in w}
+    assert lr["speedy"] > lr["keep-right"] > lr["cautious"]
+    assert s["groups"]["speedy"]["unsupported_weights"]  # ordered, but still far below speedy's own level
+
+
+def test_open_speed_ends_is_refused_for_sampled(tmp_path, capsys):
+    df = read_table(DATA / "motorway_slice_sumo.parquet")
+    path = tmp_path / "slice.parquet"
+    df[df["t"] < 100].to_parquet(path)
+    assert main(["fit", "--demos", str(path), "--method", "sampled", "--open-speed-ends",
+                 "--out", str(tmp_path / "fit")]) == 2
+    assert "--open-speed-ends is an option of the driving MDP" in capsys.readouterr().err
+    assert not (tmp_path / "fit").exists()

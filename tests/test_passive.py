@@ -64,9 +64,11 @@ def test_bayesian_fit_carries_the_same_passive_flags(tmp_path):
     """Slow (HMC chains; ~20 s idle): the fast sibling is the maxent test above, whose flag code (the MDP route's
     loop in ``fitting.fit_table``) is the same for both methods.
 
-    ``--method bayesian`` has the MDP route's transitions and likelihood, so the same confound: its summary names
-    the same unsupported weights as maxent's (``bench/bench_real_recordings.py --part bayes`` measures the weights).
-    The first 60 s of the slice (1489 rows, a short chain): speedy 61% and keep-right 42% of SLOWER forced."""
+    ``--method bayesian`` has the MDP route's transitions and likelihood, so its summary carries the same
+    ``passive`` measurement and the same predictive ``speed_check`` of its posterior-mean reward; a group's speed
+    and accel weights are flagged exactly when that reward's long-run speed misses the group's own by more than
+    the tolerance. The first 60 s of the slice (1489 rows, a short chain): speedy 61% and keep-right 42% of SLOWER
+    forced; the short chain's prior-shrunk posterior mean of cautious drives 4 m/s too fast (flagged)."""
     df = read_table(DATA / "motorway_slice_sumo.parquet")
     path = tmp_path / "slice.parquet"
     df[df["t"] < 360].to_parquet(path)
@@ -74,11 +76,14 @@ def test_bayesian_fit_carries_the_same_passive_flags(tmp_path):
     assert main(["fit", "--demos", str(path), "--group-by", "style", "--method", "bayesian", "--samples", "20",
                  "--chains", "2", "--out", str(out)]) == 0
     g = json.loads((out / "summary.json").read_text())["groups"]
-    assert g["speedy"]["unsupported_weights"] == ["speed", "accel"]
-    assert g["keep-right"]["unsupported_weights"] == ["speed", "accel"]
-    assert "unsupported_weights" not in g["cautious"]
+    for k in ("speedy", "keep-right", "cautious"):
+        sc = g[k]["speed_check"]
+        assert ("unsupported_weights" in g[k]) == (abs(sc["miss_m_s"]) > sc["tolerance_m_s"])
+        assert g[k].get("unsupported_weights", ["speed", "accel"]) == ["speed", "accel"]
     assert g["speedy"]["passive"]["forced_share_of_slower"] > 0.5
     assert g["speedy"]["dynamics_from"].startswith("every vehicle of the recording")
+    emp = {k: g[k]["speed_check"]["empirical_long_run_m_s"] for k in ("speedy", "keep-right", "cautious")}
+    assert emp["speedy"] > emp["keep-right"] > emp["cautious"]
 
 
 def test_empirical_policy_is_the_demonstrations_action_frequencies():

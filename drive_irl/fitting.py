@@ -56,8 +56,10 @@ PASSIVE_WARNING = (
     "passive recording: the transitions were estimated from the recorded drivers' own choices (no exploration rows, "
     "no --dynamics table). Their meta-actions are read off their speed changes, so braking forced by the traffic "
     "ahead counts as a choice and the weights of speed and acceleration are confounded with the traffic (on the "
-    "SUMO motorway the speed weights come out in the reverse order of the vTypes' speed factors); the headway and "
-    "right-lane weights were ordered correctly there. Prefer --method sampled, which needs no transitions.")
+    "SUMO motorway the speed weights come out in the reverse order of the vTypes' speed factors; --open-speed-ends "
+    "orders them but loses the headway order); the headway and right-lane weights were ordered correctly there. "
+    "Each group's speed_check says whether its reward drives at the group's speed. Prefer --method sampled, which "
+    "needs no transitions.")
 
 
 @dataclass

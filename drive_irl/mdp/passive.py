@@ -7,11 +7,15 @@ route (:mod:`drive_irl.fitting`) reads both as a preference. On the shipped SUMO
 ``SLOWER`` steps (18% of its steps) were taken less than 2 s behind a leader it was not clearly slower than,
 against 0.6% of cautious's, and the MDP route gave speedy the *lowest* speed weight.
 
-:func:`forced_braking` measures this per group so that a fit can say which of its weights the data cannot support
-(the per-group warning of :func:`drive_irl.fitting.fit_table`). Relabelling those steps as the driver's intended
-``IDLE`` (the deceleration becomes the world's stochastic transition), finer speed bins, longer decision periods
-and a closing flag in the state were tried on the motorway (``bench/bench_passive_mdp.py``); none orders the
-speed weights of all three vTypes robustly, so the fit warns instead of relabelling.
+:func:`forced_braking` measures this per group. Whether a fit's speed weight can be read as a preference is
+decided by a predictive check instead (:func:`speed_check`, used by :func:`drive_irl.fitting.fit_table`): the
+group's own decisions (:func:`empirical_policy`), run in the shared world model, settle at the group's speed in
+the vTypes' order -- the level *is* in the decisions -- while the learned reward's soft-optimal policy may not;
+where it misses, the speed and accel weights are named unsupported. Relabelling forced steps as the driver's
+intended ``IDLE``, finer speed bins, longer decision periods, a closing flag, a quadratic speed reward, leaving the
+constrained decisions out, a headway-dependent speed outcome and open speed-grid ends were measured on the
+motorway (``bench/bench_passive_mdp.py``): open ends order the speed weights (the closed top bin made FASTER a
+free IDLE there), but no variant orders speed, headway and right lane together.
 """
 
 from __future__ import annotations

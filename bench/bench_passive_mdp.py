@@ -19,6 +19,7 @@ vehicle, in variants that each address one suspected cause of the reversed speed
   (``build_driving_mdp(speed_by_headway=True)``): a forced deceleration is the world's, not the driver's;
 * ``open ends``: the lowest and highest speed bins are open (``Discretisation.open_ends``, ``fit
   --open-speed-ends``): a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration;
+  ``open top only`` / ``open bottom only``: one end (a diagnostic: which end moves which weight);
 * combinations.
 
 For each: do the speed, headway and right-lane weights order the styles as the vTypes do? And where does each
@@ -28,7 +29,7 @@ row ``own decisions`` is no fit: each style's recorded action frequencies per st
 speed level at all.
 
     nice .venv/bin/python bench/bench_passive_mdp.py            # bench/results/passive_mdp.{json,md}
-    nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, eleven variants
+    nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, thirteen variants
 """
 
 from __future__ import annotations
@@ -70,7 +71,7 @@ def recording(quick: bool) -> pd.DataFrame:
 
 
 def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False,
-            quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool = False):
+            quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool | str = False):
     d = df
     if period > 1:
         d = df[np.round(df["t"].to_numpy(float)).astype(int) % period == 0].copy()
@@ -82,9 +83,20 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
     lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
     disc = Discretisation(speeds=tuple(float(v) for v in np.round(np.linspace(lo, hi, bins), 1)),
                           lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing,
-                          open_ends=open_ends)
+                          open_ends=open_ends is True)
     feats = DEFAULT_FEATURES + (("speed_sq",) if quadratic else ())
     model = build_driving_mdp([d], disc=disc, features=feats, speed_by_headway=speed_by_headway)
+    if open_ends in ("top", "bottom"):  # diagnostic: open one end only (FASTER in the top / SLOWER in the bottom bin)
+        from dataclasses import replace
+
+        from drive_irl.mdp.driving import state_features
+
+        opened = state_features(replace(disc, open_ends=True), feats)
+        v = np.array([disc.unravel(x)[0] for x in range(disc.n_states - 1)] + [-1])
+        rows, act = (v == disc.n_speeds - 1, 3) if open_ends == "top" else (v == 0, 4)
+        F = model.mdp.features.copy()
+        F[rows, act] = opened[rows, act]
+        model = replace(model, mdp=replace(model.mdp, features=F))
     demo = d
     if free:  # decisions taken behind a close leader are not the driver's to choose: condition them out
         demo = d.copy()
@@ -183,9 +195,11 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("open ends, bins 9", {"open_ends": True, "bins": 9}), ("open ends, closing", {"open_ends": True, "closing": True}),
             ("open ends, quadratic, intended", {"open_ends": True, "quadratic": True, "intended": True}),
             ("open ends, speed by headway, intended", {"open_ends": True, "speed_by_headway": True, "intended": True}),
-            ("open ends, period 3", {"open_ends": True, "period": 3})]
+            ("open ends, period 3", {"open_ends": True, "period": 3}),
+            ("open top only", {"open_ends": "top"}), ("open bottom only", {"open_ends": "bottom"})]
 QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
-         "free", "speed by headway, intended, quadratic", "open ends", "open ends, intended", "open ends, closing"]
+         "free", "speed by headway, intended, quadratic", "open ends", "open ends, intended", "open ends, closing",
+         "open top only", "open bottom only"]
 #: ``--smoke`` (``make bench-quick``; ``--quick``'s table is cited by docs/real_recordings.md): the test slice, one
 #: variant (the fit of every style), only bench/results/quick/passive_mdp.json
 SMOKE = ["baseline"]
@@ -193,7 +207,7 @@ SMOKE = ["baseline"]
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="the 95-vehicle test slice, eleven variants")
+    ap.add_argument("--quick", action="store_true", help="the 95-vehicle test slice, thirteen variants")
     ap.add_argument("--smoke", action="store_true",
                     help=f"make bench-quick's run: the test slice, variants {SMOKE}; writes only "
                          "bench/results/quick/passive_mdp.json")

@@ -49,8 +49,8 @@ sys.path.insert(0, str(ROOT))
 from drive_irl.features.driving import DEFAULT_FEATURES, preferred_speed
 from drive_irl.fitting import fit_table
 from drive_irl.mdp.driving import Discretisation, build_driving_mdp, long_run_speed
-from drive_irl.mdp.tabular import soft_value_iteration
 from drive_irl.mdp.passive import forced_mask
+from drive_irl.mdp.tabular import soft_value_iteration
 from drive_irl.schema import read_table, write_table
 from drive_irl.sources.sumo import infer_actions
 
@@ -146,13 +146,17 @@ def profile(df: pd.DataFrame, grid: tuple[float, ...], *, open_ends: bool = Fals
         demos = to_demonstrations(part, disc)
         n = len(demos)
 
-        def best(fixed: float | None) -> tuple[float, float]:
+        def best(fixed: float | None, demos=demos, n=n) -> tuple[float, float]:
             bounds = [(None, None)] * mdp.n_features
             x0 = np.zeros(mdp.n_features)
             if fixed is not None:
                 bounds[k_speed] = (fixed, fixed)
                 x0[k_speed] = fixed
-            f = lambda th: tuple(-x for x in maxent_objective(mdp, demos, th, l2=1e-3)[:2])  # noqa: E731
+
+            def f(th: np.ndarray) -> tuple[float, np.ndarray]:
+                val, grad, _ = maxent_objective(mdp, demos, th, l2=1e-3)
+                return -val, -grad
+
             r = scipy.optimize.minimize(f, x0, jac=True, method="L-BFGS-B", bounds=bounds,
                                         options={"maxiter": 300, "gtol": 1e-7})
             return -float(r.fun) * n, float(r.x[k_speed])

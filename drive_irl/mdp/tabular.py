@@ -416,7 +416,7 @@ def long_run_distribution(
     numpy.ndarray, shape (S,)
         Sums to 1 (0 on ``exclude``). Iterates of a periodic chain are averaged (Cesaro) so that it converges.
     """
-    S, A = mdp.n_states, mdp.n_actions
+    S = mdp.n_states
     keep = np.ones(S, bool) if exclude is None else ~np.asarray(exclude, bool)
     d = (mdp.p0 if p0 is None else np.asarray(p0, dtype=float)) * keep
     if d.sum() <= 0:

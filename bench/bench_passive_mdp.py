@@ -11,12 +11,25 @@ vehicle, in variants that each address one suspected cause of the reversed speed
 * ``closing``: the closing-on-the-leader flag in the state;
 * ``bins N``: N speed bins (a FASTER step changes the speed by ~1 m/s, a 5-bin grid step is ~5 m/s);
 * ``period P``: decisions every P s (rows subsampled, actions re-derived over P s), so one step moves a bin;
+* ``quadratic``: ``speed_sq`` beside ``speed``, so that a reward can prefer a speed (its peak,
+  ``drive_irl.features.driving.preferred_speed``, is the reported preference);
+* ``free``: the decisions taken behind a close leader (``forced_mask``) left out of the likelihood (their rows
+  still count for the transitions);
+* ``speed by headway``: the world model's speed outcome of an action depends on the headway bin
+  (``build_driving_mdp(speed_by_headway=True)``): a forced deceleration is the world's, not the driver's;
+* ``open ends``: the lowest and highest speed bins are open (``Discretisation.open_ends``, ``fit
+  --open-speed-ends``): a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration;
+  ``open top only`` / ``open bottom only``: one end (a diagnostic: which end moves which weight);
 * combinations.
 
-For each: do the speed, headway and right-lane weights order the styles as the vTypes do?
+For each: do the speed, headway and right-lane weights order the styles as the vTypes do? And where does each
+learned policy drive in the shared world model in the long run (``drive_irl.mdp.driving.long_run_speed``)? The
+row ``own decisions`` is no fit: each style's recorded action frequencies per state
+(``drive_irl.mdp.passive.empirical_policy``) run in the same world model -- whether the decisions carry the
+speed level at all.
 
     nice .venv/bin/python bench/bench_passive_mdp.py            # bench/results/passive_mdp.{json,md}
-    nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, four variants
+    nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, thirteen variants
 """
 
 from __future__ import annotations
@@ -33,9 +46,11 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from drive_irl.features.driving import DEFAULT_FEATURES, preferred_speed
 from drive_irl.fitting import fit_table
-from drive_irl.mdp.driving import Discretisation, build_driving_mdp
+from drive_irl.mdp.driving import Discretisation, build_driving_mdp, long_run_speed
 from drive_irl.mdp.passive import forced_mask
+from drive_irl.mdp.tabular import soft_value_iteration
 from drive_irl.schema import read_table, write_table
 from drive_irl.sources.sumo import infer_actions
 
@@ -55,7 +70,8 @@ def recording(quick: bool) -> pd.DataFrame:
     return df
 
 
-def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False):
+def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False,
+            quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool | str = False):
     d = df
     if period > 1:
         d = df[np.round(df["t"].to_numpy(float)).astype(int) % period == 0].copy()
@@ -66,15 +82,100 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
         d["action"] = a.mask((a == "SLOWER").fillna(False) & forced_mask(d), "IDLE")
     lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
     disc = Discretisation(speeds=tuple(float(v) for v in np.round(np.linspace(lo, hi, bins), 1)),
-                          lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing)
-    model = build_driving_mdp([d], disc=disc)
-    fits, _ = fit_table(d, method="maxent", group_by="style", model=model)
-    return {k: f.reward.weight_dict() for k, f in fits.items()}
+                          lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing,
+                          open_ends=open_ends is True)
+    feats = DEFAULT_FEATURES + (("speed_sq",) if quadratic else ())
+    model = build_driving_mdp([d], disc=disc, features=feats, speed_by_headway=speed_by_headway)
+    if open_ends in ("top", "bottom"):  # diagnostic: open one end only (FASTER in the top / SLOWER in the bottom bin)
+        from dataclasses import replace
+
+        from drive_irl.mdp.driving import state_features
+
+        opened = state_features(replace(disc, open_ends=True), feats)
+        v = np.array([disc.unravel(x)[0] for x in range(disc.n_states - 1)] + [-1])
+        rows, act = (v == disc.n_speeds - 1, 3) if open_ends == "top" else (v == 0, 4)
+        F = model.mdp.features.copy()
+        F[rows, act] = opened[rows, act]
+        model = replace(model, mdp=replace(model.mdp, features=F))
+    demo = d
+    if free:  # decisions taken behind a close leader are not the driver's to choose: condition them out
+        demo = d.copy()
+        demo["action"] = demo["action"].astype("string").mask(forced_mask(d), pd.NA)
+    fits, _ = fit_table(demo, method="maxent", group_by="style", model=model)
+    ref = float(np.nanmedian(df["speed"].to_numpy(float)))
+    out = {}
+    for k, f in fits.items():
+        w = f.reward.weight_dict()
+        p = preferred_speed(w, reference=ref)
+        plan = soft_value_iteration(model.mdp, model.mdp.reward(f.reward.weights))
+        out[k] = {**w, "v_pref": p["preferred_speed_m_s"], "slope": p["slope_per_m_s"],
+                  "v_drive": long_run_speed(model, plan.pi)["mean_m_s"]}
+    return out
+
+
+def own_decisions(df: pd.DataFrame) -> dict:
+    """Long-run speed [m/s] of each style's own action frequencies in the shared world model (no reward)."""
+    from drive_irl.fitting import discretisation_for
+    from drive_irl.mdp.driving import to_demonstrations
+    from drive_irl.mdp.passive import empirical_policy
+
+    disc = discretisation_for(df)
+    model = build_driving_mdp([df], disc=disc)
+    return {k: {"own_long_run": round(long_run_speed(model, empirical_policy(model, to_demonstrations(part, disc)))
+                                      ["mean_m_s"], 2), "recorded_mean": round(float(part["speed"].mean()), 2)}
+            for k, part in df.groupby("style")}
+
+
+def profile(df: pd.DataFrame, grid: tuple[float, ...], *, open_ends: bool = False) -> dict:
+    """Profile log-likelihood of each style's speed weight on the baseline MDP: the weight fixed at each grid
+    value, every other weight re-fitted (L-BFGS-B with the speed weight's bounds pinned). Reported as the drop
+    [nats, summed over the style's demonstrations] below the unconstrained maximum: a drop above 1.92 (chi-square,
+    1 degree of freedom, 95%) rejects that value of the weight *under this model*."""
+    import scipy.optimize
+
+    from drive_irl.fitting import discretisation_for
+    from drive_irl.irl.maxent import maxent_objective
+    from drive_irl.mdp.driving import to_demonstrations
+
+    disc = discretisation_for(df, open_speed_ends=open_ends)
+    model = build_driving_mdp([df], disc=disc)
+    mdp = model.mdp
+    k_speed = list(mdp.feature_names).index("speed")
+    out = {}
+    for style, part in df.groupby("style"):
+        demos = to_demonstrations(part, disc)
+        n = len(demos)
+
+        def best(fixed: float | None, demos=demos, n=n) -> tuple[float, float]:
+            bounds = [(None, None)] * mdp.n_features
+            x0 = np.zeros(mdp.n_features)
+            if fixed is not None:
+                bounds[k_speed] = (fixed, fixed)
+                x0[k_speed] = fixed
+
+            def f(th: np.ndarray) -> tuple[float, np.ndarray]:
+                val, grad, _ = maxent_objective(mdp, demos, th, l2=1e-3)
+                return -val, -grad
+
+            r = scipy.optimize.minimize(f, x0, jac=True, method="L-BFGS-B", bounds=bounds,
+                                        options={"maxiter": 300, "gtol": 1e-7})
+            return -float(r.fun) * n, float(r.x[k_speed])
+
+        top, w_hat = best(None)
+        out[style] = {"speed_weight": round(w_hat, 3), "demonstrations": n,
+                      "drop_nats": {f"{g:g}": round(top - best(g)[0], 2) for g in grid}}
+    return out
+
+
+PROFILE_GRID = (-7.0, -5.0, -3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0)
 
 
 def orders(w: dict) -> dict:
     return {"speed": bool(w["speedy"]["speed"] > w["keep-right"]["speed"] > w["cautious"]["speed"]),
             "speedy speed highest": bool(w["speedy"]["speed"] > max(w["keep-right"]["speed"], w["cautious"]["speed"])),
+            "slope": bool(w["speedy"]["slope"] > w["keep-right"]["slope"] > w["cautious"]["slope"]),
+            "long-run speed": bool(w["speedy"]["v_drive"] > w["keep-right"]["v_drive"] > w["cautious"]["v_drive"]),
+            "preferred speed": bool(w["speedy"]["v_pref"] > w["keep-right"]["v_pref"] > w["cautious"]["v_pref"]),
             "headway": bool(w["cautious"]["headway"] > w["keep-right"]["headway"] > w["speedy"]["headway"]),
             "right_lane": bool(w["keep-right"]["right_lane"] > max(w["speedy"]["right_lane"],
                                                                    w["cautious"]["right_lane"]))}
@@ -88,8 +189,21 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("period 3, intended, bins 9", {"period": 3, "intended": True, "bins": 9}),
             ("period 3, intended, bins 11", {"period": 3, "intended": True, "bins": 11}),
             ("period 4, intended, bins 9", {"period": 4, "intended": True, "bins": 9}),
-            ("period 5, intended", {"period": 5, "intended": True})]
-QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9"]
+            ("period 5, intended", {"period": 5, "intended": True}),
+            ("quadratic", {"quadratic": True}), ("quadratic, bins 9", {"quadratic": True, "bins": 9}),
+            ("quadratic, intended", {"quadratic": True, "intended": True}), ("free", {"free": True}),
+            ("quadratic, free", {"quadratic": True, "free": True}), ("speed by headway", {"speed_by_headway": True}),
+            ("speed by headway, intended", {"speed_by_headway": True, "intended": True}),
+            ("speed by headway, intended, quadratic", {"speed_by_headway": True, "intended": True, "quadratic": True}),
+            ("open ends", {"open_ends": True}), ("open ends, intended", {"open_ends": True, "intended": True}),
+            ("open ends, bins 9", {"open_ends": True, "bins": 9}), ("open ends, closing", {"open_ends": True, "closing": True}),
+            ("open ends, quadratic, intended", {"open_ends": True, "quadratic": True, "intended": True}),
+            ("open ends, speed by headway, intended", {"open_ends": True, "speed_by_headway": True, "intended": True}),
+            ("open ends, period 3", {"open_ends": True, "period": 3}),
+            ("open top only", {"open_ends": "top"}), ("open bottom only", {"open_ends": "bottom"})]
+QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
+         "free", "speed by headway, intended, quadratic", "open ends", "open ends, intended", "open ends, closing",
+         "open top only", "open bottom only"]
 #: ``--smoke`` (``make bench-quick``; ``--quick``'s table is cited by docs/real_recordings.md): the test slice, one
 #: variant (the fit of every style), only bench/results/quick/passive_mdp.json
 SMOKE = ["baseline"]
@@ -97,7 +211,7 @@ SMOKE = ["baseline"]
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="the 95-vehicle test slice, four variants")
+    ap.add_argument("--quick", action="store_true", help="the 95-vehicle test slice, thirteen variants")
     ap.add_argument("--smoke", action="store_true",
                     help=f"make bench-quick's run: the test slice, variants {SMOKE}; writes only "
                          "bench/results/quick/passive_mdp.json")
@@ -113,17 +227,32 @@ def main() -> None:
                                  "order": orders(w), "wall_s": round(time.perf_counter() - t, 1),
                                  "cpu_s": round(time.process_time() - c, 1)}
         print(name, res["variants"][name]["order"], flush=True)
+    res["own_decisions"] = own = own_decisions(df)
+    if not a.smoke:
+        t, c = time.perf_counter(), time.process_time()
+        res["profile"] = profile(df, PROFILE_GRID)
+        res["profile_open_ends"] = profile(df, PROFILE_GRID, open_ends=True)
+        res["profile_wall_s"], res["profile_cpu_s"] = round(time.perf_counter() - t, 1), round(time.process_time() - c, 1)
     lines = [(f"MDP route (maxent, transitions from all {res['vehicles']} vehicles), weights speed / headway / "
-              "right_lane per style, and whether they order the styles as the vTypes do:\n"),
-             ("| variant | speedy | keep-right | cautious | speed order | speedy speed highest | headway order | "
-              "right_lane order |"), "|---|---|---|---|---|---|---|---|"]
+              "right_lane per style, the long-run speed [m/s] of each learned policy in the shared world model, "
+              "and whether they order the styles as the vTypes do (preferred speed: the peak of the quadratic "
+              "speed reward, quadratic variants only):\n"),
+             ("| variant | speedy | keep-right | cautious | long-run speed speedy / keep-right / cautious | "
+              "speed order | preferred speed order | long-run speed order | headway order | right_lane order |"),
+             "|---|---|---|---|---|---|---|---|---|---|",
+             (f"| own decisions (no reward) | | | | {own['speedy']['own_long_run']:.1f} / "
+              f"{own['keep-right']['own_long_run']:.1f} / {own['cautious']['own_long_run']:.1f} | | | "
+              f"{'yes' if own['speedy']['own_long_run'] > own['keep-right']['own_long_run'] > own['cautious']['own_long_run'] else 'no'} | | |")]
     for name, v in res["variants"].items():
         w = v["weights"]
         cell = lambda s, w=w: f"{w[s]['speed']:+.2f} / {w[s]['headway']:+.2f} / {w[s]['right_lane']:+.2f}"
         o = v["order"]
+        quad = "speed_sq" in w["speedy"]
         lines.append(f"| {name} | {cell('speedy')} | {cell('keep-right')} | {cell('cautious')} | "
-                     + " | ".join("yes" if o[k] else "no" for k in ("speed", "speedy speed highest", "headway",
-                                                                     "right_lane")) + " |")
+                     f"{w['speedy']['v_drive']:.1f} / {w['keep-right']['v_drive']:.1f} / {w['cautious']['v_drive']:.1f} | "
+                     + " | ".join("-" if (k == "preferred speed" and not quad) else "yes" if o[k] else "no"
+                                  for k in ("speed", "preferred speed", "long-run speed", "headway", "right_lane"))
+                     + " |")
     n = len(res["variants"])
     if a.smoke:
         sys.path.insert(0, str(ROOT / "bench"))
@@ -139,8 +268,24 @@ def main() -> None:
         print("\n".join(lines))
         return
     lines.append("")
+    for key, what in (("profile", "baseline MDP"), ("profile_open_ends", "open speed ends")):
+        prof = res[key]
+        lines.append(f"Profile log-likelihood of the speed weight ({what}): drop [nats, discounted as the fit's "
+                     "objective, summed over each style's demonstrations] below the maximum when the speed weight is "
+                     "fixed at the column's value and the other weights re-fitted; above 1.92 the value is rejected at "
+                     "5% under this model:\n")
+        lines.append("| style | demonstrations | fitted speed weight | " + " | ".join(f"{g:+g}" for g in PROFILE_GRID) + " |")
+        lines.append("|---|---|---|" + "---|" * len(PROFILE_GRID))
+        for st in ("speedy", "keep-right", "cautious"):
+            q = prof[st]
+            lines.append(f"| {st} | {q['demonstrations']} | {q['speed_weight']:+.2f} | "
+                         + " | ".join(f"{q['drop_nats'][f'{g:g}']:.1f}" for g in PROFILE_GRID) + " |")
+        lines.append("")
+    lines.append("")
     lines.append(f"all three orders in {sum(all(v['order'][k] for k in ('speed', 'headway', 'right_lane')) for v in res['variants'].values())} "
-                 f"of {n} variants; speed in {sum(v['order']['speed'] for v in res['variants'].values())} of {n}")
+                 f"of {n} variants; speed weight in {sum(v['order']['speed'] for v in res['variants'].values())} of {n}; "
+                 f"long-run speed in {sum(v['order']['long-run speed'] for v in res['variants'].values())} of {n}; "
+                 f"recorded mean speed [m/s]: " + ", ".join(f"{k} {v['recorded_mean']:.1f}" for k, v in sorted(own.items())))
     md = "\n".join(lines) + "\n"
     RESULTS.mkdir(parents=True, exist_ok=True)
     stem = "passive_mdp" + ("_quick" if a.quick else "")

@@ -113,6 +113,15 @@ def weights(fits) -> dict:
     return {k: {n: round(v, 3) for n, v in f.reward.weight_dict().items()} for k, f in fits.items()}
 
 
+def mdp_checks(fits) -> dict:
+    """The MDP route's passive-data verdicts per group: speed_check (long-run speeds) and unsupported_weights."""
+    out = {}
+    for k, f in fits.items():
+        if "speed_check" in f.extra:
+            out[k] = {**f.extra["speed_check"], "unsupported_weights": f.extra.get("unsupported_weights", [])}
+    return out
+
+
 def check_order(w: dict, orders: list[tuple[str, list[str]]]) -> dict:
     """For each (feature, styles from highest to lowest expected), whether the weights are in that order."""
     out = {}
@@ -145,6 +154,8 @@ def part_sumo(quick: bool, *, cached: bool = True, methods: tuple[str, ...] = ("
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
                        "cpu_seconds": round(time.process_time() - c, 1),
                        "dynamics_from": next(iter(fits.values())).extra.get("dynamics_from")}
+        if method != "sampled":
+            res[method]["checks"] = mdp_checks(fits)
         if "headway_clip" in next(iter(fits.values())).extra:
             res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
     return res
@@ -157,14 +168,17 @@ def part_highway(quick: bool) -> dict:
     res = {"episodes": int(df["episode"].nunique()), "vehicles": int(demos.groupby(["episode", "vehicle"]).ngroups),
            "styles": HIGHWAY_STYLES}
     orders = [("speed", ["hurried", "calm"]), ("headway", ["calm", "hurried"])]
-    for method in ("maxent", "sampled"):
+    for method in ("maxent", "maxent_open", "sampled"):
         t = time.perf_counter()
         c = time.process_time()
-        fits, _ = fit_table(df, method=method, group_by="style")
+        fits, _ = fit_table(df, method=method.split("_")[0], group_by="style",
+                            **({"open_speed_ends": True} if method.endswith("_open") else {}))
         fits.pop("ego", None)
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
                        "cpu_seconds": round(time.process_time() - c, 1)}
+        if method != "sampled":
+            res[method]["checks"] = mdp_checks(fits)
         if "headway_clip" in next(iter(fits.values())).extra:
             res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
     return res
@@ -259,15 +273,18 @@ def part_bayes(quick: bool) -> dict:
     orders = [("speed", ["speedy", "keep-right", "cautious"]), ("headway", ["cautious", "keep-right", "speedy"]),
               ("right_lane", ["keep-right", "cautious"]), ("right_lane", ["keep-right", "speedy"])]
     res = {"scenario": "motorway slice", "vehicles": int(df["vehicle"].nunique())}
-    for method, kw in (("maxent", {}), ("bayesian", {"samples": 200 if quick else 1000, "chains": 2})):
+    chain = {"samples": 200 if quick else 1000, "chains": 2}
+    for method, kw in (("maxent", {}), ("bayesian", chain), ("maxent_open", {"open_speed_ends": True}),
+                       ("bayesian_open", {**chain, "open_speed_ends": True})):
         t, c = time.perf_counter(), time.process_time()
-        fits, _ = fit_table(df, method=method, group_by="style", **kw)
+        fits, _ = fit_table(df, method=method.split("_")[0], group_by="style", **kw)
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
                        "cpu_seconds": round(time.process_time() - c, 1), "settings": kw,
                        "unsupported_weights": {k: f.extra.get("unsupported_weights", []) for k, f in fits.items()},
                        "forced_share_of_slower": {k: round(f.extra["passive"]["forced_share_of_slower"], 3)
-                                                  for k, f in fits.items()}}
+                                                  for k, f in fits.items()},
+                       "checks": mdp_checks(fits)}
     return res
 
 
@@ -360,12 +377,13 @@ def markdown(r: dict) -> str:
             continue
         p = r[key]
         lines.append(f"### {title} ({p.get('scenario', '')} {p.get('vehicles', '')} vehicles)\n")
-        for method in ("maxent", "sampled", "bayesian"):
+        for method in ("maxent", "maxent_open", "sampled", "bayesian", "bayesian_open"):
             if method not in p:
                 continue
             w = p[method]["weights"]
             feats = list(next(iter(w.values())))
-            lines.append(f"`{method}` ({p[method]['seconds']} s wall, {p[method].get('cpu_seconds', '?')} CPU s):\n")
+            label = f"`{method.split('_')[0]}`" + (", `--open-speed-ends`" if method.endswith("_open") else "")
+            lines.append(f"{label} ({p[method]['seconds']} s wall, {p[method].get('cpu_seconds', '?')} CPU s):\n")
             lines.append("| style | " + " | ".join(feats) + " |")
             lines.append("|---|" + "---|" * len(feats))
             for s, ws in sorted(w.items()):
@@ -377,11 +395,15 @@ def markdown(r: dict) -> str:
                 lines.append(f"\nheadway clip chosen: {p[method]['headway_clip']['chosen_s']:g} s (mean log-likelihood "
                              "per decision by clip: " + ", ".join(f"{k} s {v:.4f}" for k, v in
                                                                   p[method]["headway_clip"]["loglik_per_decision_by_clip"].items()) + ")")
-            if "unsupported_weights" in p[method]:
-                lines.append("\nunsupported_weights: " + "; ".join(f"{k} {v}" for k, v in
-                                                                    p[method]["unsupported_weights"].items())
-                             + " (forced share of SLOWER: " + ", ".join(f"{k} {v:.0%}" for k, v in
-                                                                         p[method]["forced_share_of_slower"].items()) + ")")
+            if p[method].get("checks"):
+                lines.append("\nspeed_check, long-run speed [m/s] in the shared world model of the learned policy / of "
+                             "the group's own decisions (supported?); unsupported_weights: " + "; ".join(
+                                 f"{k} {c['learned_long_run_m_s']:.1f} / {c['empirical_long_run_m_s']:.1f} "
+                                 f"({'yes' if c['supported'] else 'NO'}) {c['unsupported_weights']}"
+                                 for k, c in sorted(p[method]["checks"].items())))
+            if "forced_share_of_slower" in p[method]:
+                lines.append("\nforced share of SLOWER: " + ", ".join(
+                    f"{k} {v:.0%}" for k, v in p[method]["forced_share_of_slower"].items()))
             lines.append("")
     if "headway" in r:
         for name, p in r["headway"].items():

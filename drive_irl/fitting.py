@@ -11,8 +11,10 @@ own speed and lane changes, so a deceleration forced by the traffic ahead reads 
 transitions know nothing of what would have happened had the driver kept its speed. The fit's summary says where
 the transitions came from and carries a warning for passive data (:data:`PASSIVE_WARNING`); per group it measures
 how many of the SLOWER decisions were forced by a close leader (:func:`drive_irl.mdp.passive.forced_braking`,
-``extra["passive"]``) and, above :data:`drive_irl.mdp.passive.UNSUPPORTED_SHARE`, names the weights the data
-cannot support (``extra["unsupported_weights"]``) with a warning of its own.
+``extra["passive"]``) and checks whether the learned reward drives at the group's speed in the shared world
+model (:func:`drive_irl.mdp.passive.speed_check`, ``extra["speed_check"]``: the long-run speed of the learned
+policy against that of the group's own decision frequencies); where it does not, it names the weights the data
+cannot support (``extra["unsupported_weights"]``: speed and accel) with a warning of its own.
 
 ``method="sampled"`` (:mod:`drive_irl.irl.sampled`) needs no transitions: candidates are scored against the
 recorded motion of the surrounding vehicles.
@@ -39,7 +41,8 @@ from drive_irl.mdp.driving import (
     has_side_gaps,
     to_demonstrations,
 )
-from drive_irl.mdp.passive import UNSUPPORTED_SHARE, forced_braking
+from drive_irl.mdp.passive import UNSUPPORTED_SHARE, forced_braking, speed_check
+from drive_irl.mdp.tabular import soft_value_iteration
 from drive_irl.reward import Reward, cosine
 from drive_irl.schema import get_meta
 
@@ -53,8 +56,10 @@ PASSIVE_WARNING = (
     "passive recording: the transitions were estimated from the recorded drivers' own choices (no exploration rows, "
     "no --dynamics table). Their meta-actions are read off their speed changes, so braking forced by the traffic "
     "ahead counts as a choice and the weights of speed and acceleration are confounded with the traffic (on the "
-    "SUMO motorway the speed weights come out in the reverse order of the vTypes' speed factors); the headway and "
-    "right-lane weights were ordered correctly there. Prefer --method sampled, which needs no transitions.")
+    "SUMO motorway the speed weights come out in the reverse order of the vTypes' speed factors; --open-speed-ends "
+    "orders them but loses the headway order); the headway and right-lane weights were ordered correctly there. "
+    "Each group's speed_check says whether its reward drives at the group's speed. Prefer --method sampled, which "
+    "needs no transitions.")
 
 
 @dataclass
@@ -84,8 +89,13 @@ class GroupFit:
         return cosine(self.reward.weights, np.array([self.true_weights.get(n, 0.0) for n in names]))
 
 
-def discretisation_for(df: pd.DataFrame) -> Discretisation:
-    """The discretisation recorded in the table's metadata (highway-env scenarios), else one fitted to the data."""
+def discretisation_for(df: pd.DataFrame, *, open_speed_ends: bool = False) -> Discretisation:
+    """The discretisation recorded in the table's metadata (highway-env scenarios), else one fitted to the data.
+
+    ``open_speed_ends`` (a grid fitted to the data only): the lowest and highest speed bins are open, so that a
+    recorded FASTER in the top bin or SLOWER in the bottom one still costs an acceleration
+    (:attr:`~drive_irl.mdp.driving.Discretisation.open_ends`).
+    """
     meta = get_meta(df)
     sc = meta.get("scenario") or {}
     if "discretisation" in sc:
@@ -94,7 +104,7 @@ def discretisation_for(df: pd.DataFrame) -> Discretisation:
     speeds = df["speed"].to_numpy(dtype=float)
     lo, hi = np.nanpercentile(speeds, [5, 95]) if len(speeds) else (15.0, 35.0)
     grid = tuple(float(v) for v in np.round(np.linspace(lo, max(hi, lo + 1.0), 5), 1))
-    return Discretisation(speeds=grid, lanes=max(lanes, 1), side_lanes=has_side_gaps(df))
+    return Discretisation(speeds=grid, lanes=max(lanes, 1), side_lanes=has_side_gaps(df), open_ends=open_speed_ends)
 
 
 def dynamics_model(
@@ -172,6 +182,7 @@ def fit_table(
     holdout: float | None = None,
     split_seed: int = 0,
     candidates: Any = None,
+    open_speed_ends: bool = False,
     **method_kwargs: Any,
 ) -> tuple[dict[str, GroupFit], DrivingMDP | None]:
     """Learn one reward per group of a trajectory table.
@@ -198,6 +209,10 @@ def fit_table(
         Held-out vehicles to measure prediction on (``GroupFit.extra["test"]``).
     holdout : float, optional
         Instead of ``test``: hold out this share of the vehicles (split by vehicle with ``split_seed``).
+    open_speed_ends : bool
+        MDP methods, speed grid fitted to the data: open lowest and highest speed bins (see
+        :func:`discretisation_for`). On the SUMO motorway it orders the speed weights of the three vTypes, which
+        closed ends reverse, but loses their headway order (``docs/real_recordings.md``); not the default.
 
     Returns
     -------
@@ -236,7 +251,7 @@ def fit_table(
     demos_df = df[df["style"] != EXPLORE_STYLE]
     if demos_df.empty:
         raise DriveIRLError(f"{source}: no demonstrations (every row has style '{EXPLORE_STYLE}')")
-    disc = model.disc if model is not None else discretisation_for(df)
+    disc = model.disc if model is not None else discretisation_for(df, open_speed_ends=open_speed_ends)
     dyn_source = "given model"
     if model is None:
         model, dyn_source = dynamics_model(df, disc, dynamics=dynamics, features=features, discount=discount)
@@ -258,17 +273,28 @@ def fit_table(
         if dyn_source.startswith("every vehicle"):
             fits[name].extra["warnings"] = [PASSIVE_WARNING]
             fits[name].extra["passive"] = fb = forced_braking(part)
-            if fb["forced_share_of_slower"] > UNSUPPORTED_SHARE:
-                fits[name].extra["unsupported_weights"] = [n for n in ("speed", "accel") if n in model.feature_names]
-                fits[name].extra["warnings"].append(
-                    f"group {name}: {fb['forced_share_of_slower']:.0%} of its SLOWER decisions "
-                    f"({fb['forced_share']:.1%} of all) were braking less than {fb['headway_s']:g} s behind a leader "
-                    f"it was not slower than; the MDP reads them as chosen, so this group's "
-                    f"{' and '.join(fits[name].extra['unsupported_weights'])} weights are not its preferences "
-                    f"(summary: unsupported_weights); use --method sampled to compare speed preferences")
+            # the predictive check: does the learned reward drive at the speed the group's own decisions drive at?
+            # (linear rewards; a deep reward's table is checked by its own held-out evaluation)
+            if not reward.network and "speed" in model.feature_names:
+                pi = soft_value_iteration(model.mdp, model.mdp.reward(reward.weights)).pi
+                fits[name].extra["speed_check"] = sc = speed_check(model, pi, demos)
+                if not sc["supported"]:
+                    bad = [n for n in ("speed", "speed_sq", "accel") if n in model.feature_names]
+                    fits[name].extra["unsupported_weights"] = bad
+                    why = ""
+                    if fb["forced_share_of_slower"] > UNSUPPORTED_SHARE:
+                        why = (f"; {fb['forced_share_of_slower']:.0%} of its SLOWER decisions ({fb['forced_share']:.1%} "
+                               f"of all) were braking less than {fb['headway_s']:g} s behind a leader it was not "
+                               f"slower than, which the MDP reads as chosen")
+                    fits[name].extra["warnings"].append(
+                        f"group {name}: in the shared world model the learned reward settles at "
+                        f"{sc['learned_long_run_m_s']:.1f} m/s, the group's own decisions at "
+                        f"{sc['empirical_long_run_m_s']:.1f} m/s (more than {sc['tolerance_m_s']:.1f} m/s apart): the "
+                        f"reward does not carry the group's speed level, so its {' and '.join(bad)} weights are not "
+                        f"its preferences (summary: speed_check, unsupported_weights){why}; use --method sampled to "
+                        f"compare speed preferences")
         if test is not None:
             from drive_irl.evaluate.heldout import mdp_test_metrics
-            from drive_irl.mdp.tabular import soft_value_iteration
 
             test_part = test[test["style"] != EXPLORE_STYLE]
             if key is not None:

@@ -17,6 +17,9 @@ vehicle, in variants that each address one suspected cause of the reversed speed
   still count for the transitions);
 * ``speed by headway``: the world model's speed outcome of an action depends on the headway bin
   (``build_driving_mdp(speed_by_headway=True)``): a forced deceleration is the world's, not the driver's;
+* ``margin M``: M more speed bins beyond each end of the percentile grid, at the same step, so that the end bins
+  hold (almost) no recorded speed and no decision meets the grid's end (speedy sits in the top bin in 34% of its
+  steps on the default grid, in 2% with one bin of margin);
 * ``open ends``: the lowest and highest speed bins are open (``Discretisation.open_ends``, ``fit
   --open-speed-ends``): a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration;
   ``open top only`` / ``open bottom only``: one end (a diagnostic: which end moves which weight);
@@ -35,6 +38,7 @@ speed level at all.
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import json
 import sys
 import time
@@ -71,7 +75,8 @@ def recording(quick: bool) -> pd.DataFrame:
 
 
 def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False,
-            quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool | str = False):
+            quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool | str = False,
+            margin: int = 0):
     d = df
     if period > 1:
         d = df[np.round(df["t"].to_numpy(float)).astype(int) % period == 0].copy()
@@ -81,7 +86,9 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
         a = d["action"].astype("string")
         d["action"] = a.mask((a == "SLOWER").fillna(False) & forced_mask(d), "IDLE")
     lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
-    disc = Discretisation(speeds=tuple(float(v) for v in np.round(np.linspace(lo, hi, bins), 1)),
+    step = (hi - lo) / (bins - 1)
+    lo, hi = lo - margin * step, hi + margin * step
+    disc = Discretisation(speeds=tuple(float(v) for v in np.round(np.linspace(lo, hi, bins + 2 * margin), 1)),
                           lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing,
                           open_ends=open_ends is True)
     feats = DEFAULT_FEATURES + (("speed_sq",) if quadratic else ())
@@ -200,7 +207,10 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("open ends, quadratic, intended", {"open_ends": True, "quadratic": True, "intended": True}),
             ("open ends, speed by headway, intended", {"open_ends": True, "speed_by_headway": True, "intended": True}),
             ("open ends, period 3", {"open_ends": True, "period": 3}),
-            ("open top only", {"open_ends": "top"}), ("open bottom only", {"open_ends": "bottom"})]
+            ("open top only", {"open_ends": "top"}), ("open bottom only", {"open_ends": "bottom"}),
+            ("margin 1", {"margin": 1}), ("margin 2", {"margin": 2}), ("margin 1, bins 7", {"margin": 1, "bins": 7}),
+            ("margin 1, bins 9", {"margin": 1, "bins": 9}), ("margin 1, intended", {"margin": 1, "intended": True}),
+            ("margin 1, open ends", {"margin": 1, "open_ends": True})]
 QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
          "free", "speed by headway, intended, quadratic", "open ends", "open ends, intended", "open ends, closing",
          "open top only", "open bottom only"]
@@ -215,11 +225,18 @@ def main() -> None:
     ap.add_argument("--smoke", action="store_true",
                     help=f"make bench-quick's run: the test slice, variants {SMOKE}; writes only "
                          "bench/results/quick/passive_mdp.json")
+    ap.add_argument("--only", default=None,
+                    help="only the variants whose name matches this glob (e.g. 'margin*'); no profile; results "
+                         "under --out")
+    ap.add_argument("--out", default=None, help="result name under bench/results (default passive_mdp[_quick])")
     a = ap.parse_args()
     df = recording(a.quick or a.smoke)
     res = {"vehicles": int(df["vehicle"].nunique()), "variants": {}}
     for name, kw in VARIANTS:
-        if (a.quick and name not in QUICK) or (a.smoke and name not in SMOKE):
+        if a.only is not None:
+            if not fnmatch.fnmatch(name, a.only):
+                continue
+        elif (a.quick and name not in QUICK) or (a.smoke and name not in SMOKE):
             continue
         t, c = time.perf_counter(), time.process_time()
         w = variant(df, **kw)
@@ -228,7 +245,7 @@ def main() -> None:
                                  "cpu_s": round(time.process_time() - c, 1)}
         print(name, res["variants"][name]["order"], flush=True)
     res["own_decisions"] = own = own_decisions(df)
-    if not a.smoke:
+    if not a.smoke and a.only is None:
         t, c = time.perf_counter(), time.process_time()
         res["profile"] = profile(df, PROFILE_GRID)
         res["profile_open_ends"] = profile(df, PROFILE_GRID, open_ends=True)
@@ -269,6 +286,8 @@ def main() -> None:
         return
     lines.append("")
     for key, what in (("profile", "baseline MDP"), ("profile_open_ends", "open speed ends")):
+        if key not in res:
+            continue
         prof = res[key]
         lines.append(f"Profile log-likelihood of the speed weight ({what}): drop [nats, discounted as the fit's "
                      "objective, summed over each style's demonstrations] below the maximum when the speed weight is "
@@ -288,7 +307,7 @@ def main() -> None:
                  f"recorded mean speed [m/s]: " + ", ".join(f"{k} {v['recorded_mean']:.1f}" for k, v in sorted(own.items())))
     md = "\n".join(lines) + "\n"
     RESULTS.mkdir(parents=True, exist_ok=True)
-    stem = "passive_mdp" + ("_quick" if a.quick else "")
+    stem = a.out or ("passive_mdp" + ("_quick" if a.quick else ""))
     (RESULTS / f"{stem}.json").write_text(json.dumps(res, indent=1))
     (RESULTS / f"{stem}.md").write_text(md)
     print(md)

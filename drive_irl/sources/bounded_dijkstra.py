@@ -213,6 +213,11 @@ class BoundedDijkstra:
             self._heap_n = np.empty(nnz + 1, dtype=np.int64)
             self._out = np.empty(n, dtype=np.int64)
             self._touched = np.empty(n, dtype=np.int64)
+            if n:  # compile (first use after an install, ~10 s) or load the kernels now, with the matcher's build
+                self.row(0, 0.0, np.zeros(1, np.int64), np.zeros(1))
+                one = np.zeros(1, np.int64)
+                self.step(one, one, np.full(1, -np.inf), np.zeros(1), np.zeros(1), np.zeros((1, 1), bool),
+                          np.zeros((1, 1)), line=0.0, cap=0.0, beta=1.0)
 
     def row(self, source: int, limit: float, targets: np.ndarray | None = None,
             bounds: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:

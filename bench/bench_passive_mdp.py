@@ -20,6 +20,8 @@ vehicle, in variants that each address one suspected cause of the reversed speed
 * ``margin M``: M more speed bins beyond each end of the percentile grid, at the same step, so that the end bins
   hold (almost) no recorded speed and no decision meets the grid's end (speedy sits in the top bin in 34% of its
   steps on the default grid, in 2% with one bin of margin);
+* ``split accel``: separate costs for FASTER (``speed_up``) and SLOWER (``brake``) instead of one ``accel``, so
+  that frequent forced braking can be cheap braking rather than a low speed weight;
 * ``open ends``: the lowest and highest speed bins are open (``Discretisation.open_ends``, ``fit
   --open-speed-ends``): a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration;
   ``open top only`` / ``open bottom only``: one end (a diagnostic: which end moves which weight);
@@ -76,7 +78,7 @@ def recording(quick: bool) -> pd.DataFrame:
 
 def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False,
             quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool | str = False,
-            margin: int = 0):
+            margin: int = 0, split_accel: bool = False):
     d = df
     if period > 1:
         d = df[np.round(df["t"].to_numpy(float)).astype(int) % period == 0].copy()
@@ -104,6 +106,27 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
         F = model.mdp.features.copy()
         F[rows, act] = opened[rows, act]
         model = replace(model, mdp=replace(model.mdp, features=F))
+    if split_accel:  # separate costs for FASTER (speed_up) and SLOWER (brake): forced braking need not be "slow"
+        from dataclasses import replace
+
+        from drive_irl.mdp.driving import A_FASTER, A_SLOWER
+
+        names = list(model.feature_names)
+        k = names.index("accel")
+        F = model.mdp.features
+        up, brake = F[:, :, k].copy(), F[:, :, k].copy()
+        up[:, [a for a in range(F.shape[1]) if a != A_FASTER]] = 0.0
+        brake[:, [a for a in range(F.shape[1]) if a != A_SLOWER]] = 0.0
+        F2 = np.concatenate([F[:, :, :k], up[:, :, None], brake[:, :, None], F[:, :, k + 1:]], axis=2)
+        names = names[:k] + ["speed_up", "brake"] + names[k + 1:]
+        from drive_irl.features.driving import DRIVING_FEATURES
+        from drive_irl.reward import FeatureSpec
+
+        acc = DRIVING_FEATURES["accel"]  # a diagnostic only: the two features exist on this MDP, not in the library
+        DRIVING_FEATURES.setdefault("speed_up", FeatureSpec("speed_up", acc.unit, acc.normalisation, "FASTER only"))
+        DRIVING_FEATURES.setdefault("brake", FeatureSpec("brake", acc.unit, acc.normalisation, "SLOWER only"))
+        model = replace(model, mdp=replace(model.mdp, features=F2, feature_names=tuple(names)),
+                        feature_names=tuple(names))
     demo = d
     if free:  # decisions taken behind a close leader are not the driver's to choose: condition them out
         demo = d.copy()
@@ -210,7 +233,10 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("open top only", {"open_ends": "top"}), ("open bottom only", {"open_ends": "bottom"}),
             ("margin 1", {"margin": 1}), ("margin 2", {"margin": 2}), ("margin 1, bins 7", {"margin": 1, "bins": 7}),
             ("margin 1, bins 9", {"margin": 1, "bins": 9}), ("margin 1, intended", {"margin": 1, "intended": True}),
-            ("margin 1, open ends", {"margin": 1, "open_ends": True})]
+            ("margin 1, open ends", {"margin": 1, "open_ends": True}),
+            ("split accel", {"split_accel": True}), ("split accel, margin 1", {"split_accel": True, "margin": 1}),
+            ("split accel, open ends", {"split_accel": True, "open_ends": True}),
+            ("split accel, intended", {"split_accel": True, "intended": True})]
 QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
          "free", "speed by headway, intended, quadratic", "open ends", "open ends, intended", "open ends, closing",
          "open top only", "open bottom only"]

@@ -10,6 +10,7 @@ import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.sparse.csgraph import dijkstra
+from test_map_matching import grid_tables
 
 from drive_irl.sources.bounded_dijkstra import HAVE_NUMBA, NO_PRED, BoundedDijkstra
 from drive_irl.sources.traces import MapMatcher
@@ -105,19 +106,11 @@ def test_pruned_step_keeps_every_best_score(seed, ka, kb, beta, capped):
 
 
 def jittered_grid(n: int = 6, block: float = 200.0, seed: int = 0) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """A grid of two-way streets with jittered nodes: no two routes tie in length (unlike a regular grid)."""
+    """The tests' grid of two-way streets with jittered nodes: no two routes tie in length (unlike a regular grid)."""
+    links, nodes = grid_tables(n, block)
     rng = np.random.default_rng(seed)
-    nodes = pd.DataFrame([{"id": f"{i}_{j}", "x": i * block + rng.uniform(-40, 40),
-                           "y": j * block + rng.uniform(-40, 40)} for i in range(n) for j in range(n)])
-    links = []
-    for i in range(n):
-        for j in range(n):
-            for di, dj in ((1, 0), (0, 1)):
-                if i + di < n and j + dj < n:
-                    a, b = f"{i}_{j}", f"{i + di}_{j + dj}"
-                    links += [{"id": f"{a}>{b}", "from_node": a, "to_node": b},
-                              {"id": f"{b}>{a}", "from_node": b, "to_node": a}]
-    return pd.DataFrame(links), nodes
+    nodes = nodes.assign(x=nodes["x"] + rng.uniform(-40, 40, len(nodes)), y=nodes["y"] + rng.uniform(-40, 40, len(nodes)))
+    return links, nodes
 
 
 @needs_numba

@@ -501,8 +501,8 @@ class MapMatcher:
     # ------------------------------------------------------------------ shortest paths
 
     def _row(self, source: int, limit: float, targets: np.ndarray | None = None, bounds: np.ndarray | None = None,
-             *, grow: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The cached shortest-path row ``(idx, dist, pred)`` of ``source``, searched far enough first.
+             *, grow: bool = False) -> None:
+        """Make sure the cached shortest-path row ``(radius, idx, dist, pred)`` of ``source`` is far enough.
 
         Far enough: ``limit`` m, or (given ``targets``) far enough that each target is in the row or farther
         than its bound [m] (default ``limit``). A cached row is complete up to its radius."""
@@ -510,12 +510,11 @@ class MapMatcher:
         got = self._rowcache.get(source)
         h = got[0] if got is not None else -1.0
         if h >= limit:
-            return got[1:]
-        if targets is not None and got is not None and len(got[1]):
-            idx = got[1]
-            found = idx[np.minimum(np.searchsorted(idx, targets), len(idx) - 1)] == targets
+            return
+        if targets is not None and got is not None:
+            found = np.isfinite(self._dist(source, targets))
             if np.all(found | ((limit if bounds is None else bounds) <= h)):
-                return got[1:]
+                return
         if self._cached > 5_000_000:  # bound the memory (compressed entries), not the reuse within a trace
             self._rowcache.clear()
             self._cached = 0
@@ -529,7 +528,6 @@ class MapMatcher:
         idx, dist, pred, radius = self._search.row(source, limit, targets, bounds)
         self._rowcache[source] = (radius, idx, dist, pred)
         self._cached += len(idx)
-        return idx, dist, pred
 
     def _dist(self, source: int, targets: np.ndarray) -> np.ndarray:
         """(len(targets),) cached distances [m] end of source -> end of target (inf: not in the row)."""
@@ -544,8 +542,8 @@ class MapMatcher:
     def _step_distances(self, ea: np.ndarray, eb: np.ndarray, delta: np.ndarray, rest_a: np.ndarray,
                         rest_b: np.ndarray, short: np.ndarray, back: np.ndarray, line: float, cap: float,
                         beta: float, grow: bool) -> np.ndarray:
-        """:meth:`BoundedDijkstra.step` on the cached rows (csgraph, and the joins after off-road stretches,
-        whose growing limits the cache serves); the pruning is the same, in two rounds instead of per source."""
+        """:meth:`BoundedDijkstra.step` without numba: the same pruning on cached csgraph rows, in two rounds (the
+        most probable source, then the others) instead of per source; ``grow`` as in :meth:`_row`."""
         D = np.full((len(ea), len(eb)), np.inf)  # end of source -> end of target [m]
         live = np.flatnonzero(np.isfinite(delta))
         live = live[np.argsort(-delta[live], kind="stable")]
@@ -561,11 +559,8 @@ class MapMatcher:
             for k, a in enumerate(group.tolist()):
                 w = want[k]
                 if w.any():
-                    idx, dist, _ = self._row(ea[a], float(need[k, w].max()), eb[w], need[k, w], grow=grow)
-                    if len(idx):
-                        pos = np.minimum(np.searchsorted(idx, eb), len(idx) - 1)
-                        ok = idx[pos] == eb
-                        D[a, ok] = dist[pos[ok]]
+                    self._row(ea[a], float(need[k, w].max()), eb[w], need[k, w], grow=grow)
+                    D[a] = self._dist(ea[a], eb)
             if len(live) > 1 and group[0] == live[0]:
                 r = np.where(short[live[0]], np.abs(back[live[0]]), rest_a[live[0]] + D[live[0]] - rest_b)
                 ok = np.isfinite(r) & (r <= cap)

@@ -45,6 +45,11 @@ NO_PRED = -9999
 
 if HAVE_NUMBA:
 
+    @_nb.njit(inline="always")
+    def _before(d1, n1, d2, n2):  # pragma: no cover - compiled
+        """Heap order: nearer first, and of equal distances the smaller node index (deterministic ties)."""
+        return d1 < d2 or (d1 == d2 and n1 < n2)
+
     @_nb.njit(cache=True, nogil=True)
     def _search(indptr, indices, data, source, limit, dist, pred, done, heap_d, heap_n, out_n, touched,
                 order, bound):  # pragma: no cover - compiled
@@ -75,7 +80,7 @@ if HAVE_NUMBA:
                 if p == n_t or d > bound[p]:
                     # every node nearer than d is settled; d itself may have unsettled ties
                     return count, written, np.nextafter(d, -np.inf)
-            # pop: move the last entry to the root and sift it down; ties ordered by node index
+            # pop: move the last entry to the root and sift it down
             size -= 1
             if size > 0:
                 ld = heap_d[size]
@@ -85,10 +90,9 @@ if HAVE_NUMBA:
                     c = 2 * i + 1
                     if c >= size:
                         break
-                    if c + 1 < size and (heap_d[c + 1] < heap_d[c] or
-                                         (heap_d[c + 1] == heap_d[c] and heap_n[c + 1] < heap_n[c])):
+                    if c + 1 < size and _before(heap_d[c + 1], heap_n[c + 1], heap_d[c], heap_n[c]):
                         c += 1
-                    if heap_d[c] < ld or (heap_d[c] == ld and heap_n[c] < ln):
+                    if _before(heap_d[c], heap_n[c], ld, ln):
                         heap_d[i] = heap_d[c]
                         heap_n[i] = heap_n[c]
                         i = c
@@ -117,7 +121,7 @@ if HAVE_NUMBA:
                     size += 1
                     while i > 0:
                         q = (i - 1) // 2
-                        if heap_d[q] > nd or (heap_d[q] == nd and heap_n[q] > v):
+                        if _before(nd, v, heap_d[q], heap_n[q]):
                             heap_d[i] = heap_d[q]
                             heap_n[i] = heap_n[q]
                             i = q

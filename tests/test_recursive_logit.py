@@ -28,11 +28,17 @@ def _population(net, n, seed):
     return w, prepare_demos(net, routes_to_table(net, R))
 
 
+def _perturbed_costs(which, grid_size, net_seed, seed):
+    """A grid (or the tiny SUMO net), 15 demonstrations and turn costs near (not at) the population's."""
+    net = grid_network(grid_size, seed=net_seed) if which == "grid" else road_network(TINY)
+    w, demos = _population(net, 15, seed)
+    c = net.turn_costs(w) * 0.8 + np.random.default_rng(seed + 1).uniform(0.0, 0.3, net.n_turns)
+    return net, demos, c
+
+
 @pytest.mark.parametrize("which", ["grid", "tiny"])
 def test_objective_and_gradient_match_value_iteration_to_1e8(which):
-    net = grid_network(4, seed=1) if which == "grid" else road_network(TINY)
-    w, demos = _population(net, 15, 3)
-    c = net.turn_costs(w) * 0.8 + np.random.default_rng(4).uniform(0.0, 0.3, net.n_turns)
+    net, demos, c = _perturbed_costs(which, 4, 1, 3)
     l_lin, g_lin, conv = route_objective(net, demos, c, horizon=None, batch_size=4)
     l_vi, g_vi, conv_vi = route_objective(net, demos, c, horizon=None, batch_size=4, solver="value-iteration",
                                           tol=1e-14, max_iter=200_000)
@@ -246,9 +252,7 @@ def test_deep_fit_can_start_from_the_linear_model():
 
 @pytest.mark.parametrize("which", ["grid", "tiny"])
 def test_iterative_backend_matches_the_lu(which):
-    net = grid_network(9, seed=3) if which == "grid" else road_network(TINY)
-    w, demos = _population(net, 15, 5)
-    c = net.turn_costs(w) * 0.8 + np.random.default_rng(6).uniform(0.0, 0.3, net.n_turns)
+    net, demos, c = _perturbed_costs(which, 9, 3, 5)
     l_lu, g_lu, _ = route_objective(net, demos, c, horizon=None, batch_size=4)
     l_it, g_it, _ = route_objective(net, demos, c, horizon=None, batch_size=4, solver="linear-iterative")
     assert abs(l_lu - l_it) < 1e-10 * max(1.0, abs(l_lu))

@@ -22,6 +22,12 @@ vehicle, in variants that each address one suspected cause of the reversed speed
   steps on the default grid, in 2% with one bin of margin);
 * ``split accel``: separate costs for FASTER (``speed_up``) and SLOWER (``brake``) instead of one ``accel``, so
   that frequent forced braking can be cheap braking rather than a low speed weight;
+* ``visitation``: Ziebart's own objective (``fit_maxent(objective="visitation")``, ``fit --objective
+  visitation``): the reward matches each style's feature counts from every vehicle's own start over its own track,
+  instead of maximising the likelihood of its decisions -- the level a style drives at enters the fit; ``l2 X``:
+  the L2 penalty (default 1e-3), which keeps the weights finite where no policy of the shared world model
+  reaches a style's counts; ``--cv``: the penalty chosen per style by 5-fold cross-validation over its vehicles
+  (held-out decision likelihood);
 * ``open ends``: the lowest and highest speed bins are open (``Discretisation.open_ends``, ``fit
   --open-speed-ends``): a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration;
   ``open top only`` / ``open bottom only``: one end (a diagnostic: which end moves which weight);
@@ -35,6 +41,9 @@ speed level at all.
 
     nice .venv/bin/python bench/bench_passive_mdp.py            # bench/results/passive_mdp.{json,md}
     nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, thirteen variants
+    nice .venv/bin/python bench/bench_passive_mdp.py --only 'visitation*' --cv --out passive_mdp_visitation
+    nice .venv/bin/python bench/bench_passive_mdp.py --recording highway --only 'visitation*' --cv \
+        --out passive_mdp_visitation_highway                     # highway-env IDM/MOBIL, two parameter sets
 """
 
 from __future__ import annotations
@@ -63,7 +72,17 @@ from drive_irl.sources.sumo import infer_actions
 RESULTS = ROOT / "bench" / "results"
 
 
-def recording(quick: bool) -> pd.DataFrame:
+def recording(quick: bool, name: str = "sumo") -> pd.DataFrame:
+    if name == "highway":  # bench_real_recordings' highway-env recording: 12 episodes, hurried / calm IDM/MOBIL
+        cache = ROOT / "runs" / "bench_real" / "highway.parquet"
+        if cache.exists():
+            return read_table(cache)
+        sys.path.insert(0, str(ROOT / "bench"))
+        from bench_real_recordings import record_highway_traffic
+
+        df = record_highway_traffic(episodes=12, seed=0)
+        write_table(df, cache)
+        return df
     if quick:
         return read_table(ROOT / "tests" / "data" / "motorway_slice_sumo.parquet")
     from drive_irl.sources.sumo import run_sumo
@@ -78,7 +97,7 @@ def recording(quick: bool) -> pd.DataFrame:
 
 def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False,
             quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool | str = False,
-            margin: int = 0, split_accel: bool = False):
+            margin: int = 0, split_accel: bool = False, objective: str = "decisions", l2: float = 1e-3):
     d = df
     if period > 1:
         d = df[np.round(df["t"].to_numpy(float)).astype(int) % period == 0].copy()
@@ -131,7 +150,8 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
     if free:  # decisions taken behind a close leader are not the driver's to choose: condition them out
         demo = d.copy()
         demo["action"] = demo["action"].astype("string").mask(forced_mask(d), pd.NA)
-    fits, _ = fit_table(demo, method="maxent", group_by="style", model=model)
+    fits, _ = fit_table(demo, method="maxent", group_by="style", model=model, objective=objective, l2=l2)
+    fits.pop("ego", None)  # the highway-env ego is traffic, not a demonstrator
     ref = float(np.nanmedian(df["speed"].to_numpy(float)))
     out = {}
     for k, f in fits.items():
@@ -197,10 +217,54 @@ def profile(df: pd.DataFrame, grid: tuple[float, ...], *, open_ends: bool = Fals
     return out
 
 
+def visitation_cv(df: pd.DataFrame, *, open_ends: bool = False, grid: tuple[float, ...] = (0.003, 0.01, 0.03, 0.1, 0.3, 1.0),
+                  folds: int = 5) -> dict:
+    """The visitation objective's L2 penalty chosen per style by cross-validation over its vehicles: each penalty
+    of ``grid`` fitted on 4/5 of a style's vehicles, scored by the held-out fifth's decision log-likelihood per
+    decision under the learned soft-optimal policy; then every style refitted on all its vehicles at its choice."""
+    from drive_irl.fitting import discretisation_for
+    from drive_irl.irl.maxent import fit_maxent
+    from drive_irl.mdp.driving import to_demonstrations
+
+    disc = discretisation_for(df, open_speed_ends=open_ends)
+    model = build_driving_mdp([df], disc=disc)
+    mdp = model.mdp
+    by_l2, chosen, w = {}, {}, {}
+    for style, part in df[df["style"] != "ego"].groupby("style"):
+        key = part["episode"].astype(str) + "|" + part["vehicle"].astype(str)
+        ids = np.array(sorted(key.unique()))
+        fold = dict(zip(ids, np.random.default_rng(0).permutation(len(ids)) % folds))
+        f = key.map(fold).to_numpy()
+        scores = {}
+        for l2 in grid:
+            ll, n = 0.0, 0
+            for k in range(folds):
+                res = fit_maxent(mdp, to_demonstrations(part[f != k], disc), l2=l2, objective="visitation")
+                held = to_demonstrations(part[f == k], disc)
+                for st, ac in zip(held.states, held.actions):
+                    m = ac >= 0
+                    ll += float(res.plan.log_pi[st[m], ac[m]].sum())
+                    n += int(m.sum())
+            scores[f"{l2:g}"] = round(ll / n, 4)
+        best = max(grid, key=lambda g: scores[f"{g:g}"])
+        res = fit_maxent(mdp, to_demonstrations(part, disc), l2=best, objective="visitation")
+        by_l2[style], chosen[style] = scores, best
+        wd = dict(zip(mdp.feature_names, (float(x) for x in res.weights)))
+        p = preferred_speed(wd, reference=float(np.nanmedian(df["speed"].to_numpy(float))))
+        w[style] = {**wd, "v_pref": p["preferred_speed_m_s"], "slope": p["slope_per_m_s"],
+                    "v_drive": long_run_speed(model, res.plan.pi)["mean_m_s"]}
+    return {"open_ends": open_ends, "heldout_loglik_per_decision_by_l2": by_l2, "chosen_l2": chosen,
+            "weights": {k: {n: round(v, 3) for n, v in x.items()} for k, x in w.items()}, "order": orders(w)}
+
+
 PROFILE_GRID = (-7.0, -5.0, -3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0)
 
 
 def orders(w: dict) -> dict:
+    if "hurried" in w:  # highway-env: hurried (target 30 m/s, 0.8 s) and calm (22 m/s, 2 s)
+        return {"speed": bool(w["hurried"]["speed"] > w["calm"]["speed"]),
+                "long-run speed": bool(w["hurried"]["v_drive"] > w["calm"]["v_drive"]),
+                "headway": bool(w["calm"]["headway"] > w["hurried"]["headway"])}
     return {"speed": bool(w["speedy"]["speed"] > w["keep-right"]["speed"] > w["cautious"]["speed"]),
             "speedy speed highest": bool(w["speedy"]["speed"] > max(w["keep-right"]["speed"], w["cautious"]["speed"])),
             "slope": bool(w["speedy"]["slope"] > w["keep-right"]["slope"] > w["cautious"]["slope"]),
@@ -236,10 +300,15 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("margin 1, open ends", {"margin": 1, "open_ends": True}),
             ("split accel", {"split_accel": True}), ("split accel, margin 1", {"split_accel": True, "margin": 1}),
             ("split accel, open ends", {"split_accel": True, "open_ends": True}),
-            ("split accel, intended", {"split_accel": True, "intended": True})]
+            ("split accel, intended", {"split_accel": True, "intended": True}),
+            *[(f"visitation{grid}{', l2 ' + format(l2, 'g') if l2 != 1e-3 else ''}", {"objective": "visitation", "l2": l2, **kw})
+              for grid, kw in (("", {}), (", bins 9", {"bins": 9}), (", open ends", {"open_ends": True}),
+                               (", open ends, bins 9", {"open_ends": True, "bins": 9}), (", margin 1", {"margin": 1}))
+              for l2 in (1e-3, 0.01, 0.1, 0.3, 1.0)]]
 QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
          "free", "speed by headway, intended, quadratic", "open ends", "open ends, intended", "open ends, closing",
-         "open top only", "open bottom only"]
+         "open top only", "open bottom only", "visitation", "visitation, l2 0.1", "visitation, open ends",
+         "visitation, open ends, l2 0.1"]
 #: ``--smoke`` (``make bench-quick``; ``--quick``'s table is cited by docs/real_recordings.md): the test slice, one
 #: variant (the fit of every style), only bench/results/quick/passive_mdp.json
 SMOKE = ["baseline"]
@@ -255,8 +324,14 @@ def main() -> None:
                     help="only the variants whose name matches this glob (e.g. 'margin*'); no profile; results "
                          "under --out")
     ap.add_argument("--out", default=None, help="result name under bench/results (default passive_mdp[_quick])")
+    ap.add_argument("--recording", choices=("sumo", "highway"), default="sumo",
+                    help="sumo (default): the shipped motorway (--quick: its 95-vehicle slice); highway: "
+                         "bench_real_recordings' highway-env IDM/MOBIL recording (12 episodes, hurried / calm)")
+    ap.add_argument("--cv", action="store_true",
+                    help="also the visitation objective with its L2 penalty chosen per style by cross-validation")
     a = ap.parse_args()
-    df = recording(a.quick or a.smoke)
+    df = recording(a.quick or a.smoke, a.recording)
+    styles = ["hurried", "calm"] if a.recording == "highway" else ["speedy", "keep-right", "cautious"]
     res = {"vehicles": int(df["vehicle"].nunique()), "variants": {}}
     for name, kw in VARIANTS:
         if a.only is not None:
@@ -271,31 +346,42 @@ def main() -> None:
                                  "cpu_s": round(time.process_time() - c, 1)}
         print(name, res["variants"][name]["order"], flush=True)
     res["own_decisions"] = own = own_decisions(df)
-    if not a.smoke and a.only is None:
+    if a.cv:
+        res["visitation_cv"] = [visitation_cv(df), visitation_cv(df, open_ends=True)]
+    if not a.smoke and a.only is None and a.recording == "sumo":
         t, c = time.perf_counter(), time.process_time()
         res["profile"] = profile(df, PROFILE_GRID)
         res["profile_open_ends"] = profile(df, PROFILE_GRID, open_ends=True)
         res["profile_wall_s"], res["profile_cpu_s"] = round(time.perf_counter() - t, 1), round(time.process_time() - c, 1)
+    ordered = ("speed", "preferred speed", "long-run speed", "headway", "right_lane") if len(styles) == 3 else (
+        "speed", "long-run speed", "headway")
+    descending = lambda xs: all(x > y for x, y in zip(xs, xs[1:]))
+    own_speeds = [own[s_]["own_long_run"] for s_ in styles]
     lines = [(f"MDP route (maxent, transitions from all {res['vehicles']} vehicles), weights speed / headway / "
               "right_lane per style, the long-run speed [m/s] of each learned policy in the shared world model, "
-              "and whether they order the styles as the vTypes do (preferred speed: the peak of the quadratic "
-              "speed reward, quadratic variants only):\n"),
-             ("| variant | speedy | keep-right | cautious | long-run speed speedy / keep-right / cautious | "
-              "speed order | preferred speed order | long-run speed order | headway order | right_lane order |"),
-             "|---|---|---|---|---|---|---|---|---|---|",
-             (f"| own decisions (no reward) | | | | {own['speedy']['own_long_run']:.1f} / "
-              f"{own['keep-right']['own_long_run']:.1f} / {own['cautious']['own_long_run']:.1f} | | | "
-              f"{'yes' if own['speedy']['own_long_run'] > own['keep-right']['own_long_run'] > own['cautious']['own_long_run'] else 'no'} | | |")]
+              f"and whether they order the styles as their parameters do"
+              + (" (preferred speed: the peak of the quadratic speed reward, quadratic variants only)" if len(styles) == 3 else "")
+              + ":\n"),
+             (f"| variant | {' | '.join(styles)} | long-run speed {' / '.join(styles)} | "
+              + " | ".join(f"{k} order" for k in ordered) + " |"),
+             "|---|" + "---|" * (len(styles) + 1 + len(ordered)),
+             (f"| own decisions (no reward) |{' |' * len(styles)} {' / '.join(f'{x:.1f}' for x in own_speeds)} | "
+              + " | ".join(("yes" if descending(own_speeds) else "no") if k == "long-run speed" else ""
+                           for k in ordered) + " |")]
+
+    def row(name: str, w: dict, o: dict) -> str:
+        cell = lambda s_: f"{w[s_]['speed']:+.2f} / {w[s_]['headway']:+.2f} / {w[s_]['right_lane']:+.2f}"
+        quad = "speed_sq" in w[styles[0]]
+        drive = " / ".join(f"{w[s_]['v_drive']:.1f}" for s_ in styles)
+        return (f"| {name} | {' | '.join(cell(s_) for s_ in styles)} | {drive} | "
+                + " | ".join("-" if (k == "preferred speed" and not quad) else "yes" if o[k] else "no" for k in ordered) + " |")
+
     for name, v in res["variants"].items():
-        w = v["weights"]
-        cell = lambda s, w=w: f"{w[s]['speed']:+.2f} / {w[s]['headway']:+.2f} / {w[s]['right_lane']:+.2f}"
-        o = v["order"]
-        quad = "speed_sq" in w["speedy"]
-        lines.append(f"| {name} | {cell('speedy')} | {cell('keep-right')} | {cell('cautious')} | "
-                     f"{w['speedy']['v_drive']:.1f} / {w['keep-right']['v_drive']:.1f} / {w['cautious']['v_drive']:.1f} | "
-                     + " | ".join("-" if (k == "preferred speed" and not quad) else "yes" if o[k] else "no"
-                                  for k in ("speed", "preferred speed", "long-run speed", "headway", "right_lane"))
-                     + " |")
+        lines.append(row(name, v["weights"], v["order"]))
+    for cv in res.get("visitation_cv", []):
+        picks = ", ".join(f"{s_} {cv['chosen_l2'][s_]:g}" for s_ in styles)
+        lines.append(row(f"visitation{', open ends' if cv['open_ends'] else ''}, l2 by CV ({picks})", cv["weights"],
+                         cv["order"]))
     n = len(res["variants"])
     if a.smoke:
         sys.path.insert(0, str(ROOT / "bench"))
@@ -327,10 +413,21 @@ def main() -> None:
                          + " | ".join(f"{q['drop_nats'][f'{g:g}']:.1f}" for g in PROFILE_GRID) + " |")
         lines.append("")
     lines.append("")
-    lines.append(f"all three orders in {sum(all(v['order'][k] for k in ('speed', 'headway', 'right_lane')) for v in res['variants'].values())} "
+    main_orders = [k for k in ("speed", "headway", "right_lane") if k in ordered]
+    lines.append(f"all {len(main_orders)} orders in {sum(all(v['order'][k] for k in main_orders) for v in res['variants'].values())} "
                  f"of {n} variants; speed weight in {sum(v['order']['speed'] for v in res['variants'].values())} of {n}; "
                  f"long-run speed in {sum(v['order']['long-run speed'] for v in res['variants'].values())} of {n}; "
-                 f"recorded mean speed [m/s]: " + ", ".join(f"{k} {v['recorded_mean']:.1f}" for k, v in sorted(own.items())))
+                 f"recorded mean speed [m/s]: " + ", ".join(f"{k} {v['recorded_mean']:.1f}" for k, v in sorted(own.items()) if k in styles))
+    for cv in res.get("visitation_cv", []):
+        lines.append("")
+        lines.append(f"Visitation objective{', open ends' if cv['open_ends'] else ''}: held-out decision log-likelihood "
+                     "per decision by L2 penalty (5-fold cross-validation over each style's vehicles):\n")
+        grid = list(next(iter(cv["heldout_loglik_per_decision_by_l2"].values())))
+        lines.append("| style | " + " | ".join(grid) + " | chosen |")
+        lines.append("|---|" + "---|" * (len(grid) + 1))
+        for s_ in styles:
+            sc = cv["heldout_loglik_per_decision_by_l2"][s_]
+            lines.append(f"| {s_} | " + " | ".join(f"{sc[g]:.4f}" for g in grid) + f" | {cv['chosen_l2'][s_]:g} |")
     md = "\n".join(lines) + "\n"
     RESULTS.mkdir(parents=True, exist_ok=True)
     stem = a.out or ("passive_mdp" + ("_quick" if a.quick else ""))

@@ -125,9 +125,10 @@ def dynamics_model(
     return model, source
 
 
-def _fit_maxent(model: DrivingMDP, demos, *, l2: float, progress: Callable | None, **_: Any) -> tuple[Reward, list, Any]:
+def _fit_maxent(model: DrivingMDP, demos, *, l2: float, progress: Callable | None, objective: str = "decisions",
+                **_: Any) -> tuple[Reward, list, Any]:
     res: MaxEntResult = fit_maxent(model.mdp, demos, l2=l2, feature_specs=feature_specs(model.feature_names),
-                                   progress=progress)
+                                   progress=progress, objective=objective)
     return res.reward, res.curve, res
 
 

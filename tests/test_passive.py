@@ -133,3 +133,24 @@ def test_open_speed_ends_is_refused_for_sampled(tmp_path, capsys):
                  "--out", str(tmp_path / "fit")]) == 2
     assert "--open-speed-ends is an option of the driving MDP" in capsys.readouterr().err
     assert not (tmp_path / "fit").exists()
+
+
+def test_visitation_objective_orders_highway_env_styles(tmp_path, capsys):
+    """``fit --objective visitation`` on a small highway-env recording of two IDM/MOBIL parameter sets (hurried:
+    target 30 m/s, 0.8 s time gap; calm: 22 m/s, 2 s; ``tests/data/make_highway_recording.py``): the weights match
+    each style's feature counts from its vehicles' own starts, so the speed weights and the learned policies' long-run
+    speeds follow the target speeds, and the headway weights the time gaps. Refused for other methods."""
+    out = tmp_path / "fit"
+    demos = str(DATA / "highway_idm_small.parquet")
+    assert main(["fit", "--demos", demos, "--group-by", "style", "--objective", "visitation", "--l2", "0.1",
+                 "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["objective"] == "visitation"
+    g = s["groups"]
+    assert g["hurried"]["weights"]["speed"] > g["calm"]["weights"]["speed"]
+    assert g["calm"]["weights"]["headway"] > g["hurried"]["weights"]["headway"]
+    lr = {k: g[k]["speed_check"]["learned_long_run_m_s"] for k in ("hurried", "calm")}
+    assert lr["hurried"] > lr["calm"] + 2.0
+    assert main(["fit", "--demos", demos, "--method", "sampled", "--objective", "visitation",
+                 "--out", str(tmp_path / "no")]) == 2
+    assert "--objective visitation is an option of --method maxent" in capsys.readouterr().err

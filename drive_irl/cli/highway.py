@@ -82,6 +82,10 @@ def register(reg) -> None:
                         "so that a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration; "
                         "on the SUMO motorway it orders the vTypes' speed weights but not their headway weights "
                         "(docs/real_recordings.md)")
+    p.add_argument("--objective", choices=("decisions", "visitation"), default="decisions",
+                   help="maxent: what the weights maximise -- 'decisions' (default): the likelihood of the recorded "
+                        "decisions; 'visitation': Ziebart's feature matching from each vehicle's own start, which "
+                        "also credits where its states went (docs/real_recordings.md)")
     p.add_argument("--discount", type=float, default=0.9,
                    help="discount factor of the driving MDP, in (0, 1) (default 0.9, the experts' planner's)")
     p.add_argument("--l2", default=None,
@@ -230,6 +234,8 @@ def _fit(a) -> int:
     if a.open_speed_ends and a.method == "sampled":
         raise DriveIRLError("--open-speed-ends is an option of the driving MDP (--method maxent, bayesian or deep); "
                             "--method sampled has no speed grid")
+    if a.objective != "decisions" and a.method != "maxent":
+        raise DriveIRLError(f"--objective {a.objective} is an option of --method maxent, not {a.method}")
     if a.test and a.holdout is not None:
         raise DriveIRLError("give --test or --holdout, not both")
     if a.holdout is not None:
@@ -286,6 +292,8 @@ def _fit(a) -> int:
             raise DriveIRLError(f"--hidden needs widths >= 1 and --iterations >= 1; got {a.hidden!r}, {a.iterations}")
         kwargs = {"hidden": hidden, "n_iter": a.iterations, "seed": a.seed}
     l2 = a.l2 if a.l2 is not None else (1e-2 if deep else 1e-3)
+    if a.method == "maxent":
+        kwargs = {"objective": a.objective}
     if a.method == "sampled":
         from drive_irl.features.candidates import CandidateConfig
 
@@ -299,6 +307,8 @@ def _fit(a) -> int:
     out.mkdir(parents=True, exist_ok=True)
     summary = {"demos": str(a.demos), "method": a.method, "group_by": group_by,
                "mdp": model.describe() if model is not None else None, "groups": {}}
+    if a.method == "maxent":
+        summary["objective"] = a.objective
     if a.test or a.holdout is not None:
         summary["test"] = {"table": a.test} if a.test else {"holdout": a.holdout, "seed": a.seed, "split": "by vehicle"}
     for name, f in fits.items():

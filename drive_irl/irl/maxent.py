@@ -18,6 +18,14 @@ The objective is the (discounted) causal log-likelihood of the demonstrated deci
 start distribution alone. With a full-horizon demonstration set the two coincide in expectation; the exact
 form also holds for truncated and crashed episodes and lets L-BFGS do line searches on the true objective.
 ``gradient="ziebart"`` gives the classic form (start distribution, fixed horizon) for comparison.
+
+``fit_maxent(objective="visitation")`` fits Ziebart et al. (2008)'s own objective instead: the dual of matching
+the demonstrations' feature counts, each demonstration from its own first state over its own length,
+``theta . f(tau) - V_T(s_0)`` (:func:`visitation_objective`). It differs from the decision likelihood by
+``sum_t gamma^(t+1) (V(s_t+1) - E[V(s') | s_t, a_t])``: it credits the reward with where a demonstration's
+states actually went, beyond what the world model expects of its decisions. On a passive recording, where the
+meta-actions are coarse labels of the drivers' own control and the world model is shared by every driver, that
+credit is how the *level* a group drives at (its speed, its headway) enters the fit (``docs/real_recordings.md``).
 """
 
 from __future__ import annotations
@@ -33,7 +41,11 @@ from drive_irl.mdp.tabular import SoftPlan, TabularMDP, occupancy, soft_value_it
 from drive_irl.reward import FeatureSpec, Reward
 
 __all__ = ["Demonstrations", "MaxEntResult", "fit_maxent", "maxent_objective", "reward_gradient", "ziebart_gradient",
-           "empirical_counts"]
+           "empirical_counts", "visitation_objective", "OBJECTIVES"]
+
+#: ``fit_maxent(objective=...)``: the causal log-likelihood of the decisions, or Ziebart's feature matching from
+#: each demonstration's own start
+OBJECTIVES = ("decisions", "visitation")
 
 
 def empirical_counts(mdp: TabularMDP, demos: Demonstrations, *, horizon: int | None = None) -> np.ndarray:
@@ -148,6 +160,89 @@ def ziebart_gradient(
     return empirical - np.einsum("sa,sak->k", D, mdp.features), D
 
 
+@dataclass(frozen=True)
+class OwnStarts:
+    """Demonstrations as runs from their own first states: what :func:`visitation_objective` matches.
+
+    A demonstration is cut at every step without a recorded decision (action ``-1``); each run of decisions is
+    one segment, started at its first state, lasting its own number of decisions.
+
+    Attributes
+    ----------
+    counts : numpy.ndarray, shape (S, A)
+        Discounted visits ``sum_t gamma^t`` of the segments' decisions (``t`` from each segment's start), per
+        demonstration.
+    starts : numpy.ndarray, shape (H, S)
+        ``starts[H - T, s]``: segments of length ``T`` that start in ``s``, per demonstration -- a segment of
+        ``T`` decisions enters a finite-horizon plan of ``H`` steps with ``T`` steps to go.
+    horizon : int
+        ``H``, the longest segment.
+    """
+
+    counts: np.ndarray
+    starts: np.ndarray
+    horizon: int
+
+    @classmethod
+    def of(cls, mdp: TabularMDP, demos: Demonstrations) -> "OwnStarts":
+        S, A = mdp.n_states, mdp.n_actions
+        segments: list[tuple[np.ndarray, np.ndarray]] = []
+        for s, a in zip(demos.states, demos.actions):
+            cuts = np.flatnonzero(a < 0)
+            for part in np.split(np.arange(len(s)), cuts):
+                part = part[a[part] >= 0]
+                if len(part):
+                    segments.append((s[part], a[part]))
+        if not segments:
+            raise DriveIRLError("visitation objective: no demonstration has a recorded decision")
+        H = max(len(seg[0]) for seg in segments)
+        counts = np.zeros((S, A))
+        starts = np.zeros((H, S))
+        for s, a in segments:
+            np.add.at(counts, (s, a), mdp.discount ** np.arange(len(s)))
+            starts[H - len(s), s[0]] += 1.0
+        n = len(demos)
+        return cls(counts / n, starts / n, H)
+
+
+def visitation_objective(
+    mdp: TabularMDP, demos: Demonstrations | OwnStarts, theta: np.ndarray, *, l2: float = 0.0,
+) -> tuple[float, np.ndarray, SoftPlan]:
+    """Ziebart et al. (2008)'s MaxEnt objective: feature matching from each demonstration's own start.
+
+    ``L(theta) = 1/N sum_i [theta . f_i - V_(T_i)(s_i0)] - l2/2 |theta|^2``, with ``f_i`` the discounted feature
+    counts of demonstration ``i``'s ``T_i`` decisions and ``V_T`` the soft value with ``T`` steps to go (one
+    finite-horizon backward pass serves every length). It is concave (``V`` is convex in ``theta``); its gradient
+    is the demonstrations' feature counts minus the counts the soft-optimal policy is expected to collect from
+    the same starts over the same lengths in the MDP's world model, so at the optimum (``l2 = 0``) the two match.
+    Where no policy of the world model can reach a demonstration set's counts the weights diverge, and the L2
+    penalty is what keeps them finite.
+
+    Returns
+    -------
+    (value, gradient of shape (K,), the backward-pass plan of horizon ``H``, the longest demonstration)
+    """
+    own = demos if isinstance(demos, OwnStarts) else OwnStarts.of(mdp, demos)
+    theta = np.asarray(theta, dtype=float)
+    r = mdp.reward(theta)
+    H = own.horizon
+    plan = soft_value_iteration(mdp, r, horizon=H)
+    value = float((own.counts * np.where(own.counts > 0, r, 0.0)).sum()) - float((own.starts * plan.V).sum())
+    # forward pass: segments enter at their own step, z_t+1 = gamma P_pi^T z_t (discount from each segment's start)
+    keep = None if mdp.terminal is None else ~mdp.terminal
+    D = np.zeros_like(own.counts)
+    z = np.zeros(mdp.n_states)
+    for t in range(H):
+        z = z + own.starts[t]
+        if keep is not None:
+            z = z * keep
+        sa = z[:, None] * plan.step_pi(t)
+        D += sa
+        z = mdp.discount * (mdp.PT @ sa.ravel())
+    grad = np.einsum("sa,sak->k", own.counts - D, mdp.features) - l2 * theta
+    return value - 0.5 * l2 * float(theta @ theta), grad, plan
+
+
 @dataclass
 class MaxEntResult:
     """What :func:`fit_maxent` returns.
@@ -192,6 +287,7 @@ def fit_maxent(
     provenance: dict[str, Any] | None = None,
     kind: str | None = None,
     progress: Any = None,
+    objective: str = "decisions",
 ) -> MaxEntResult:
     """Fit linear reward weights by maximum (causal) entropy IRL.
 
@@ -215,6 +311,11 @@ def fit_maxent(
         ``Reward.kind``; default ``"driving"`` when every feature is a driving feature, else ``"tabular"``.
     progress : callable, optional
         Called with each curve entry (e.g. to update a progress bar).
+    objective : {"decisions", "visitation"}
+        ``"decisions"``: the discounted causal log-likelihood of the demonstrated decisions (the default).
+        ``"visitation"``: Ziebart et al. (2008)'s feature matching from each demonstration's own start over its
+        own length (:func:`visitation_objective`; ``horizon`` must be ``None``); ``curve``'s ``loglik`` then holds
+        that objective.
 
     Returns
     -------
@@ -237,6 +338,11 @@ def fit_maxent(
     positive_int("max_iter", max_iter)
     finite_float("tol", tol, min=0.0, min_open=True)
     optional(positive_int, "horizon", horizon)
+    if objective not in OBJECTIVES:
+        raise DriveIRLError(f"fit_maxent: unknown objective {objective!r}; known: {list(OBJECTIVES)}")
+    if objective == "visitation" and horizon is not None:
+        raise DriveIRLError("fit_maxent: the visitation objective runs each demonstration over its own length; "
+                            "give horizon=None")
     demos.check(mdp)
     if horizon is None and mdp.discount >= 1.0:
         raise DriveIRLError("fit_maxent: an undiscounted MDP needs a finite horizon")
@@ -244,12 +350,23 @@ def fit_maxent(
     theta = np.zeros(K) if theta0 is None else np.asarray(theta0, dtype=float).copy()
     curve: list[dict[str, float]] = []
     cache: dict[str, Any] = {"V": None}
-    emp = empirical_counts(mdp, demos, horizon=horizon)
+    if objective == "visitation":
+        own = OwnStarts.of(mdp, demos)
+        emp = np.einsum("sa,sak->k", own.counts, mdp.features)
+
+        def evaluate(th: np.ndarray) -> tuple[float, np.ndarray, SoftPlan]:
+            return visitation_objective(mdp, own, th, l2=l2)
+    else:
+        emp = empirical_counts(mdp, demos, horizon=horizon)
+
+        def evaluate(th: np.ndarray) -> tuple[float, np.ndarray, SoftPlan]:
+            val, grad, plan = maxent_objective(mdp, demos, th, horizon=horizon, l2=l2, V0=cache["V"])
+            if horizon is None:
+                cache["V"] = plan.V  # warm start the next backward pass
+            return val, grad, plan
 
     def fun(th: np.ndarray) -> tuple[float, np.ndarray]:
-        val, grad, plan = maxent_objective(mdp, demos, th, horizon=horizon, l2=l2, V0=cache["V"])
-        if horizon is None:
-            cache["V"] = plan.V  # warm start the next backward pass
+        val, grad, plan = evaluate(th)
         cache["last"] = (th.copy(), val, grad, plan)
         return -val, -grad
 
@@ -270,11 +387,13 @@ def fit_maxent(
     opt = scipy.optimize.minimize(fun, theta, jac=True, method="L-BFGS-B", callback=callback,
                                   options={"maxiter": max_iter, "gtol": tol})
     theta = opt.x
-    val, grad, plan = maxent_objective(mdp, demos, theta, horizon=horizon, l2=l2, V0=cache["V"])
+    val, grad, plan = evaluate(theta)
     expected = emp - (grad + l2 * theta)
+    if objective == "visitation":  # callers read a stationary policy off the plan: the discounted one
+        plan = soft_value_iteration(mdp, mdp.reward(theta))
     specs = list(feature_specs) if feature_specs is not None else [FeatureSpec(n) for n in mdp.feature_names]
     prov = {"method": "maxent", "settings": {"l2": l2, "horizon": horizon, "discount": mdp.discount,
-                                             "max_iter": max_iter, "tol": tol},
+                                             "max_iter": max_iter, "tol": tol, "objective": objective},
             "n_demonstrations": len(demos)}
     prov.update(provenance or {})
     if kind is None:  # driving features are checked by name when the reward is loaded; anything else is tabular

@@ -95,6 +95,18 @@ def recording(quick: bool, name: str = "sumo") -> pd.DataFrame:
     return df
 
 
+def speed_grid(df: pd.DataFrame, *, bins: int = 5, margin: int = 0, period: int = 1, closing: bool = False,
+               open_ends: bool = False) -> Discretisation:
+    """The variants' state grid: ``bins`` speeds between the recording's 5th and 95th speed percentiles (``margin``
+    more at the same step beyond each end), the recording's lanes, decisions every ``period`` s."""
+    lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
+    step = (hi - lo) / (bins - 1)
+    lo, hi = lo - margin * step, hi + margin * step
+    return Discretisation(speeds=tuple(float(v) for v in np.round(np.linspace(lo, hi, bins + 2 * margin), 1)),
+                          lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing,
+                          open_ends=open_ends)
+
+
 def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool = False, closing: bool = False,
             quadratic: bool = False, free: bool = False, speed_by_headway: bool = False, open_ends: bool | str = False,
             margin: int = 0, split_accel: bool = False, objective: str = "decisions", l2: float = 1e-3):
@@ -106,12 +118,7 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
         d = d.copy()
         a = d["action"].astype("string")
         d["action"] = a.mask((a == "SLOWER").fillna(False) & forced_mask(d), "IDLE")
-    lo, hi = np.nanpercentile(df["speed"].to_numpy(float), [5, 95])
-    step = (hi - lo) / (bins - 1)
-    lo, hi = lo - margin * step, hi + margin * step
-    disc = Discretisation(speeds=tuple(float(v) for v in np.round(np.linspace(lo, hi, bins + 2 * margin), 1)),
-                          lanes=int(df["lanes"].max()), decision_period=float(period), closing=closing,
-                          open_ends=open_ends is True)
+    disc = speed_grid(df, bins=bins, margin=margin, period=period, closing=closing, open_ends=open_ends is True)
     feats = DEFAULT_FEATURES + (("speed_sq",) if quadratic else ())
     model = build_driving_mdp([d], disc=disc, features=feats, speed_by_headway=speed_by_headway)
     if open_ends in ("top", "bottom"):  # diagnostic: open one end only (FASTER in the top / SLOWER in the bottom bin)
@@ -217,16 +224,43 @@ def profile(df: pd.DataFrame, grid: tuple[float, ...], *, open_ends: bool = Fals
     return out
 
 
-def visitation_cv(df: pd.DataFrame, *, open_ends: bool = False, grid: tuple[float, ...] = (0.003, 0.01, 0.03, 0.1, 0.3, 1.0),
-                  folds: int = 5) -> dict:
-    """The visitation objective's L2 penalty chosen per style by cross-validation over its vehicles: each penalty
-    of ``grid`` fitted on 4/5 of a style's vehicles, scored by the held-out fifth's decision log-likelihood per
-    decision under the learned soft-optimal policy; then every style refitted on all its vehicles at its choice."""
-    from drive_irl.fitting import discretisation_for
+def visitation_bootstrap(df: pd.DataFrame, cv: dict, *, n: int, seed: int = 0) -> dict:
+    """How often the orders survive resampling: each style's vehicles drawn with replacement ``n`` times, every
+    style refitted with the visitation objective at its cross-validated penalty (kept fixed), orders counted."""
     from drive_irl.irl.maxent import fit_maxent
     from drive_irl.mdp.driving import to_demonstrations
 
-    disc = discretisation_for(df, open_speed_ends=open_ends)
+    disc = speed_grid(df, open_ends=cv["open_ends"], closing=cv["closing"])
+    model = build_driving_mdp([df], disc=disc)
+    demos = {st: to_demonstrations(part, disc) for st, part in df[df["style"] != "ego"].groupby("style")}
+    rng = np.random.default_rng(seed)
+    counts: dict[str, int] = {}
+    for _ in range(n):
+        w = {}
+        for st, d in demos.items():
+            pick = rng.integers(0, len(d), len(d))
+            res = fit_maxent(model.mdp, type(d)([d.states[i] for i in pick], [d.actions[i] for i in pick]),
+                             l2=cv["chosen_l2"][st], objective="visitation")
+            wd = dict(zip(model.mdp.feature_names, (float(x) for x in res.weights)))
+            w[st] = {**wd, "v_pref": np.nan, "slope": np.nan, "v_drive": long_run_speed(model, res.plan.pi)["mean_m_s"]}
+        for k, ok in orders(w).items():
+            counts[k] = counts.get(k, 0) + int(ok)
+    return {"resamples": n, "orders_held": counts}
+
+
+def cv_name(cv: dict) -> str:
+    return (", closing" if cv["closing"] else "") + (", open ends" if cv["open_ends"] else "")
+
+
+def visitation_cv(df: pd.DataFrame, *, open_ends: bool = False, closing: bool = False,
+                  grid: tuple[float, ...] = (0.003, 0.01, 0.03, 0.1, 0.3, 1.0), folds: int = 5) -> dict:
+    """The visitation objective's L2 penalty chosen per style by cross-validation over its vehicles: each penalty
+    of ``grid`` fitted on 4/5 of a style's vehicles, scored by the held-out fifth's decision log-likelihood per
+    decision under the learned soft-optimal policy; then every style refitted on all its vehicles at its choice."""
+    from drive_irl.irl.maxent import fit_maxent
+    from drive_irl.mdp.driving import to_demonstrations
+
+    disc = speed_grid(df, open_ends=open_ends, closing=closing)
     model = build_driving_mdp([df], disc=disc)
     mdp = model.mdp
     by_l2, chosen, w = {}, {}, {}
@@ -253,7 +287,7 @@ def visitation_cv(df: pd.DataFrame, *, open_ends: bool = False, grid: tuple[floa
         p = preferred_speed(wd, reference=float(np.nanmedian(df["speed"].to_numpy(float))))
         w[style] = {**wd, "v_pref": p["preferred_speed_m_s"], "slope": p["slope_per_m_s"],
                     "v_drive": long_run_speed(model, res.plan.pi)["mean_m_s"]}
-    return {"open_ends": open_ends, "heldout_loglik_per_decision_by_l2": by_l2, "chosen_l2": chosen,
+    return {"open_ends": open_ends, "closing": closing, "heldout_loglik_per_decision_by_l2": by_l2, "chosen_l2": chosen,
             "weights": {k: {n: round(v, 3) for n, v in x.items()} for k, x in w.items()}, "order": orders(w)}
 
 
@@ -303,6 +337,8 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
             ("split accel, intended", {"split_accel": True, "intended": True}),
             *[(f"visitation{grid}{', l2 ' + format(l2, 'g') if l2 != 1e-3 else ''}", {"objective": "visitation", "l2": l2, **kw})
               for grid, kw in (("", {}), (", bins 9", {"bins": 9}), (", open ends", {"open_ends": True}),
+                               (", closing", {"closing": True}), (", closing, open ends", {"closing": True, "open_ends": True}),
+                               (", closing, bins 9", {"closing": True, "bins": 9}),
                                (", open ends, bins 9", {"open_ends": True, "bins": 9}), (", margin 1", {"margin": 1}))
               for l2 in (1e-3, 0.01, 0.1, 0.3, 1.0)]]
 QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
@@ -327,6 +363,8 @@ def main() -> None:
     ap.add_argument("--recording", choices=("sumo", "highway"), default="sumo",
                     help="sumo (default): the shipped motorway (--quick: its 95-vehicle slice); highway: "
                          "bench_real_recordings' highway-env IDM/MOBIL recording (12 episodes, hurried / calm)")
+    ap.add_argument("--bootstrap", type=int, default=0, metavar="N",
+                    help="with --cv: N resamples of each style's vehicles for the closing-flag configurations")
     ap.add_argument("--cv", action="store_true",
                     help="also the visitation objective with its L2 penalty chosen per style by cross-validation")
     a = ap.parse_args()
@@ -347,7 +385,10 @@ def main() -> None:
         print(name, res["variants"][name]["order"], flush=True)
     res["own_decisions"] = own = own_decisions(df)
     if a.cv:
-        res["visitation_cv"] = [visitation_cv(df), visitation_cv(df, open_ends=True)]
+        res["visitation_cv"] = [visitation_cv(df, open_ends=o, closing=c) for c in (False, True) for o in (False, True)]
+        for cv in res["visitation_cv"]:
+            if a.bootstrap and cv["closing"]:
+                cv["bootstrap"] = visitation_bootstrap(df, cv, n=a.bootstrap)
     if not a.smoke and a.only is None and a.recording == "sumo":
         t, c = time.perf_counter(), time.process_time()
         res["profile"] = profile(df, PROFILE_GRID)
@@ -380,8 +421,7 @@ def main() -> None:
         lines.append(row(name, v["weights"], v["order"]))
     for cv in res.get("visitation_cv", []):
         picks = ", ".join(f"{s_} {cv['chosen_l2'][s_]:g}" for s_ in styles)
-        lines.append(row(f"visitation{', open ends' if cv['open_ends'] else ''}, l2 by CV ({picks})", cv["weights"],
-                         cv["order"]))
+        lines.append(row(f"visitation{cv_name(cv)}, l2 by CV ({picks})", cv["weights"], cv["order"]))
     n = len(res["variants"])
     if a.smoke:
         sys.path.insert(0, str(ROOT / "bench"))
@@ -420,7 +460,7 @@ def main() -> None:
                  f"recorded mean speed [m/s]: " + ", ".join(f"{k} {v['recorded_mean']:.1f}" for k, v in sorted(own.items()) if k in styles))
     for cv in res.get("visitation_cv", []):
         lines.append("")
-        lines.append(f"Visitation objective{', open ends' if cv['open_ends'] else ''}: held-out decision log-likelihood "
+        lines.append(f"Visitation objective{cv_name(cv)}: held-out decision log-likelihood "
                      "per decision by L2 penalty (5-fold cross-validation over each style's vehicles):\n")
         grid = list(next(iter(cv["heldout_loglik_per_decision_by_l2"].values())))
         lines.append("| style | " + " | ".join(grid) + " | chosen |")
@@ -428,6 +468,12 @@ def main() -> None:
         for s_ in styles:
             sc = cv["heldout_loglik_per_decision_by_l2"][s_]
             lines.append(f"| {s_} | " + " | ".join(f"{sc[g]:.4f}" for g in grid) + f" | {cv['chosen_l2'][s_]:g} |")
+        if "bootstrap" in cv:
+            bs = cv["bootstrap"]
+            lines.append("")
+            lines.append(f"Orders held in {bs['resamples']} bootstrap resamples of each style's vehicles (penalties as "
+                         "chosen): " + ", ".join(f"{k} {bs['orders_held'].get(k, 0)}" for k in ordered
+                                                 if k != "preferred speed"))
     md = "\n".join(lines) + "\n"
     RESULTS.mkdir(parents=True, exist_ok=True)
     stem = a.out or ("passive_mdp" + ("_quick" if a.quick else ""))

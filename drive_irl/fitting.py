@@ -25,7 +25,7 @@ is also measured on held-out drivers (:mod:`drive_irl.evaluate.heldout`), in ``G
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Sequence
 
 import numpy as np
@@ -89,22 +89,25 @@ class GroupFit:
         return cosine(self.reward.weights, np.array([self.true_weights.get(n, 0.0) for n in names]))
 
 
-def discretisation_for(df: pd.DataFrame, *, open_speed_ends: bool = False) -> Discretisation:
+def discretisation_for(df: pd.DataFrame, *, open_speed_ends: bool = False, closing: bool = False) -> Discretisation:
     """The discretisation recorded in the table's metadata (highway-env scenarios), else one fitted to the data.
 
     ``open_speed_ends`` (a grid fitted to the data only): the lowest and highest speed bins are open, so that a
     recorded FASTER in the top bin or SLOWER in the bottom one still costs an acceleration
-    (:attr:`~drive_irl.mdp.driving.Discretisation.open_ends`).
+    (:attr:`~drive_irl.mdp.driving.Discretisation.open_ends`). ``closing``: the state also says whether the
+    vehicle is closing on its leader (:attr:`~drive_irl.mdp.driving.Discretisation.closing`), on either grid.
     """
     meta = get_meta(df)
     sc = meta.get("scenario") or {}
     if "discretisation" in sc:
-        return Discretisation.from_dict(sc["discretisation"])
+        disc = Discretisation.from_dict(sc["discretisation"])
+        return replace(disc, closing=True) if closing else disc
     lanes = int(np.nanmax(df["lanes"].to_numpy(dtype=float, na_value=np.nan))) if df["lanes"].notna().any() else 1
     speeds = df["speed"].to_numpy(dtype=float)
     lo, hi = np.nanpercentile(speeds, [5, 95]) if len(speeds) else (15.0, 35.0)
     grid = tuple(float(v) for v in np.round(np.linspace(lo, max(hi, lo + 1.0), 5), 1))
-    return Discretisation(speeds=grid, lanes=max(lanes, 1), side_lanes=has_side_gaps(df), open_ends=open_speed_ends)
+    return Discretisation(speeds=grid, lanes=max(lanes, 1), side_lanes=has_side_gaps(df), open_ends=open_speed_ends,
+                          closing=closing)
 
 
 def dynamics_model(
@@ -184,6 +187,7 @@ def fit_table(
     split_seed: int = 0,
     candidates: Any = None,
     open_speed_ends: bool = False,
+    closing: bool = False,
     **method_kwargs: Any,
 ) -> tuple[dict[str, GroupFit], DrivingMDP | None]:
     """Learn one reward per group of a trajectory table.
@@ -199,9 +203,10 @@ def fit_table(
     group_by : str or None
         Column to group trajectories by (``None``: one reward for all).
     l2 : float or "auto"
-        L2 penalty on the weights. ``"auto"`` (``"sampled"`` only): per group, the penalty of
-        :data:`drive_irl.irl.sampled.L2_GRID` under which held-out training vehicles are most likely (5-fold
-        cross-validation by vehicle, :func:`drive_irl.irl.sampled.choose_l2`; ``GroupFit.extra["l2"]``).
+        L2 penalty on the weights. ``"auto"`` (``"sampled"`` and ``"maxent"``): per group, the penalty under which
+        held-out training vehicles are most likely (5-fold cross-validation by vehicle;
+        :func:`drive_irl.irl.sampled.choose_l2` over :data:`drive_irl.irl.sampled.L2_GRID`,
+        :func:`drive_irl.irl.maxent.choose_l2` over :data:`drive_irl.irl.maxent.L2_GRID`; ``GroupFit.extra["l2"]``).
     dynamics : DataFrame, optional
         Extra trajectories for the transition estimate.
     model : DrivingMDP, optional
@@ -214,6 +219,9 @@ def fit_table(
         MDP methods, speed grid fitted to the data: open lowest and highest speed bins (see
         :func:`discretisation_for`). On the SUMO motorway it orders the speed weights of the three vTypes, which
         closed ends reverse, but loses their headway order (``docs/real_recordings.md``); not the default.
+    closing : bool
+        MDP methods: the state also flags closing on the leader (by more than
+        :attr:`~drive_irl.mdp.driving.Discretisation.closing_speed`).
 
     Returns
     -------
@@ -230,8 +238,8 @@ def fit_table(
         raise DriveIRLError(f"unknown method '{method}'; known: {sorted(list(METHODS) + ['sampled'])}")
     finite_float("discount", discount, min=0.0, max=1.0, max_open=True)
     if l2 == "auto":
-        if method != "sampled":
-            raise DriveIRLError(f"l2='auto' (cross-validated) is supported for --method sampled, not {method}")
+        if method not in ("sampled", "maxent"):
+            raise DriveIRLError(f"l2='auto' (cross-validated) is supported for --method sampled and maxent, not {method}")
     else:
         finite_float("l2", l2, min=0.0)
     if group_by is not None and group_by not in df.columns:
@@ -252,7 +260,7 @@ def fit_table(
     demos_df = df[df["style"] != EXPLORE_STYLE]
     if demos_df.empty:
         raise DriveIRLError(f"{source}: no demonstrations (every row has style '{EXPLORE_STYLE}')")
-    disc = model.disc if model is not None else discretisation_for(df, open_speed_ends=open_speed_ends)
+    disc = model.disc if model is not None else discretisation_for(df, open_speed_ends=open_speed_ends, closing=closing)
     dyn_source = "given model"
     if model is None:
         model, dyn_source = dynamics_model(df, disc, dynamics=dynamics, features=features, discount=discount)
@@ -264,13 +272,22 @@ def fit_table(
         name = "all" if key is None else str(key)
         demos = to_demonstrations(part, disc)
         cb = (lambda entry, name=name: progress(name, entry)) if progress else None
-        reward, curve, res = METHODS[method](model, demos, l2=l2, progress=cb, **method_kwargs)
+        l2_g, l2_choice = l2, None
+        if l2 == "auto":
+            from drive_irl.irl.maxent import choose_l2
+
+            l2_g, by_l2 = choose_l2(model.mdp, demos, objective=method_kwargs.get("objective", "decisions"))
+            l2_choice = {"chosen": l2_g, "heldout_loglik_per_decision_by_l2": {f"{k:g}": v for k, v in by_l2.items()},
+                         "folds": 5, "split": "by vehicle, training vehicles only"}
+        reward, curve, res = METHODS[method](model, demos, l2=l2_g, progress=cb, **method_kwargs)
         reward.mdp = {"type": "driving", **model.describe(), "dynamics_from": dyn_source}
         reward.provenance.update({"data": source, "group": {group_by: name} if group_by else None,
                                   "method": method})
         n_dec = int(sum((a >= 0).sum() for a in demos.actions))
         fits[name] = GroupFit(name, reward, curve, len(demos), n_dec, true.get(name), res)
         fits[name].extra["dynamics_from"] = dyn_source
+        if l2_choice is not None:
+            fits[name].extra["l2"] = l2_choice
         if dyn_source.startswith("every vehicle"):
             fits[name].extra["warnings"] = [PASSIVE_WARNING]
             fits[name].extra["passive"] = fb = forced_braking(part)

@@ -136,3 +136,18 @@ def test_visitation_objective_refuses_a_fixed_horizon():
         fit_maxent(mdp, demos, horizon=4, objective="visitation")
     with pytest.raises(DriveIRLError, match="unknown objective"):
         fit_maxent(mdp, demos, objective="states")
+
+
+def test_choose_l2_picks_the_penalty_under_which_held_out_demonstrations_are_most_likely():
+    from drive_irl.errors import DriveIRLError
+    from drive_irl.irl.maxent import choose_l2
+
+    mdp = random_mdp(S=12, A=4, K=4, discount=0.9, seed=3)
+    pi = soft_value_iteration(mdp, mdp.reward(np.array([1.5, -1.0, 0.5, 0.8]))).pi
+    demos = sample(mdp, pi, 40, 15, np.random.default_rng(5))
+    for objective in ("decisions", "visitation"):
+        l2, scores = choose_l2(mdp, demos, objective=objective, grid=(1e-3, 1.0, 100.0))
+        assert l2 == max(scores, key=scores.get) and set(scores) == {1e-3, 1.0, 100.0}
+        assert scores[100.0] < scores[1e-3]  # a penalty that flattens the policy predicts worse
+    with pytest.raises(DriveIRLError, match="at least 2"):
+        choose_l2(mdp, Demonstrations(demos.states[:1], demos.actions[:1]))

@@ -142,10 +142,10 @@ def test_visitation_objective_orders_highway_env_styles(tmp_path, capsys):
     speeds follow the target speeds, and the headway weights the time gaps. Refused for other methods."""
     out = tmp_path / "fit"
     demos = str(DATA / "highway_idm_small.parquet")
-    assert main(["fit", "--demos", demos, "--group-by", "style", "--objective", "visitation", "--l2", "0.1",
-                 "--out", str(out)]) == 0
+    assert main(["fit", "--demos", demos, "--group-by", "style", "--objective", "visitation", "--closing",
+                 "--open-speed-ends", "--l2", "0.1", "--out", str(out)]) == 0
     s = json.loads((out / "summary.json").read_text())
-    assert s["objective"] == "visitation"
+    assert s["objective"] == "visitation" and s["mdp"]["discretisation"]["closing"]
     g = s["groups"]
     assert g["hurried"]["weights"]["speed"] > g["calm"]["weights"]["speed"]
     assert g["calm"]["weights"]["headway"] > g["hurried"]["weights"]["headway"]

@@ -295,6 +295,8 @@ def test_fit_l2_auto_on_the_command_line(tmp_path, capsys, short_recording):
     scores = g["l2"]["heldout_loglik_per_decision_by_l2"]
     assert f"{g['l2']['chosen']:g}" == max(scores, key=scores.get) and "headway_clip" not in g
     assert json.loads((out / "all.json").read_text())["provenance"]["settings"]["l2"] == g["l2"]["chosen"]
-    assert main(["fit", "--demos", str(short_recording), "--l2", "auto", "--out", str(tmp_path / "x")]) == 2
-    assert "--l2 auto (cross-validated) is supported for --method sampled, not maxent" in capsys.readouterr().err
+    assert main(["fit", "--demos", str(short_recording), "--method", "bayesian", "--l2", "auto",
+                 "--out", str(tmp_path / "x")]) == 2
+    assert "--l2 auto (cross-validated) is supported for --method sampled and maxent, not bayesian" in \
+        capsys.readouterr().err
     assert not (tmp_path / "x").exists()

@@ -82,6 +82,9 @@ def register(reg) -> None:
                         "so that a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration; "
                         "on the SUMO motorway it orders the vTypes' speed weights but not their headway weights "
                         "(docs/real_recordings.md)")
+    p.add_argument("--closing", action="store_true",
+                   help="maxent/bayesian/deep: the MDP state also says whether the vehicle is closing on its leader "
+                        "(by more than 2.5 m/s), which car-following decisions depend on")
     p.add_argument("--objective", choices=("decisions", "visitation"), default="decisions",
                    help="maxent: what the weights maximise -- 'decisions' (default): the likelihood of the recorded "
                         "decisions; 'visitation': Ziebart's feature matching from each vehicle's own start, which "
@@ -90,7 +93,8 @@ def register(reg) -> None:
                    help="discount factor of the driving MDP, in (0, 1) (default 0.9, the experts' planner's)")
     p.add_argument("--l2", default=None,
                    help="L2 penalty (default 1e-3 on the linear weights; deep: 1e-2 on the network's weights); "
-                        "sampled also 'auto': per group by 5-fold cross-validation over the training vehicles")
+                        "sampled and maxent also 'auto': per group by 5-fold cross-validation over the training "
+                        "vehicles")
     p.add_argument("--hidden", default="32,32", help="deep: hidden layer widths (default 32,32)")
     p.add_argument("--iterations", type=int, default=200, help="deep: at most this many L-BFGS iterations")
     p.add_argument("--prior", default=None, help="bayesian: prior spec (see irl/bayesian.py)")
@@ -216,13 +220,14 @@ def _fit(a) -> int:
     # every option is checked before anything is read or written (a NaN --l2 used to hang the fit)
     finite_float("--discount", a.discount, min=0.0, max=1.0, max_open=True)
     if a.l2 == "auto":
-        if a.method != "sampled":
-            raise DriveIRLError(f"--l2 auto (cross-validated) is supported for --method sampled, not {a.method}")
+        if a.method not in ("sampled", "maxent"):
+            raise DriveIRLError(f"--l2 auto (cross-validated) is supported for --method sampled and maxent, not "
+                                f"{a.method}")
     elif a.l2 is not None:
         try:
             a.l2 = float(a.l2)
         except ValueError:
-            raise DriveIRLError(f"--l2 must be a number or 'auto' (sampled), got {a.l2!r}") from None
+            raise DriveIRLError(f"--l2 must be a number or 'auto' (sampled, maxent), got {a.l2!r}") from None
         finite_float("--l2", a.l2, min=0.0)
     positive_int("--iterations", a.iterations)
     positive_int("--chains", a.chains)
@@ -234,6 +239,9 @@ def _fit(a) -> int:
     if a.open_speed_ends and a.method == "sampled":
         raise DriveIRLError("--open-speed-ends is an option of the driving MDP (--method maxent, bayesian or deep); "
                             "--method sampled has no speed grid")
+    if a.closing and a.method == "sampled":
+        raise DriveIRLError("--closing is an option of the driving MDP (--method maxent, bayesian or deep); "
+                            "--method sampled scores time-to-collision against the recorded leaders instead")
     if a.objective != "decisions" and a.method != "maxent":
         raise DriveIRLError(f"--objective {a.objective} is an option of --method maxent, not {a.method}")
     if a.test and a.holdout is not None:
@@ -301,7 +309,7 @@ def _fit(a) -> int:
                                                 headway_clip=a.headway_clip)}
     fits, model = fit_table(df, method=a.method, group_by=group_by, dynamics=dyn, discount=a.discount, l2=l2,
                             source=str(a.demos), progress=progress, test=test, holdout=a.holdout, split_seed=a.seed,
-                            open_speed_ends=a.open_speed_ends, **kwargs)
+                            open_speed_ends=a.open_speed_ends, closing=a.closing, **kwargs)
     for b in bars.values():
         b.close()
     out.mkdir(parents=True, exist_ok=True)

@@ -41,11 +41,14 @@ from drive_irl.mdp.tabular import SoftPlan, TabularMDP, occupancy, soft_value_it
 from drive_irl.reward import FeatureSpec, Reward
 
 __all__ = ["Demonstrations", "MaxEntResult", "fit_maxent", "maxent_objective", "reward_gradient", "ziebart_gradient",
-           "empirical_counts", "visitation_objective", "OBJECTIVES"]
+           "empirical_counts", "visitation_objective", "OBJECTIVES", "L2_GRID", "choose_l2"]
 
 #: ``fit_maxent(objective=...)``: the causal log-likelihood of the decisions, or Ziebart's feature matching from
 #: each demonstration's own start
 OBJECTIVES = ("decisions", "visitation")
+
+#: The L2 penalties ``choose_l2`` (``fit --l2 auto``) chooses among
+L2_GRID = (0.003, 0.01, 0.03, 0.1, 0.3, 1.0)
 
 
 def empirical_counts(mdp: TabularMDP, demos: Demonstrations, *, horizon: int | None = None) -> np.ndarray:
@@ -403,3 +406,44 @@ def fit_maxent(
     reward = Reward(kind=kind, features=specs, weights=theta, provenance=prov)
     return MaxEntResult(reward, curve, plan, emp, expected, bool(opt.success), str(opt.message),
                         {"loglik": val, "iterations": int(opt.nit)})
+
+
+def choose_l2(
+    mdp: TabularMDP, demos: Demonstrations, *, objective: str = "decisions", grid: Sequence[float] = L2_GRID,
+    folds: int = 5, seed: int = 0,
+) -> tuple[float, dict[float, float]]:
+    """The L2 penalty under which held-out demonstrations' decisions are most likely.
+
+    Cross-validation over the demonstrations (one per vehicle in a trajectory table): they are split into
+    ``folds`` groups at random (``seed``); for each penalty of ``grid`` the weights are fitted with ``objective``
+    on all groups but one, and the held-out group's decisions are scored by their mean log-probability under the
+    learned soft-optimal (discounted, stationary) policy -- the measure ``fit --test`` reports.
+
+    Returns
+    -------
+    (l2, {l2: held-out log-likelihood per decision})
+
+    Raises
+    ------
+    DriveIRLError
+        With fewer than two demonstrations (nothing to hold out).
+    """
+    n = len(demos)
+    if n < 2:
+        raise DriveIRLError(f"choose_l2 needs at least 2 demonstrations to cross-validate, got {n}")
+    k = min(folds, n)
+    fold = np.random.default_rng(seed).permutation(n) % k
+    scores: dict[float, float] = {}
+    for l2 in grid:
+        total, count = 0.0, 0
+        for f in range(k):
+            train = Demonstrations([s for s, g in zip(demos.states, fold) if g != f],
+                                   [a for a, g in zip(demos.actions, fold) if g != f])
+            log_pi = fit_maxent(mdp, train, l2=l2, objective=objective).plan.log_pi
+            for s, a, g in zip(demos.states, demos.actions, fold):
+                if g == f:
+                    m = a >= 0
+                    total += float(log_pi[s[m], a[m]].sum())
+                    count += int(m.sum())
+        scores[float(l2)] = total / max(count, 1)
+    return max(scores, key=scores.get), scores

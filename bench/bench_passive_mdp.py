@@ -26,8 +26,9 @@ vehicle, in variants that each address one suspected cause of the reversed speed
   visitation``): the reward matches each style's feature counts from every vehicle's own start over its own track,
   instead of maximising the likelihood of its decisions -- the level a style drives at enters the fit; ``l2 X``:
   the L2 penalty (default 1e-3), which keeps the weights finite where no policy of the shared world model
-  reaches a style's counts; ``--cv``: the penalty chosen per style by 5-fold cross-validation over its vehicles
-  (held-out decision likelihood);
+  reaches a style's counts; ``--cv``: the penalty chosen per style as ``fit --l2 auto`` does (5-fold
+  cross-validation over its vehicles, held-out decision likelihood), and ``--bootstrap N`` resamples of each
+  style's vehicles at that penalty for the closing-flag grids;
 * ``open ends``: the lowest and highest speed bins are open (``Discretisation.open_ends``, ``fit
   --open-speed-ends``): a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration;
   ``open top only`` / ``open bottom only``: one end (a diagnostic: which end moves which weight);
@@ -252,43 +253,30 @@ def cv_name(cv: dict) -> str:
     return (", closing" if cv["closing"] else "") + (", open ends" if cv["open_ends"] else "")
 
 
-def visitation_cv(df: pd.DataFrame, *, open_ends: bool = False, closing: bool = False,
-                  grid: tuple[float, ...] = (0.003, 0.01, 0.03, 0.1, 0.3, 1.0), folds: int = 5) -> dict:
-    """The visitation objective's L2 penalty chosen per style by cross-validation over its vehicles: each penalty
-    of ``grid`` fitted on 4/5 of a style's vehicles, scored by the held-out fifth's decision log-likelihood per
-    decision under the learned soft-optimal policy; then every style refitted on all its vehicles at its choice."""
-    from drive_irl.irl.maxent import fit_maxent
+def visitation_cv(df: pd.DataFrame, *, open_ends: bool = False, closing: bool = False) -> dict:
+    """The visitation objective with its L2 penalty chosen per style as ``fit --l2 auto`` does
+    (:func:`drive_irl.irl.maxent.choose_l2`: 5-fold cross-validation over the style's vehicles, scored by the
+    held-out decisions' log-likelihood), then every style refitted on all its vehicles at its choice."""
+    from drive_irl.irl.maxent import choose_l2, fit_maxent
     from drive_irl.mdp.driving import to_demonstrations
 
     disc = speed_grid(df, open_ends=open_ends, closing=closing)
     model = build_driving_mdp([df], disc=disc)
     mdp = model.mdp
     by_l2, chosen, w = {}, {}, {}
+    ref = float(np.nanmedian(df["speed"].to_numpy(float)))
     for style, part in df[df["style"] != "ego"].groupby("style"):
-        key = part["episode"].astype(str) + "|" + part["vehicle"].astype(str)
-        ids = np.array(sorted(key.unique()))
-        fold = dict(zip(ids, np.random.default_rng(0).permutation(len(ids)) % folds))
-        f = key.map(fold).to_numpy()
-        scores = {}
-        for l2 in grid:
-            ll, n = 0.0, 0
-            for k in range(folds):
-                res = fit_maxent(mdp, to_demonstrations(part[f != k], disc), l2=l2, objective="visitation")
-                held = to_demonstrations(part[f == k], disc)
-                for st, ac in zip(held.states, held.actions):
-                    m = ac >= 0
-                    ll += float(res.plan.log_pi[st[m], ac[m]].sum())
-                    n += int(m.sum())
-            scores[f"{l2:g}"] = round(ll / n, 4)
-        best = max(grid, key=lambda g: scores[f"{g:g}"])
-        res = fit_maxent(mdp, to_demonstrations(part, disc), l2=best, objective="visitation")
-        by_l2[style], chosen[style] = scores, best
+        demos = to_demonstrations(part, disc)
+        best, scores = choose_l2(mdp, demos, objective="visitation")
+        res = fit_maxent(mdp, demos, l2=best, objective="visitation")
+        by_l2[style], chosen[style] = {f"{k:g}": round(v, 4) for k, v in scores.items()}, best
         wd = dict(zip(mdp.feature_names, (float(x) for x in res.weights)))
-        p = preferred_speed(wd, reference=float(np.nanmedian(df["speed"].to_numpy(float))))
+        p = preferred_speed(wd, reference=ref)
         w[style] = {**wd, "v_pref": p["preferred_speed_m_s"], "slope": p["slope_per_m_s"],
                     "v_drive": long_run_speed(model, res.plan.pi)["mean_m_s"]}
-    return {"open_ends": open_ends, "closing": closing, "heldout_loglik_per_decision_by_l2": by_l2, "chosen_l2": chosen,
-            "weights": {k: {n: round(v, 3) for n, v in x.items()} for k, x in w.items()}, "order": orders(w)}
+    return {"open_ends": open_ends, "closing": closing, "heldout_loglik_per_decision_by_l2": by_l2,
+            "chosen_l2": chosen, "weights": {k: {n: round(v, 3) for n, v in x.items()} for k, x in w.items()},
+            "order": orders(w)}
 
 
 PROFILE_GRID = (-7.0, -5.0, -3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0)
@@ -343,8 +331,7 @@ VARIANTS = [("baseline", {}), ("intended", {"intended": True}), ("closing", {"cl
               for l2 in (1e-3, 0.01, 0.1, 0.3, 1.0)]]
 QUICK = ["baseline", "intended", "period 3", "period 3, intended, bins 9", "quadratic", "quadratic, intended",
          "free", "speed by headway, intended, quadratic", "open ends", "open ends, intended", "open ends, closing",
-         "open top only", "open bottom only", "visitation", "visitation, l2 0.1", "visitation, open ends",
-         "visitation, open ends, l2 0.1"]
+         "open top only", "open bottom only"]
 #: ``--smoke`` (``make bench-quick``; ``--quick``'s table is cited by docs/real_recordings.md): the test slice, one
 #: variant (the fit of every style), only bench/results/quick/passive_mdp.json
 SMOKE = ["baseline"]

@@ -1,15 +1,18 @@
 """Driver preferences from passive recordings (issue 18): sampled-trajectory MaxEnt against the driving MDP.
 
 1. ``sumo``: ``collect sumo`` of the shipped motorway (vTypes speedy / cautious / keep-right; no exploration), fit
-   per style with ``--method maxent`` (transitions from every vehicle, shared) and ``--method sampled``; do the
+   per style with ``--method maxent`` (transitions from every vehicle, shared), with ``maxent`` in the passive
+   configuration (``PASSIVE_MDP``, ``fit --passive``: ``--objective visitation --closing --open-speed-ends --l2
+   auto``) and with
+   ``--method sampled``; do the
    weights order the styles as their vTypes do (speed: speedy > keep-right > cautious by speedFactor 1.25 / 1.0 /
    0.85; headway: cautious > keep-right > speedy by tau 2.2 / 1.2 / 0.6; right_lane: keep-right highest)?
 2. ``highway``: a highway-env recording of IDM/MOBIL vehicles with two parameter sets (``hurried``: target speed
    30 m/s, time headway 0.8 s, politeness 0; ``calm``: 22 m/s, 2.0 s, 0.5), every vehicle recorded once per
-   second; same fits, same question (speed: hurried higher; headway: calm higher).
+   second; same fits (and ``--open-speed-ends``), same question (speed: hurried higher; headway: calm higher).
 3. ``real``: the CommonRoad NGSIM / A9 scenes (``../shared/data/real/commonroad-ngsim/``), one table, held-out
    vehicles (``--holdout 0.3``, seeds 0-9): log-likelihood per decision of learned / BC / marginal and, for
-   sampled, FDE [m] of learned / constant velocity / IDM, mean over seeds; the paired differences learned - BC
+   sampled, FDE [m] of learned / constant velocity / IDM, mean over seeds (sampled, maxent, maxent passive); the paired differences learned - BC
    and learned - marginal with a 95% t-interval over the seeds (the seeds' test sets overlap: the interval is
    if anything too narrow).
 4. ``reall2``: ``sampled`` on the real scenes with ``--l2 auto`` (per split, cross-validated on the training
@@ -109,6 +112,20 @@ def record_highway_traffic(*, episodes: int, seed: int = 0, steps: int = 40, veh
     return coerce(complete(pd.DataFrame(rows)))
 
 
+#: the MDP route's configuration for passive recordings (``docs/real_recordings.md``): Ziebart's feature matching
+#: from each vehicle's own start, the closing flag in the state, open speed-grid ends, L2 by cross-validation
+PASSIVE_MDP = {"objective": "visitation", "closing": True, "open_speed_ends": True, "l2": "auto"}
+#: bench method name -> (fit_table method, keyword arguments)
+CONFIGS = {"maxent": ("maxent", {}), "maxent_open": ("maxent", {"open_speed_ends": True}),
+           "maxent_passive": ("maxent", PASSIVE_MDP), "sampled": ("sampled", {})}
+
+
+def method_label(method: str) -> str:
+    if method.endswith("_passive"):
+        return f"`{method.split('_')[0]}`, `--passive` (`--objective visitation --closing --open-speed-ends --l2 auto`)"
+    return f"`{method.split('_')[0]}`" + (", `--open-speed-ends`" if method.endswith("_open") else "")
+
+
 def weights(fits) -> dict:
     return {k: {n: round(v, 3) for n, v in f.reward.weight_dict().items()} for k, f in fits.items()}
 
@@ -131,7 +148,8 @@ def check_order(w: dict, orders: list[tuple[str, list[str]]]) -> dict:
     return out
 
 
-def part_sumo(quick: bool, *, cached: bool = True, methods: tuple[str, ...] = ("maxent", "sampled")) -> dict:
+def part_sumo(quick: bool, *, cached: bool = True,
+              methods: tuple[str, ...] = ("maxent", "maxent_passive", "sampled")) -> dict:
     from drive_irl.sources.sumo import run_sumo
 
     name = "tiny_motorway" if quick else "motorway"
@@ -149,7 +167,7 @@ def part_sumo(quick: bool, *, cached: bool = True, methods: tuple[str, ...] = ("
     for method in methods:
         t = time.perf_counter()
         c = time.process_time()
-        fits, model = fit_table(df, method=method, group_by="style")
+        fits, model = fit_table(df, method=CONFIGS[method][0], group_by="style", **CONFIGS[method][1])
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
                        "cpu_seconds": round(time.process_time() - c, 1),
@@ -158,6 +176,8 @@ def part_sumo(quick: bool, *, cached: bool = True, methods: tuple[str, ...] = ("
             res[method]["checks"] = mdp_checks(fits)
         if "headway_clip" in next(iter(fits.values())).extra:
             res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
+        if method.endswith("_passive"):
+            res[method]["l2_chosen"] = {k: f.extra["l2"]["chosen"] for k, f in fits.items()}
     return res
 
 
@@ -168,11 +188,10 @@ def part_highway(quick: bool) -> dict:
     res = {"episodes": int(df["episode"].nunique()), "vehicles": int(demos.groupby(["episode", "vehicle"]).ngroups),
            "styles": HIGHWAY_STYLES}
     orders = [("speed", ["hurried", "calm"]), ("headway", ["calm", "hurried"])]
-    for method in ("maxent", "maxent_open", "sampled"):
+    for method in ("maxent", "maxent_open", "maxent_passive", "sampled"):
         t = time.perf_counter()
         c = time.process_time()
-        fits, _ = fit_table(df, method=method.split("_")[0], group_by="style",
-                            **({"open_speed_ends": True} if method.endswith("_open") else {}))
+        fits, _ = fit_table(df, method=CONFIGS[method][0], group_by="style", **CONFIGS[method][1])
         fits.pop("ego", None)
         w = weights(fits)
         res[method] = {"weights": w, "order": check_order(w, orders), "seconds": round(time.perf_counter() - t, 1),
@@ -181,6 +200,8 @@ def part_highway(quick: bool) -> dict:
             res[method]["checks"] = mdp_checks(fits)
         if "headway_clip" in next(iter(fits.values())).extra:
             res[method]["headway_clip"] = next(iter(fits.values())).extra["headway_clip"]
+        if method.endswith("_passive"):
+            res[method]["l2_chosen"] = {k: f.extra["l2"]["chosen"] for k, f in fits.items()}
     return res
 
 
@@ -341,7 +362,8 @@ def part_realmdp(quick: bool) -> dict:
     return out
 
 
-def part_real(quick: bool, *, seeds: int | None = None, methods: tuple[str, ...] = ("sampled", "maxent")) -> dict:
+def part_real(quick: bool, *, seeds: int | None = None,
+              methods: tuple[str, ...] = ("sampled", "maxent", "maxent_passive")) -> dict:
     files = sorted(REAL.glob("*.xml"))
     df = real_table()
     seeds = range(seeds or (2 if quick else 10))
@@ -350,7 +372,8 @@ def part_real(quick: bool, *, seeds: int | None = None, methods: tuple[str, ...]
     for method in methods:
         rows = []
         for s in seeds:
-            fits, _ = fit_table(df, method=method, group_by=None, holdout=0.3, split_seed=s)
+            fits, _ = fit_table(df, method=CONFIGS[method][0], group_by=None, holdout=0.3, split_seed=s,
+                                **CONFIGS[method][1])
             t = fits["all"].extra["test"]
             row = {"seed": s, "decisions": t["decisions"], "vehicles": t["vehicles"],
                    **{f"ll_{k}": v for k, v in t["loglik_per_decision"].items()}}
@@ -377,12 +400,12 @@ def markdown(r: dict) -> str:
             continue
         p = r[key]
         lines.append(f"### {title} ({p.get('scenario', '')} {p.get('vehicles', '')} vehicles)\n")
-        for method in ("maxent", "maxent_open", "sampled", "bayesian", "bayesian_open"):
+        for method in ("maxent", "maxent_open", "maxent_passive", "sampled", "bayesian", "bayesian_open"):
             if method not in p:
                 continue
             w = p[method]["weights"]
             feats = list(next(iter(w.values())))
-            label = f"`{method.split('_')[0]}`" + (", `--open-speed-ends`" if method.endswith("_open") else "")
+            label = method_label(method)
             lines.append(f"{label} ({p[method]['seconds']} s wall, {p[method].get('cpu_seconds', '?')} CPU s):\n")
             lines.append("| style | " + " | ".join(feats) + " |")
             lines.append("|---|" + "---|" * len(feats))
@@ -391,6 +414,9 @@ def markdown(r: dict) -> str:
             lines.append("")
             lines.append("order as the parameters say: " + "; ".join(f"{k} {'yes' if v else 'NO'}"
                                                                       for k, v in p[method]["order"].items()))
+            if "l2_chosen" in p[method]:
+                lines.append("\nL2 penalty chosen by cross-validation: " + ", ".join(
+                    f"{k} {v:g}" for k, v in sorted(p[method]["l2_chosen"].items())))
             if "headway_clip" in p[method]:
                 lines.append(f"\nheadway clip chosen: {p[method]['headway_clip']['chosen_s']:g} s (mean log-likelihood "
                              "per decision by clip: " + ", ".join(f"{k} s {v:.4f}" for k, v in
@@ -451,13 +477,13 @@ def markdown(r: dict) -> str:
         lines.append("| method | test decisions | loglik learned | loglik bc | loglik marginal | FDE learned [m] | "
                      "FDE const. velocity [m] | FDE IDM [m] |")
         lines.append("|---|---|---|---|---|---|---|---|")
-        for m in ("sampled", "maxent"):
+        for m in (m for m in ("sampled", "maxent", "maxent_passive") if m in p):
             q = p[m]
             f = lambda k: f"{q[k]:.2f}" if k in q else "-"  # noqa: E731
-            lines.append(f"| {m} | {q['decisions']:.0f} | {q['ll_learned']:.3f} | {q['ll_bc']:.3f} | "
+            lines.append(f"| {method_label(m)} | {q['decisions']:.0f} | {q['ll_learned']:.3f} | {q['ll_bc']:.3f} | "
                          f"{q['ll_marginal']:.3f} | {f('fde_learned')} | {f('fde_constant_velocity')} | {f('fde_idm')} |")
         lines.append("")
-        for m in ("sampled", "maxent"):
+        for m in (m for m in ("sampled", "maxent", "maxent_passive") if m in p):
             q = p[m]
             extra = (f", FDE below constant velocity in {q['fde_learned_lt_cv_seeds']}, below IDM in "
                      f"{q['fde_learned_lt_idm_seeds']}" if "fde_learned_lt_cv_seeds" in q else "")

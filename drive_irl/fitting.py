@@ -47,7 +47,7 @@ from drive_irl.reward import Reward, cosine
 from drive_irl.schema import get_meta
 
 __all__ = ["GroupFit", "fit_table", "discretisation_for", "dynamics_model", "METHODS", "EXPLORE_STYLE",
-           "PASSIVE_WARNING"]
+           "PASSIVE_WARNING", "PASSIVE_WARNING_VISITATION"]
 
 EXPLORE_STYLE = "explore"
 
@@ -55,11 +55,18 @@ EXPLORE_STYLE = "explore"
 PASSIVE_WARNING = (
     "passive recording: the transitions were estimated from the recorded drivers' own choices (no exploration rows, "
     "no --dynamics table). Their meta-actions are read off their speed changes, so braking forced by the traffic "
-    "ahead counts as a choice and the weights of speed and acceleration are confounded with the traffic (on the "
-    "SUMO motorway the speed weights come out in the reverse order of the vTypes' speed factors; --open-speed-ends "
-    "orders them but loses the headway order); the headway and right-lane weights were ordered correctly there. "
-    "Each group's speed_check says whether its reward drives at the group's speed. Prefer --method sampled, which "
-    "needs no transitions.")
+    "ahead counts as a choice, and the likelihood of the decisions alone confounds the weights of speed and "
+    "acceleration with the traffic (on the SUMO motorway it reverses the vTypes' speed order). For the MDP route on "
+    "a passive recording use --passive (--objective visitation --closing --open-speed-ends --l2 auto): it matches each group's "
+    "feature counts from its vehicles' own starts, and orders speed, headway and right lane there "
+    "(docs/real_recordings.md). Each group's speed_check says whether its reward drives at the group's speed. "
+    "--method sampled needs no transitions.")
+#: The warning of a passive-recording fit with ``objective="visitation"``
+PASSIVE_WARNING_VISITATION = (
+    "passive recording: the transitions were estimated from every recorded driver, one model shared by all groups "
+    "(no exploration rows, no --dynamics table); the weights match each group's feature counts from its vehicles' "
+    "own starts in that model (objective visitation). Each group's speed_check says whether its reward drives at the "
+    "group's speed.")
 
 
 @dataclass
@@ -289,7 +296,8 @@ def fit_table(
         if l2_choice is not None:
             fits[name].extra["l2"] = l2_choice
         if dyn_source.startswith("every vehicle"):
-            fits[name].extra["warnings"] = [PASSIVE_WARNING]
+            fits[name].extra["warnings"] = [PASSIVE_WARNING_VISITATION
+                                            if method_kwargs.get("objective") == "visitation" else PASSIVE_WARNING]
             fits[name].extra["passive"] = fb = forced_braking(part)
             # the predictive check: does the learned reward drive at the speed the group's own decisions drive at?
             # (linear rewards; a deep reward's table is checked by its own held-out evaluation)
@@ -300,6 +308,9 @@ def fit_table(
                     bad = [n for n in ("speed", "speed_sq", "accel") if n in model.feature_names]
                     fits[name].extra["unsupported_weights"] = bad
                     why = ""
+                    remedy = ("compare speed preferences with --method sampled"
+                              if method_kwargs.get("objective") == "visitation" else
+                              "fit with --passive, or compare speed preferences with --method sampled")
                     if fb["forced_share_of_slower"] > UNSUPPORTED_SHARE:
                         why = (f"; {fb['forced_share_of_slower']:.0%} of its SLOWER decisions ({fb['forced_share']:.1%} "
                                f"of all) were braking less than {fb['headway_s']:g} s behind a leader it was not "
@@ -309,8 +320,7 @@ def fit_table(
                         f"{sc['learned_long_run_m_s']:.1f} m/s, the group's own decisions at "
                         f"{sc['empirical_long_run_m_s']:.1f} m/s (more than {sc['tolerance_m_s']:.1f} m/s apart): the "
                         f"reward does not carry the group's speed level, so its {' and '.join(bad)} weights are not "
-                        f"its preferences (summary: speed_check, unsupported_weights){why}; use --method sampled to "
-                        f"compare speed preferences")
+                        f"its preferences (summary: speed_check, unsupported_weights){why}; {remedy}")
         if test is not None:
             from drive_irl.evaluate.heldout import mdp_test_metrics
 

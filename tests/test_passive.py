@@ -136,16 +136,17 @@ def test_open_speed_ends_is_refused_for_sampled(tmp_path, capsys):
 
 
 def test_visitation_objective_orders_highway_env_styles(tmp_path, capsys):
-    """``fit --objective visitation`` on a small highway-env recording of two IDM/MOBIL parameter sets (hurried:
+    """``fit --passive`` (``--objective visitation``, closing flag, open speed ends) on a small highway-env recording of two IDM/MOBIL parameter sets (hurried:
     target 30 m/s, 0.8 s time gap; calm: 22 m/s, 2 s; ``tests/data/make_highway_recording.py``): the weights match
     each style's feature counts from its vehicles' own starts, so the speed weights and the learned policies' long-run
     speeds follow the target speeds, and the headway weights the time gaps. Refused for other methods."""
     out = tmp_path / "fit"
     demos = str(DATA / "highway_idm_small.parquet")
-    assert main(["fit", "--demos", demos, "--group-by", "style", "--objective", "visitation", "--closing",
-                 "--open-speed-ends", "--l2", "0.1", "--out", str(out)]) == 0
+    # --passive: --objective visitation --closing --open-speed-ends --l2 auto, with the explicit --l2 winning
+    assert main(["fit", "--demos", demos, "--group-by", "style", "--passive", "--l2", "0.1", "--out", str(out)]) == 0
     s = json.loads((out / "summary.json").read_text())
     assert s["objective"] == "visitation" and s["mdp"]["discretisation"]["closing"]
+    assert s["mdp"]["discretisation"]["open_ends"] and "l2" not in s["groups"]["calm"]
     g = s["groups"]
     assert g["hurried"]["weights"]["speed"] > g["calm"]["weights"]["speed"]
     assert g["calm"]["weights"]["headway"] > g["hurried"]["weights"]["headway"]
@@ -154,3 +155,5 @@ def test_visitation_objective_orders_highway_env_styles(tmp_path, capsys):
     assert main(["fit", "--demos", demos, "--method", "sampled", "--objective", "visitation",
                  "--out", str(tmp_path / "no")]) == 2
     assert "--objective visitation is an option of --method maxent" in capsys.readouterr().err
+    assert main(["fit", "--demos", demos, "--method", "bayesian", "--passive", "--out", str(tmp_path / "no")]) == 2
+    assert "--passive is a configuration of --method maxent, not bayesian" in capsys.readouterr().err

@@ -82,6 +82,10 @@ def register(reg) -> None:
                         "so that a recorded FASTER in the top bin (SLOWER in the bottom) still costs an acceleration; "
                         "on the SUMO motorway it orders the vTypes' speed weights but not their headway weights "
                         "(docs/real_recordings.md)")
+    p.add_argument("--passive", action="store_true",
+                   help="maxent on a passive recording (no exploration, no --dynamics): shorthand for --objective "
+                        "visitation --closing --open-speed-ends --l2 auto (an explicit --l2 wins), the configuration "
+                        "that orders the SUMO motorway's vTypes (docs/real_recordings.md)")
     p.add_argument("--closing", action="store_true",
                    help="maxent/bayesian/deep: the MDP state also says whether the vehicle is closing on its leader "
                         "(by more than 2.5 m/s), which car-following decisions depend on")
@@ -218,6 +222,11 @@ def _fit(a) -> int:
     )
 
     # every option is checked before anything is read or written (a NaN --l2 used to hang the fit)
+    if a.passive:
+        if a.method != "maxent":
+            raise DriveIRLError(f"--passive is a configuration of --method maxent, not {a.method}")
+        a.objective, a.closing, a.open_speed_ends = "visitation", True, True
+        a.l2 = "auto" if a.l2 is None else a.l2
     finite_float("--discount", a.discount, min=0.0, max=1.0, max_open=True)
     if a.l2 == "auto":
         if a.method not in ("sampled", "maxent"):

@@ -433,17 +433,19 @@ def choose_l2(
         raise DriveIRLError(f"choose_l2 needs at least 2 demonstrations to cross-validate, got {n}")
     k = min(folds, n)
     fold = np.random.default_rng(seed).permutation(n) % k
-    scores: dict[float, float] = {}
-    for l2 in grid:
-        total, count = 0.0, 0
-        for f in range(k):
-            train = Demonstrations([s for s, g in zip(demos.states, fold) if g != f],
-                                   [a for a, g in zip(demos.actions, fold) if g != f])
-            log_pi = fit_maxent(mdp, train, l2=l2, objective=objective).plan.log_pi
-            for s, a, g in zip(demos.states, demos.actions, fold):
-                if g == f:
-                    m = a >= 0
-                    total += float(log_pi[s[m], a[m]].sum())
-                    count += int(m.sum())
-        scores[float(l2)] = total / max(count, 1)
+    totals = {float(l2): 0.0 for l2 in grid}
+    count = 0
+    for f in range(k):
+        train = Demonstrations([s for s, g in zip(demos.states, fold) if g != f],
+                               [a for a, g in zip(demos.actions, fold) if g != f])
+        held = [(s, a) for s, a, g in zip(demos.states, demos.actions, fold) if g == f]
+        count += sum(int((a >= 0).sum()) for _, a in held)
+        theta0 = None
+        for l2 in sorted(totals, reverse=True):  # strongest penalty first: each fit warm-starts the next
+            res = fit_maxent(mdp, train, l2=l2, objective=objective, theta0=theta0)
+            theta0 = res.weights
+            for s, a in held:
+                m = a >= 0
+                totals[l2] += float(res.plan.log_pi[s[m], a[m]].sum())
+    scores = {l2: totals[l2] / max(count, 1) for l2 in map(float, grid)}
     return max(scores, key=scores.get), scores

@@ -42,7 +42,7 @@ speed level at all.
 
     nice .venv/bin/python bench/bench_passive_mdp.py            # bench/results/passive_mdp.{json,md}
     nice .venv/bin/python bench/bench_passive_mdp.py --quick    # the 95-vehicle test slice, thirteen variants
-    nice .venv/bin/python bench/bench_passive_mdp.py --only 'visitation*' --cv --out passive_mdp_visitation
+    nice .venv/bin/python bench/bench_passive_mdp.py --only 'visitation*' --cv --bootstrap 20 --out passive_mdp_visitation
     nice .venv/bin/python bench/bench_passive_mdp.py --recording highway --only 'visitation*' --cv \
         --out passive_mdp_visitation_highway                     # highway-env IDM/MOBIL, two parameter sets
 """
@@ -228,7 +228,7 @@ def profile(df: pd.DataFrame, grid: tuple[float, ...], *, open_ends: bool = Fals
 def visitation_bootstrap(df: pd.DataFrame, cv: dict, *, n: int, seed: int = 0) -> dict:
     """How often the orders survive resampling: each style's vehicles drawn with replacement ``n`` times, every
     style refitted with the visitation objective at its cross-validated penalty (kept fixed), orders counted."""
-    from drive_irl.irl.maxent import fit_maxent
+    from drive_irl.irl.maxent import Demonstrations, fit_maxent
     from drive_irl.mdp.driving import to_demonstrations
 
     disc = speed_grid(df, open_ends=cv["open_ends"], closing=cv["closing"])
@@ -240,7 +240,7 @@ def visitation_bootstrap(df: pd.DataFrame, cv: dict, *, n: int, seed: int = 0) -
         w = {}
         for st, d in demos.items():
             pick = rng.integers(0, len(d), len(d))
-            res = fit_maxent(model.mdp, type(d)([d.states[i] for i in pick], [d.actions[i] for i in pick]),
+            res = fit_maxent(model.mdp, Demonstrations([d.states[i] for i in pick], [d.actions[i] for i in pick]),
                              l2=cv["chosen_l2"][st], objective="visitation")
             wd = dict(zip(model.mdp.feature_names, (float(x) for x in res.weights)))
             w[st] = {**wd, "v_pref": np.nan, "slope": np.nan, "v_drive": long_run_speed(model, res.plan.pi)["mean_m_s"]}

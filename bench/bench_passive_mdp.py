@@ -160,15 +160,18 @@ def variant(df: pd.DataFrame, *, period: int = 1, bins: int = 5, intended: bool 
         demo["action"] = demo["action"].astype("string").mask(forced_mask(d), pd.NA)
     fits, _ = fit_table(demo, method="maxent", group_by="style", model=model, objective=objective, l2=l2)
     fits.pop("ego", None)  # the highway-env ego is traffic, not a demonstrator
-    ref = float(np.nanmedian(df["speed"].to_numpy(float)))
-    out = {}
-    for k, f in fits.items():
-        w = f.reward.weight_dict()
-        p = preferred_speed(w, reference=ref)
-        plan = soft_value_iteration(model.mdp, model.mdp.reward(f.reward.weights))
-        out[k] = {**w, "v_pref": p["preferred_speed_m_s"], "slope": p["slope_per_m_s"],
-                  "v_drive": long_run_speed(model, plan.pi)["mean_m_s"]}
-    return out
+    return {k: learned(df, model, f.reward.weights) for k, f in fits.items()}
+
+
+def learned(df: pd.DataFrame, model, weights: np.ndarray, pi: np.ndarray | None = None) -> dict:
+    """A style's row: its weights by name, the preferred speed and slope of its speed reward (at the recording's
+    median speed) and the long-run speed [m/s] of its soft-optimal policy ``pi`` (solved here if not given)."""
+    w = dict(zip(model.feature_names, (float(x) for x in weights)))
+    p = preferred_speed(w, reference=float(np.nanmedian(df["speed"].to_numpy(float))))
+    if pi is None:
+        pi = soft_value_iteration(model.mdp, model.mdp.reward(weights)).pi
+    return {**w, "v_pref": p["preferred_speed_m_s"], "slope": p["slope_per_m_s"],
+            "v_drive": long_run_speed(model, pi)["mean_m_s"]}
 
 
 def own_decisions(df: pd.DataFrame) -> dict:
@@ -242,8 +245,7 @@ def visitation_bootstrap(df: pd.DataFrame, cv: dict, *, n: int, seed: int = 0) -
             pick = rng.integers(0, len(d), len(d))
             res = fit_maxent(model.mdp, Demonstrations([d.states[i] for i in pick], [d.actions[i] for i in pick]),
                              l2=cv["chosen_l2"][st], objective="visitation")
-            wd = dict(zip(model.mdp.feature_names, (float(x) for x in res.weights)))
-            w[st] = {**wd, "v_pref": np.nan, "slope": np.nan, "v_drive": long_run_speed(model, res.plan.pi)["mean_m_s"]}
+            w[st] = learned(df, model, res.weights, res.plan.pi)
         for k, ok in orders(w).items():
             counts[k] = counts.get(k, 0) + int(ok)
     return {"resamples": n, "orders_held": counts}
@@ -264,16 +266,12 @@ def visitation_cv(df: pd.DataFrame, *, open_ends: bool = False, closing: bool = 
     model = build_driving_mdp([df], disc=disc)
     mdp = model.mdp
     by_l2, chosen, w = {}, {}, {}
-    ref = float(np.nanmedian(df["speed"].to_numpy(float)))
     for style, part in df[df["style"] != "ego"].groupby("style"):
         demos = to_demonstrations(part, disc)
         best, scores = choose_l2(mdp, demos, objective="visitation")
         res = fit_maxent(mdp, demos, l2=best, objective="visitation")
         by_l2[style], chosen[style] = {f"{k:g}": round(v, 4) for k, v in scores.items()}, best
-        wd = dict(zip(mdp.feature_names, (float(x) for x in res.weights)))
-        p = preferred_speed(wd, reference=ref)
-        w[style] = {**wd, "v_pref": p["preferred_speed_m_s"], "slope": p["slope_per_m_s"],
-                    "v_drive": long_run_speed(model, res.plan.pi)["mean_m_s"]}
+        w[style] = learned(df, model, res.weights, res.plan.pi)
     return {"open_ends": open_ends, "closing": closing, "heldout_loglik_per_decision_by_l2": by_l2,
             "chosen_l2": chosen, "weights": {k: {n: round(v, 3) for n, v in x.items()} for k, x in w.items()},
             "order": orders(w)}

@@ -177,6 +177,12 @@ METHODS: dict[str, Callable[..., tuple[Reward, list, Any]]] = {"maxent": _fit_ma
                                                                 "deep": _fit_deep}
 
 
+def _l2_choice(chosen: float, scores: dict[float, float]) -> dict[str, Any]:
+    """``GroupFit.extra["l2"]`` of ``l2="auto"``: the penalty chosen and each penalty's held-out score."""
+    return {"chosen": chosen, "heldout_loglik_per_decision_by_l2": {f"{k:g}": v for k, v in scores.items()},
+            "folds": 5, "split": "by vehicle, training vehicles only"}
+
+
 def fit_table(
     df: pd.DataFrame,
     *,
@@ -284,8 +290,7 @@ def fit_table(
             from drive_irl.irl.maxent import choose_l2
 
             l2_g, by_l2 = choose_l2(model.mdp, demos, objective=method_kwargs.get("objective", "decisions"))
-            l2_choice = {"chosen": l2_g, "heldout_loglik_per_decision_by_l2": {f"{k:g}": v for k, v in by_l2.items()},
-                         "folds": 5, "split": "by vehicle, training vehicles only"}
+            l2_choice = _l2_choice(l2_g, by_l2)
         reward, curve, res = METHODS[method](model, demos, l2=l2_g, progress=cb, **method_kwargs)
         reward.mdp = {"type": "driving", **model.describe(), "dynamics_from": dyn_source}
         reward.provenance.update({"data": source, "group": {group_by: name} if group_by else None,
@@ -296,8 +301,8 @@ def fit_table(
         if l2_choice is not None:
             fits[name].extra["l2"] = l2_choice
         if dyn_source.startswith("every vehicle"):
-            fits[name].extra["warnings"] = [PASSIVE_WARNING_VISITATION
-                                            if method_kwargs.get("objective") == "visitation" else PASSIVE_WARNING]
+            visitation = method_kwargs.get("objective") == "visitation"
+            fits[name].extra["warnings"] = [PASSIVE_WARNING_VISITATION if visitation else PASSIVE_WARNING]
             fits[name].extra["passive"] = fb = forced_braking(part)
             # the predictive check: does the learned reward drive at the speed the group's own decisions drive at?
             # (linear rewards; a deep reward's table is checked by its own held-out evaluation)
@@ -308,8 +313,7 @@ def fit_table(
                     bad = [n for n in ("speed", "speed_sq", "accel") if n in model.feature_names]
                     fits[name].extra["unsupported_weights"] = bad
                     why = ""
-                    remedy = ("compare speed preferences with --method sampled"
-                              if method_kwargs.get("objective") == "visitation" else
+                    remedy = ("compare speed preferences with --method sampled" if visitation else
                               "fit with --passive, or compare speed preferences with --method sampled")
                     if fb["forced_share_of_slower"] > UNSUPPORTED_SHARE:
                         why = (f"; {fb['forced_share_of_slower']:.0%} of its SLOWER decisions ({fb['forced_share']:.1%} "
@@ -382,8 +386,7 @@ def _fit_sampled_table(df: pd.DataFrame, full: pd.DataFrame | None, test: pd.Dat
         l2_g = l2
         if l2 == "auto":
             l2_g, l2_scores = choose_l2(sub)
-            l2_choice = {"chosen": l2_g, "heldout_loglik_per_decision_by_l2": {f"{k:g}": v for k, v in l2_scores.items()},
-                         "folds": 5, "split": "by vehicle, training vehicles only"}
+            l2_choice = _l2_choice(l2_g, l2_scores)
         res = fit_sampled(sub, l2=l2_g, progress=cb, provenance={"data": source, "method": "sampled",
                                                                 "group": {group_by: name} if group_by else None})
         reward = res.reward

@@ -242,7 +242,7 @@ def visitation_objective(
         sa = z[:, None] * plan.step_pi(t)
         D += sa
         z = mdp.discount * (mdp.PT @ sa.ravel())
-    grad = np.einsum("sa,sak->k", own.counts - D, mdp.features) - l2 * theta
+    grad = _counts(own.counts - D, mdp.features) - l2 * theta
     return value - 0.5 * l2 * float(theta @ theta), grad, plan
 
 
@@ -355,7 +355,7 @@ def fit_maxent(
     cache: dict[str, Any] = {"V": None}
     if objective == "visitation":
         own = OwnStarts.of(mdp, demos)
-        emp = np.einsum("sa,sak->k", own.counts, mdp.features)
+        emp = _counts(own.counts, mdp.features)
 
         def evaluate(th: np.ndarray) -> tuple[float, np.ndarray, SoftPlan]:
             return visitation_objective(mdp, own, th, l2=l2)
